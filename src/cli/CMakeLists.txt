@@ -1,0 +1,1 @@
+# gimbal-convert (filled in below)

@@ -1,0 +1,35 @@
+// matrix.h — how far a 3×3 matrix is from a rotation, and how to bring it back.
+//
+// The lecture's complaints about rotation matrices: composed matrices drift
+// (round-off shears them) and must be re-orthonormalised (Gram–Schmidt).
+// Distance from a rotation is ‖RᵀR − I‖ (Frobenius) together with det R.
+// Depends on GLM only.
+#pragma once
+
+#include "core/result.h"
+
+#include <glm/mat3x3.hpp>
+
+namespace gimbal {
+
+// Largest |(MᵀM − I)ᵢⱼ| accepted by asRotation(): matrices typed with four
+// decimals (0.7071) pass, a matrix off by one part in a thousand does not.
+inline constexpr double kRotationMatrixTolerance = 1e-4;
+
+double orthogonalityError(const glm::dmat3& m);     // ‖MᵀM − I‖_F
+double maxOrthogonalityError(const glm::dmat3& m);  // max |(MᵀM − I)ᵢⱼ|
+bool isFinite(const glm::dmat3& m);
+
+// Checks that m is a proper rotation within kRotationMatrixTolerance (finite,
+// orthonormal columns, det > 0; a reflection is not a rotation) and returns the
+// nearest exact rotation. The error names what failed.
+Result<glm::dmat3> asRotation(const glm::dmat3& m, double tolerance = kRotationMatrixTolerance);
+
+// Classical Gram–Schmidt on the columns: x, then y against x, z = x × y.
+glm::dmat3 gramSchmidt(const glm::dmat3& m);
+glm::mat3 gramSchmidt(const glm::mat3& m);
+
+// Entry-wise (1 − t)·m0 + t·m1: the lecture's counter-example, not a rotation.
+glm::dmat3 matrixLerp(const glm::dmat3& m0, const glm::dmat3& m1, double t);
+
+}  // namespace gimbal
