@@ -1,0 +1,56 @@
+# scripts/deps.sh — the one list of Debian 12 packages Gimbal Lab needs, and
+# the function that installs whichever are missing. Sourced by scripts/run,
+# scripts/test and the other scripts; not meant to be run on its own.
+
+GIMBAL_PACKAGES=(
+  # toolchain
+  g++ cmake make pkg-config
+  # libraries
+  libglm-dev            # maths types
+  libglfw3-dev          # the window (gimbal-lab)
+  libimgui-dev          # the panel
+  libtinygltf-dev       # glTF models
+  nlohmann-json3-dev    # scenes, gimbal-convert
+  libstb-dev            # images (tinygltf includes <stb_image.h>)
+  libosmesa6-dev        # headless GL (gimbal-render)
+  python3-glad          # the GL loader, generated at build time
+  libpng-dev            # PNG output
+  fonts-dejavu-core     # the UI font, embedded at build time
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth            # a display for the window tests
+  clang-14 libclang-rt-14-dev   # fuzzers and sanitizers
+)
+
+# Only bench/ needs these (the gimbal-convert comparison with scipy).
+GIMBAL_BENCH_PACKAGES=(python3 python3-scipy)
+
+gimbal_missing_packages() {
+  local pkg
+  for pkg in "$@"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || echo "$pkg"
+  done
+}
+
+# gimbal_ensure_packages PKG... — installs the missing ones with apt-get.
+gimbal_ensure_packages() {
+  local missing
+  mapfile -t missing < <(gimbal_missing_packages "$@")
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "Installing missing packages: ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then
+      sudo=(sudo)
+    else
+      echo "error: missing packages (${missing[*]}) and not root; install them or run as root" >&2
+      return 1
+    fi
+  fi
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq &&
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# The repository root, whatever folder a script is started from.
+GIMBAL_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+GIMBAL_JOBS="$(nproc 2>/dev/null || echo 2)"
