@@ -23,7 +23,10 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(src/core)
+add_subdirectory(src/scene)
+add_subdirectory(src/assets)
 add_subdirectory(src/cli)
+add_subdirectory(tools)
 
 if(GIMBAL_BUILD_TESTS)
   enable_testing()

@@ -1,3 +1,5 @@
 include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(scene)
+add_subdirectory(assets)

@@ -1,0 +1,71 @@
+// scene.h — the whole demo state, as one plain struct.
+//
+// The window edits a Scene, gimbal-render reads one from JSON, and the tests
+// fill one directly; all of them hand it to the same drawing code (DESIGN.md:
+// Scene → core maths → frame description → renderer → pixels).
+// Units: degrees for every angle stored here (the edges of the program);
+// radians only inside the core. The JSON form is in docs/scene-format.md.
+// Depends on the core and GLM only.
+#pragma once
+
+#include "core/euler.h"
+#include "core/quaternion.h"
+
+#include <string>
+
+namespace gimbal {
+
+// How the right-hand (quaternion) view interpolates a path.
+enum class PathInterpolation { Slerp, Nlerp, QuatLerp, MatrixLerp };
+
+// Which axes a slider movement turns the quaternion side about.
+enum class SliderAxes { World, Body };
+
+struct Camera {
+    double yawDeg = 35.0;     // about the world z-axis (z is up on screen)
+    double pitchDeg = 20.0;   // elevation above the xy-plane, in (−90°, 90°)
+    double distance = 6.0;    // from the pivot, in sword lengths
+    double fovDeg = 30.0;     // vertical field of view
+};
+
+struct ViewOptions {
+    bool showRings = true;         // the three gimbal rings (left view)
+    bool showWorldAxes = true;     // small x, y, z axes in a corner
+    bool showLockMeter = true;     // the graded lock meter and warning colours
+    bool showLostDirection = true; // the arrow that cannot be reached at the lock
+    bool showRotationAxis = true;  // the quaternion's axis and angle (right view)
+    bool showTrail = true;         // the sword tip's trail along a path
+};
+
+struct PathState {
+    bool enabled = false;           // when true, both views follow the path at t
+    glm::dvec3 keyADeg{0.0};        // keyframe A, Euler angles in `sequence`
+    glm::dvec3 keyBDeg{0.0};        // keyframe B, Euler angles in `sequence`
+    PathInterpolation interpolation = PathInterpolation::Slerp;
+    double t = 0.0;                 // in [0, 1]
+    bool playing = false;
+    bool loop = true;
+    double speed = 0.25;            // t per second when playing
+};
+
+struct Scene {
+    static constexpr int kVersion = 1;
+
+    std::string title;    // shown as the picture's heading when not empty
+    std::string caption;  // one or two sentences for the audience
+
+    EulerSeq sequence;             // default: intrinsic XYZ, the lecture's Rx·Ry·Rz
+    glm::dvec3 eulerDeg{0.0};      // α, β, γ of the left view, in `sequence`
+    Quat quatState{1, 0, 0, 0};    // orientation of the right view (unit)
+    SliderAxes sliderAxes = SliderAxes::World;
+
+    Camera camera;
+    ViewOptions view;
+    PathState path;
+
+    // A glTF model to show in place of the sword; empty for the built-in sword.
+    // Relative paths are relative to the scene file's folder.
+    std::string model;
+};
+
+}  // namespace gimbal
