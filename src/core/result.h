@@ -32,6 +32,11 @@ public:
         assert(ok());
         return *value_;
     }
+    // Moves the value out, for move-only types such as GL object owners.
+    T take() {
+        assert(ok());
+        return std::move(*value_);
+    }
     const std::string& error() const { return error_; }
 
 private:

@@ -1,0 +1,141 @@
+#include "render/gl.h"
+
+#include <cstdio>
+#include <string_view>
+
+namespace gimbal {
+
+std::string_view shaderFile(std::string_view fileName);  // embedded at build time
+
+namespace {
+
+std::string glString(GLenum name) {
+    const auto* text = reinterpret_cast<const char*>(glGetString(name));
+    return text ? text : "";
+}
+
+const char* errorName(GLenum error) {
+    switch (error) {
+        case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+        case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+        case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+        case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+        default: return "unknown GL error";
+    }
+}
+
+Result<GlObject> compileShader(GLenum type, const char* fileName) {
+    const std::string_view source = shaderFile(fileName);
+    if (source.empty()) return Result<GlObject>::failure(std::string("shader ") + fileName + " is not embedded");
+    GlObject shader(GlObject::Kind::Shader, glCreateShader(type));
+    const char* text = source.data();
+    const auto length = static_cast<GLint>(source.size());
+    glShaderSource(shader.id(), 1, &text, &length);
+    glCompileShader(shader.id());
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        char log[2048] = {};
+        glGetShaderInfoLog(shader.id(), sizeof log, nullptr, log);
+        return Result<GlObject>::failure(std::string("shader ") + fileName + " does not compile: " + log);
+    }
+    return Result<GlObject>::success(std::move(shader));
+}
+
+}  // namespace
+
+Result<GlInfo> loadGl(GLADloadfunc load) {
+    const int version = gladLoadGL(load);
+    if (version == 0) return Result<GlInfo>::failure("could not load OpenGL functions");
+    if (GLAD_VERSION_MAJOR(version) < 3 || (GLAD_VERSION_MAJOR(version) == 3 && GLAD_VERSION_MINOR(version) < 3)) {
+        return Result<GlInfo>::failure("OpenGL 3.3 core is required, the context offers " +
+                                       std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
+                                       std::to_string(GLAD_VERSION_MINOR(version)));
+    }
+    GlInfo info;
+    info.vendor = glString(GL_VENDOR);
+    info.renderer = glString(GL_RENDERER);
+    info.version = glString(GL_VERSION);
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "SVGA3D", "Software"})
+        if (info.renderer.find(name) != std::string::npos) info.software = true;
+    return Result<GlInfo>::success(info);
+}
+
+std::string takeGlErrors() {
+    std::string errors;
+    for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError()) {
+        if (!errors.empty()) errors += ", ";
+        errors += errorName(error);
+    }
+    return errors;
+}
+
+#ifndef NDEBUG
+void reportGlError(const char* call, const char* file, int line) {
+    const std::string errors = takeGlErrors();
+    if (!errors.empty()) std::fprintf(stderr, "%s:%d: %s: %s\n", file, line, call, errors.c_str());
+}
+#endif
+
+void GlObject::reset() {
+    if (id_ == 0) return;
+    switch (kind_) {
+        case Kind::Buffer: glDeleteBuffers(1, &id_); break;
+        case Kind::VertexArray: glDeleteVertexArrays(1, &id_); break;
+        case Kind::Texture: glDeleteTextures(1, &id_); break;
+        case Kind::Framebuffer: glDeleteFramebuffers(1, &id_); break;
+        case Kind::Renderbuffer: glDeleteRenderbuffers(1, &id_); break;
+        case Kind::Program: glDeleteProgram(id_); break;
+        case Kind::Shader: glDeleteShader(id_); break;
+    }
+    id_ = 0;
+}
+
+GlObject GlObject::buffer() {
+    GLuint id = 0;
+    glGenBuffers(1, &id);
+    return {Kind::Buffer, id};
+}
+GlObject GlObject::vertexArray() {
+    GLuint id = 0;
+    glGenVertexArrays(1, &id);
+    return {Kind::VertexArray, id};
+}
+GlObject GlObject::texture() {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    return {Kind::Texture, id};
+}
+GlObject GlObject::framebuffer() {
+    GLuint id = 0;
+    glGenFramebuffers(1, &id);
+    return {Kind::Framebuffer, id};
+}
+GlObject GlObject::renderbuffer() {
+    GLuint id = 0;
+    glGenRenderbuffers(1, &id);
+    return {Kind::Renderbuffer, id};
+}
+
+Result<GlObject> buildProgram(const char* vertexFile, const char* fragmentFile) {
+    auto vertex = compileShader(GL_VERTEX_SHADER, vertexFile);
+    if (!vertex) return Result<GlObject>::failure(vertex.error());
+    auto fragment = compileShader(GL_FRAGMENT_SHADER, fragmentFile);
+    if (!fragment) return Result<GlObject>::failure(fragment.error());
+    GlObject program(GlObject::Kind::Program, glCreateProgram());
+    glAttachShader(program.id(), vertex.value().id());
+    glAttachShader(program.id(), fragment.value().id());
+    glLinkProgram(program.id());
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        char log[2048] = {};
+        glGetProgramInfoLog(program.id(), sizeof log, nullptr, log);
+        return Result<GlObject>::failure(std::string("program ") + vertexFile + " + " + fragmentFile +
+                                         " does not link: " + log);
+    }
+    return Result<GlObject>::success(std::move(program));
+}
+
+}  // namespace gimbal

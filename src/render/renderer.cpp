@@ -1,0 +1,289 @@
+#include "render/renderer.h"
+
+#include <imgui.h>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "assets/procedural.h"
+
+namespace gimbal {
+
+struct Renderer::GpuMesh {
+    GlObject vao;
+    GlObject vertices;
+    GlObject indices;
+    GLsizei indexCount = 0;
+    glm::vec4 baseColor{1.0f};
+    float metallic = 0.0f;
+    float roughness = 0.5f;
+    GLuint texture = 0;  // 0: none
+};
+
+namespace {
+
+constexpr int kMeshKinds = 7;
+
+struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal;
+    glm::vec2 texcoord;
+};
+
+void uploadPrimitive(const Primitive& primitive, GLuint vao, GLuint vbo, GLuint ibo) {
+    std::vector<Vertex> vertices(primitive.positions.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+        vertices[i].position = primitive.positions[i];
+        vertices[i].normal = i < primitive.normals.size() ? primitive.normals[i] : glm::vec3(0, 0, 1);
+        vertices[i].texcoord = i < primitive.texcoords.size() ? primitive.texcoords[i] : glm::vec2(0.0f);
+    }
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(primitive.indices.size() * sizeof(std::uint32_t)),
+                 primitive.indices.data(), GL_STATIC_DRAW);
+    const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, texcoord)));
+    glBindVertexArray(0);
+}
+
+Primitive shapeFor(MeshKind kind) {
+    switch (kind) {
+        case MeshKind::RingOuter: return makeTorus(kRingRadius[0], kRingTubeRadius, 64, 10);
+        case MeshKind::RingMiddle: return makeTorus(kRingRadius[1], kRingTubeRadius, 64, 10);
+        case MeshKind::RingInner: return makeTorus(kRingRadius[2], kRingTubeRadius, 64, 10);
+        case MeshKind::Pin: return makeCylinder(kPinRadius, 1.0f, 12);
+        case MeshKind::Arrow: return makeArrow(0.022f, 0.065f, 0.14f, 16);
+        case MeshKind::Sphere: return makeSphere(1.0f, 10, 16);
+        case MeshKind::Body: break;
+    }
+    return {};
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Renderer>> Renderer::create(GLADloadfunc load, const RendererOptions& options) {
+    std::unique_ptr<Renderer> renderer(new Renderer());
+    auto ok = renderer->init(load, options);
+    if (!ok) return Result<std::unique_ptr<Renderer>>::failure(ok.error());
+    return Result<std::unique_ptr<Renderer>>::success(std::move(renderer));
+}
+
+Renderer::~Renderer() = default;
+
+Result<bool> Renderer::init(GLADloadfunc load, const RendererOptions& options) {
+    auto info = loadGl(load);
+    if (!info) return Result<bool>::failure(info.error());
+    info_ = info.value();
+    antiAliasing_ = options.antiAliasing;
+    if (antiAliasing_ == AntiAliasing::Auto) antiAliasing_ = info_.software ? AntiAliasing::Fxaa : AntiAliasing::Msaa4;
+
+    auto mesh = buildProgram("mesh.vert", "mesh.frag");
+    if (!mesh) return Result<bool>::failure(mesh.error());
+    meshProgram_ = mesh.take();
+    const GLuint id = meshProgram_.id();
+    uniforms_.model = glGetUniformLocation(id, "uModel");
+    uniforms_.normalMatrix = glGetUniformLocation(id, "uNormalMatrix");
+    uniforms_.view = glGetUniformLocation(id, "uView");
+    uniforms_.projection = glGetUniformLocation(id, "uProjection");
+    uniforms_.baseColor = glGetUniformLocation(id, "uBaseColor");
+    uniforms_.metallic = glGetUniformLocation(id, "uMetallic");
+    uniforms_.roughness = glGetUniformLocation(id, "uRoughness");
+    uniforms_.hasTexture = glGetUniformLocation(id, "uHasTexture");
+    glUseProgram(id);
+    glUniform1i(glGetUniformLocation(id, "uTexture"), 0);
+
+    auto fxaa = buildProgram("fullscreen.vert", "fxaa.frag");
+    if (!fxaa) return Result<bool>::failure(fxaa.error());
+    fxaaProgram_ = fxaa.take();
+    glUseProgram(fxaaProgram_.id());
+    glUniform1i(glGetUniformLocation(fxaaProgram_.id(), "uColor"), 0);
+    uniforms_.fxaaTexel = glGetUniformLocation(fxaaProgram_.id(), "uTexel");
+    emptyVao_ = GlObject::vertexArray();
+
+    shapeMeshes_.resize(kMeshKinds);
+    for (int k = 0; k < kMeshKinds; ++k) {
+        const auto kind = static_cast<MeshKind>(k);
+        if (kind == MeshKind::Body) continue;
+        GpuMesh& gpu = shapeMeshes_[static_cast<std::size_t>(k)];
+        const Primitive shape = shapeFor(kind);
+        gpu.vao = GlObject::vertexArray();
+        gpu.vertices = GlObject::buffer();
+        gpu.indices = GlObject::buffer();
+        uploadPrimitive(shape, gpu.vao.id(), gpu.vertices.id(), gpu.indices.id());
+        gpu.indexCount = static_cast<GLsizei>(shape.indices.size());
+        gpu.metallic = 0.35f;
+        gpu.roughness = 0.35f;
+    }
+
+    auto ui = ui_.init();
+    if (!ui) return ui;
+    const std::string errors = takeGlErrors();
+    if (!errors.empty()) return Result<bool>::failure("renderer setup: " + errors);
+    return Result<bool>::success(true);
+}
+
+void Renderer::setBody(const Model& model, bool fit) {
+    bodyMeshes_.clear();
+    bodyTextures_.clear();
+    for (const Texture& texture : model.textures) {
+        GlObject gl = GlObject::texture();
+        glBindTexture(GL_TEXTURE_2D, gl.id());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, texture.width, texture.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     texture.rgba.data());
+        glGenerateMipmap(GL_TEXTURE_2D);
+        bodyTextures_.push_back(std::move(gl));
+    }
+    for (const Primitive& primitive : model.primitives) {
+        GpuMesh gpu;
+        gpu.vao = GlObject::vertexArray();
+        gpu.vertices = GlObject::buffer();
+        gpu.indices = GlObject::buffer();
+        uploadPrimitive(primitive, gpu.vao.id(), gpu.vertices.id(), gpu.indices.id());
+        gpu.indexCount = static_cast<GLsizei>(primitive.indices.size());
+        if (primitive.material >= 0 && static_cast<std::size_t>(primitive.material) < model.materials.size()) {
+            const Material& material = model.materials[static_cast<std::size_t>(primitive.material)];
+            gpu.baseColor = material.baseColorFactor;
+            gpu.metallic = material.metallic;
+            gpu.roughness = material.roughness;
+            if (material.baseColorTexture >= 0 &&
+                static_cast<std::size_t>(material.baseColorTexture) < bodyTextures_.size())
+                gpu.texture = bodyTextures_[static_cast<std::size_t>(material.baseColorTexture)].id();
+        } else {
+            gpu.baseColor = glm::vec4(0.8f, 0.8f, 0.82f, 1.0f);
+        }
+        bodyMeshes_.push_back(std::move(gpu));
+    }
+    // The inner ring's inside radius, less a margin, holds the whole model.
+    bodyTransform_ = fit ? fitTransform(model, kRingRadius[2] - kRingTubeRadius - 0.1f) : glm::mat4(1.0f);
+}
+
+void Renderer::setUiFontAtlas(const unsigned char* rgba, int width, int height) {
+    ui_.setFontAtlas(rgba, width, height);
+}
+
+Result<bool> Renderer::ensureTargets(int width, int height) {
+    if (width == targetWidth_ && height == targetHeight_ && sceneFbo_) return Result<bool>::success(true);
+    targetWidth_ = width;
+    targetHeight_ = height;
+    sceneFbo_ = GlObject::framebuffer();
+    sceneDepth_ = GlObject::renderbuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, sceneFbo_.id());
+    const bool msaa = antiAliasing_ == AntiAliasing::Msaa4;
+    if (msaa) {
+        sceneColor_ = GlObject::renderbuffer();
+        glBindRenderbuffer(GL_RENDERBUFFER, sceneColor_.id());
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, sceneColor_.id());
+        glBindRenderbuffer(GL_RENDERBUFFER, sceneDepth_.id());
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, width, height);
+    } else {
+        sceneColor_ = GlObject::texture();
+        glBindTexture(GL_TEXTURE_2D, sceneColor_.id());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, sceneColor_.id(), 0);
+        glBindRenderbuffer(GL_RENDERBUFFER, sceneDepth_.id());
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    }
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, sceneDepth_.id());
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        targetWidth_ = targetHeight_ = 0;
+        return Result<bool>::failure("off-screen framebuffer of " + std::to_string(width) + "x" +
+                                     std::to_string(height) + " is incomplete (status " + std::to_string(status) +
+                                     ")");
+    }
+    return Result<bool>::success(true);
+}
+
+void Renderer::drawMesh(const GpuMesh& mesh, const glm::mat4& transform, const glm::vec4& tint) {
+    const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(transform));
+    glUniformMatrix4fv(uniforms_.model, 1, GL_FALSE, glm::value_ptr(transform));
+    glUniformMatrix3fv(uniforms_.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+    const glm::vec4 color = mesh.baseColor * tint;
+    glUniform4fv(uniforms_.baseColor, 1, glm::value_ptr(color));
+    glUniform1f(uniforms_.metallic, mesh.metallic);
+    glUniform1f(uniforms_.roughness, mesh.roughness);
+    glUniform1i(uniforms_.hasTexture, mesh.texture != 0 ? 1 : 0);
+    if (mesh.texture != 0) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, mesh.texture);
+    }
+    glBindVertexArray(mesh.vao.id());
+    glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::drawView(const ViewDescription& view, int frameHeight) {
+    const glm::ivec4& vp = view.viewport;
+    if (vp.z <= 0 || vp.w <= 0) return;
+    glViewport(vp.x, frameHeight - vp.y - vp.w, vp.z, vp.w);
+    glUniformMatrix4fv(uniforms_.view, 1, GL_FALSE, glm::value_ptr(view.view));
+    glUniformMatrix4fv(uniforms_.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
+    for (const DrawItem& item : view.items) {
+        if (item.mesh == MeshKind::Body) {
+            const glm::mat4 transform = item.transform * bodyTransform_;
+            for (const GpuMesh& mesh : bodyMeshes_) drawMesh(mesh, transform, item.color);
+        } else {
+            drawMesh(shapeMeshes_[static_cast<std::size_t>(item.mesh)], item.transform, item.color);
+        }
+    }
+}
+
+Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLuint targetFramebuffer) {
+    auto targets = ensureTargets(frame.width, frame.height);
+    if (!targets) return targets;
+
+    glBindFramebuffer(GL_FRAMEBUFFER, sceneFbo_.id());
+    glViewport(0, 0, frame.width, frame.height);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_BLEND);
+    glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);  // user models may be open or double-sided
+    glUseProgram(meshProgram_.id());
+    drawView(frame.euler, frame.height);
+    drawView(frame.quat, frame.height);
+    glDisable(GL_DEPTH_TEST);
+
+    if (antiAliasing_ == AntiAliasing::Fxaa) {
+        glBindFramebuffer(GL_FRAMEBUFFER, targetFramebuffer);
+        glViewport(0, 0, frame.width, frame.height);
+        glUseProgram(fxaaProgram_.id());
+        glUniform2f(uniforms_.fxaaTexel, 1.0f / static_cast<float>(frame.width),
+                    1.0f / static_cast<float>(frame.height));
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, sceneColor_.id());
+        glBindVertexArray(emptyVao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    } else {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, sceneFbo_.id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, targetFramebuffer);
+        glBlitFramebuffer(0, 0, frame.width, frame.height, 0, 0, frame.width, frame.height, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, targetFramebuffer);
+    }
+    ui_.render(ui, frame.width, frame.height);
+    glBindVertexArray(0);
+
+    const std::string errors = takeGlErrors();
+    if (!errors.empty()) return Result<bool>::failure("rendering the frame: " + errors);
+    return Result<bool>::success(true);
+}
+
+}  // namespace gimbal

@@ -1,0 +1,98 @@
+// frame.h — what one picture shows, worked out from a Scene with the core's
+// maths and nothing else (no GL): the middle step of
+// Scene → frame description → renderer → pixels.
+//
+// A frame has two views side by side: Euler on the left (the body inside its
+// three gimbal rings) and quaternion on the right (the same body, turned by
+// the quaternion state, with its rotation axis). Optionally a panel strip
+// lies below them. Each view is a flat list of meshes with transforms and
+// colours, plus labels and text for the overlay, so the renderer and the
+// overlay need no knowledge of rotations.
+// World conventions: right-handed, z up on screen; the body's pivot is the
+// origin; the sword's tip points along its body +x (docs/sword.md).
+// Depends on the core, the scene and GLM.
+#pragma once
+
+#include "core/lock.h"
+#include "scene/scene.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include <string>
+#include <vector>
+
+namespace gimbal {
+
+// The meshes a view is built from; the renderer owns one of each.
+enum class MeshKind { Body, RingOuter, RingMiddle, RingInner, Pin, Arrow, Sphere };
+
+// Sizes shared by the frame description and the renderer's meshes, in sword
+// lengths (the sword reaches from −0.3 to 1.0 along its x-axis).
+inline constexpr float kRingRadius[3] = {1.58f, 1.36f, 1.14f};  // outer, middle, inner
+inline constexpr float kRingTubeRadius = 0.035f;
+inline constexpr float kPinRadius = 0.024f;
+
+struct DrawItem {
+    MeshKind mesh = MeshKind::Body;
+    glm::mat4 transform{1.0f};   // model → world
+    glm::vec4 color{1.0f};       // for Body: a tint multiplied with its materials
+};
+
+struct Label {
+    glm::vec3 positionWorld{0.0f};
+    std::string text;
+    glm::vec4 color{1.0f};
+};
+
+struct ViewDescription {
+    glm::ivec4 viewport{0};      // x, y from the top-left corner, width, height, in pixels
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    std::vector<DrawItem> items;
+    std::vector<Label> labels;
+    std::string heading;                 // e.g. "Euler angles · XYZ (intrinsic)"
+    std::vector<std::string> readout;    // short lines under the heading
+    glm::dmat3 bodyRotation{1.0};
+    // Lock meter (Euler view only): shown when showLockMeter.
+    bool showLockMeter = false;
+    double lockNearness = 0.0;           // LockAnalysis::nearness
+    double lockDistanceDeg = 90.0;       // angle between outer and inner axes' lines
+    bool atLock = false;
+    std::string lockSentence;            // what the audience should notice
+};
+
+struct FrameOptions {
+    int width = 1280;
+    int height = 720;
+    bool showPanel = false;   // leave a strip at the bottom for the panel
+    float uiScale = 1.0f;
+};
+
+struct FrameDescription {
+    int width = 0;
+    int height = 0;
+    ViewDescription euler;
+    ViewDescription quat;
+    glm::ivec4 panel{0};     // x, y, width, height; zero size when hidden
+    std::string title;
+    std::string caption;
+    glm::vec4 background{0.0f};
+};
+
+// Colours used in the picture and the panel, chosen to read on a projector.
+glm::vec4 axisColor(Axis axis);
+glm::vec4 warningColor();
+
+// How strongly a ring is tinted with the warning colour, 0..1, from the angle
+// between the outer and inner ring axes (0° at the lock): none beyond 30°,
+// full at the lock.
+float lockWarningWeight(double lockDistanceDeg);
+
+// The orientation of the body in each view, from the scene (its path too).
+glm::dmat3 eulerViewRotation(const Scene& scene);
+glm::dmat3 quatViewRotation(const Scene& scene);
+
+FrameDescription describeFrame(const Scene& scene, const FrameOptions& options);
+
+}  // namespace gimbal

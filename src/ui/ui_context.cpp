@@ -1,0 +1,67 @@
+#include "ui/ui_context.h"
+
+#include <imgui.h>
+
+#include <cassert>
+#include <string_view>
+
+namespace gimbal {
+
+std::string_view fontFile(std::string_view fileName);  // embedded at build time
+
+namespace {
+
+const ImWchar kGlyphRanges[] = {
+    0x0020, 0x00FF,  // Basic Latin, Latin-1 (°, ·, ×, ², ³, ¹)
+    0x0370, 0x03FF,  // Greek
+    0x2010, 0x2027,  // dashes, bullets, ‖
+    0x2070, 0x209F,  // superscripts and subscripts (⁻¹)
+    0x2190, 0x21FF,  // arrows
+    0x2200, 0x22FF,  // mathematical operators (√, ≈, ≤, ∥)
+    0x25A0, 0x25FF,  // geometric shapes (▶ ■)
+    0,
+};
+
+ImFont* addFont(const char* fileName, float pixels) {
+    const std::string_view data = fontFile(fileName);
+    assert(!data.empty() && "font not embedded");
+    ImFontConfig config;
+    config.FontDataOwnedByAtlas = false;  // the bytes live in the binary
+    config.OversampleH = 2;
+    config.OversampleV = 1;
+    config.PixelSnapH = true;
+    return ImGui::GetIO().Fonts->AddFontFromMemoryTTF(const_cast<char*>(data.data()), static_cast<int>(data.size()),
+                                                       pixels, &config, kGlyphRanges);
+}
+
+}  // namespace
+
+UiContext::UiContext(float uiScale) : uiScale_(uiScale) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini next to wherever the program runs
+    io.LogFilename = nullptr;
+
+    fonts_.body = addFont("DejaVuSans.ttf", 17.0f * uiScale);
+    fonts_.heading = addFont("DejaVuSans-Bold.ttf", 21.0f * uiScale);
+    fonts_.mono = addFont("DejaVuSansMono.ttf", 16.0f * uiScale);
+    io.FontDefault = fonts_.body;
+    io.Fonts->Build();
+
+    ImGui::StyleColorsDark();
+    ImGuiStyle& style = ImGui::GetStyle();
+    style.WindowRounding = 6.0f;
+    style.FrameRounding = 4.0f;
+    style.WindowBorderSize = 0.0f;
+    style.Colors[ImGuiCol_WindowBg] = ImVec4(0.075f, 0.085f, 0.11f, 0.96f);
+    style.ScaleAllSizes(uiScale);
+}
+
+UiContext::~UiContext() { ImGui::DestroyContext(); }
+
+void UiContext::fontAtlas(unsigned char** pixels, int* width, int* height) const {
+    ImGui::GetIO().Fonts->GetTexDataAsRGBA32(pixels, width, height);
+}
+
+}  // namespace gimbal

@@ -1,0 +1,38 @@
+// ui_context.h — one Dear ImGui context with our fonts and style, sized for
+// a given UI scale. Both shells own one; so do the headless images.
+//
+// The fonts are DejaVu Sans and DejaVu Sans Mono (Debian's fonts-dejavu-core),
+// embedded at build time and rasterised at the UI scale: ImGui's built-in
+// bitmap font is too small for a projector. Glyph ranges cover Latin-1,
+// Greek (α β γ θ), super- and subscripts, arrows and the maths operators the
+// readouts use. No GL here: the renderer uploads fontAtlas().
+#pragma once
+
+struct ImFont;
+
+namespace gimbal {
+
+struct UiFonts {
+    ImFont* body = nullptr;
+    ImFont* heading = nullptr;
+    ImFont* mono = nullptr;
+};
+
+class UiContext {
+public:
+    explicit UiContext(float uiScale);
+    ~UiContext();
+    UiContext(const UiContext&) = delete;
+    UiContext& operator=(const UiContext&) = delete;
+
+    float uiScale() const { return uiScale_; }
+    const UiFonts& fonts() const { return fonts_; }
+    // RGBA8 pixels of the font atlas, owned by ImGui.
+    void fontAtlas(unsigned char** pixels, int* width, int* height) const;
+
+private:
+    float uiScale_ = 1.0f;
+    UiFonts fonts_;
+};
+
+}  // namespace gimbal
