@@ -1,1 +1,17 @@
+# Benchmarks (DESIGN.md: they print figures; no test asserts on time).
+#
+# gimbal_bench_core: the rotation core against GLM (docs/performance.md,
+# "Rotation core against GLM"); run it through bench/run-core.sh.
+
+add_executable(gimbal_bench_core
+  core/bench_core.cpp
+  core/equivalence.cpp
+  core/inputs.cpp
+  core/prototypes.cpp)
+target_include_directories(gimbal_bench_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+target_link_libraries(gimbal_bench_core PRIVATE gimbal_core benchmark::benchmark)
+# glm/gtx/euler_angles.hpp refuses to compile without it (DESIGN.md: defines
+# on the target, never in sources).
+target_compile_definitions(gimbal_bench_core PRIVATE GLM_ENABLE_EXPERIMENTAL)
+gimbal_warnings(gimbal_bench_core)
 
