@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(GimbalLab VERSION 0.1.0 LANGUAGES CXX)
+project(GimbalLab VERSION 0.1.0 LANGUAGES C CXX)
 
 # Gimbal Lab: a teaching tool for 3D rotations, Euler angles and gimbal lock.
 # Layout and rules: see README.md and docs/.
@@ -18,13 +18,19 @@ option(GIMBAL_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GimbalWarnings)
+include(EmbedFiles)
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
 add_subdirectory(src/assets)
+add_subdirectory(src/ui)
+add_subdirectory(src/render)
+add_subdirectory(src/headless)
 add_subdirectory(src/cli)
 add_subdirectory(tools)
 

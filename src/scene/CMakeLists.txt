@@ -1,1 +1,8 @@
-# placeholder
+# gimbal_scene: the demo state (scene.h), its JSON form and, later, the frame
+# description built from it. Depends on the core and nlohmann::json only.
+add_library(gimbal_scene STATIC
+  frame.cpp
+  scene_json.cpp)
+target_include_directories(gimbal_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(gimbal_scene PUBLIC gimbal_core PRIVATE nlohmann_json::nlohmann_json)
+gimbal_warnings(gimbal_scene)

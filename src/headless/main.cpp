@@ -1,0 +1,330 @@
+// gimbal-render — renders a scene headless through OSMesa to PNG.
+//
+//   gimbal-render [SCENE.json] -o OUT.png [--size WxH] [--t T] [--ui] [--model FILE]
+//   gimbal-render SCENE.json --frames N -o 'frame_%03d.png'    (t from 0 to 1)
+//   gimbal-render [SCENE.json] --bench N [--size WxH] [--ui]   (timing, no files)
+//
+// Exit status 0 on success, 1 for a failure, 2 for a bad command line; one
+// line on stderr either way. PNGs are written to a temporary name and
+// renamed, so no partial or corrupt file is ever left behind.
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "assets/gltf_loader.h"
+#include "headless/osmesa_context.h"
+#include "render/image.h"
+#include "render/picture.h"
+#include "scene/scene_json.h"
+
+namespace gimbal {
+namespace {
+
+constexpr int kMinSize = 16;
+constexpr int kMaxSize = 8192;
+
+struct Options {
+    std::string scenePath;
+    std::string outPath;
+    std::string modelPath;
+    int width = 1280;
+    int height = 720;
+    std::optional<double> t;
+    bool ui = false;
+    int frames = 0;
+    int bench = 0;
+    AntiAliasing antiAliasing = AntiAliasing::Auto;
+    bool glInfo = false;
+};
+
+const char* kUsage =
+    "usage: gimbal-render [SCENE.json] -o OUT.png [--size WxH] [--t T] [--ui] [--model FILE]\n"
+    "                     [--frames N] [--bench N] [--aa auto|none|fxaa|msaa]\n"
+    "  -o OUT.png     output file; with --frames, a pattern with one %d (e.g. out_%03d.png)\n"
+    "  --size WxH     image size, 16x16 to 8192x8192 (default 1280x720)\n"
+    "  --t T          position on the scene's path, in [0, 1]\n"
+    "  --ui           include the state panel under the two views\n"
+    "  --model FILE   a .glb or .gltf to show instead of the sword\n"
+    "  --frames N     render N frames over t = 0..1 of the scene's path\n"
+    "  --bench N      render N frames without writing files; print timings as JSON\n"
+    "  --aa MODE      anti-aliasing (auto: FXAA on software GL, 4x MSAA on hardware)\n"
+    "  --gl-info      print the OpenGL vendor, renderer and version, then exit\n";
+
+[[noreturn]] void fail(int status, const std::string& message) {
+    std::fprintf(stderr, "gimbal-render: %s\n", message.c_str());
+    std::exit(status);
+}
+
+[[noreturn]] void usageError(const std::string& message) {
+    fail(2, message + " (see gimbal-render --help)");
+}
+
+int parseCount(const std::string& flag, const std::string& text, int maximum) {
+    char* end = nullptr;
+    errno = 0;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno != 0 || value < 1 || value > maximum)
+        usageError(flag + ": expected a whole number from 1 to " + std::to_string(maximum) + ", got \"" + text + "\"");
+    return static_cast<int>(value);
+}
+
+void parseSize(const std::string& text, Options& options) {
+    int w = 0;
+    int h = 0;
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &extra) != 2)
+        usageError("--size: expected WxH such as 1280x720, got \"" + text + "\"");
+    if (w < kMinSize || h < kMinSize || w > kMaxSize || h > kMaxSize)
+        usageError("--size: " + text + " is outside 16x16 to 8192x8192");
+    options.width = w;
+    options.height = h;
+}
+
+double parseT(const std::string& text) {
+    char* end = nullptr;
+    const double t = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(t) || t < 0.0 || t > 1.0)
+        usageError("--t: expected a number in [0, 1], got \"" + text + "\"");
+    return t;
+}
+
+// True when the pattern holds exactly one integer conversion (%d, %03d) and
+// no other conversion but %%.
+bool isFramePattern(const std::string& pattern) {
+    int conversions = 0;
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] != '%') continue;
+        if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+            ++i;
+            continue;
+        }
+        std::size_t j = i + 1;
+        while (j < pattern.size() && (std::isdigit(static_cast<unsigned char>(pattern[j])) != 0)) ++j;
+        if (j >= pattern.size() || pattern[j] != 'd' || j - i > 4) return false;
+        ++conversions;
+        i = j;
+    }
+    return conversions == 1;
+}
+
+Options parseArguments(int argc, char** argv) {
+    Options options;
+    auto value = [&](int& i, const std::string& flag) -> std::string {
+        if (i + 1 >= argc) usageError(flag + ": missing value");
+        return argv[++i];
+    };
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "-h" || arg == "--help") {
+            std::fputs(kUsage, stdout);
+            std::exit(0);
+        } else if (arg == "-o" || arg == "--output") {
+            options.outPath = value(i, arg);
+        } else if (arg == "--size") {
+            parseSize(value(i, arg), options);
+        } else if (arg == "--t") {
+            options.t = parseT(value(i, arg));
+        } else if (arg == "--gl-info") {
+            options.glInfo = true;
+        } else if (arg == "--ui") {
+            options.ui = true;
+        } else if (arg == "--model") {
+            options.modelPath = value(i, arg);
+        } else if (arg == "--frames") {
+            options.frames = parseCount(arg, value(i, arg), 100000);
+        } else if (arg == "--bench") {
+            options.bench = parseCount(arg, value(i, arg), 1000000);
+        } else if (arg == "--aa") {
+            const std::string mode = value(i, arg);
+            if (mode == "auto") options.antiAliasing = AntiAliasing::Auto;
+            else if (mode == "none") options.antiAliasing = AntiAliasing::None;
+            else if (mode == "fxaa") options.antiAliasing = AntiAliasing::Fxaa;
+            else if (mode == "msaa") options.antiAliasing = AntiAliasing::Msaa4;
+            else usageError("--aa: expected auto, none, fxaa or msaa, got \"" + mode + "\"");
+        } else if (!arg.empty() && arg[0] == '-') {
+            usageError("unknown option " + arg);
+        } else if (options.scenePath.empty()) {
+            options.scenePath = arg;
+        } else {
+            usageError("more than one scene given: " + options.scenePath + " and " + arg);
+        }
+    }
+    if (options.glInfo) return options;
+    if (options.bench == 0 && options.outPath.empty()) usageError("no output file (-o OUT.png)");
+    if (options.bench > 0 && (options.frames > 0 || !options.outPath.empty()))
+        usageError("--bench writes no files: drop -o and --frames");
+    if (options.frames > 0 && !isFramePattern(options.outPath))
+        usageError("--frames: the output must be a pattern with one %d, such as frame_%03d.png");
+    if (options.frames > 0 && options.t) usageError("--frames sets t itself: drop --t");
+    return options;
+}
+
+Scene loadScene(const Options& options) {
+    if (options.scenePath.empty()) return Scene{};
+    auto loaded = readSceneFile(options.scenePath);
+    if (!loaded) fail(1, loaded.error());
+    for (const std::string& warning : loaded.value().warnings)
+        std::fprintf(stderr, "gimbal-render: warning: %s\n", warning.c_str());
+    return loaded.value().scene;
+}
+
+// The model to show: --model, else the scene's model (relative to the scene
+// file), else the built-in sword. `fit` is true for anything but the sword.
+Model loadBody(const Options& options, const Scene& scene, bool& fit) {
+    std::string path = options.modelPath;
+    if (path.empty() && !scene.model.empty()) {
+        const std::filesystem::path modelPath(scene.model);
+        path = modelPath.is_absolute()
+                   ? scene.model
+                   : (std::filesystem::path(options.scenePath).parent_path() / modelPath).string();
+    }
+    fit = !path.empty();
+    auto model = path.empty() ? loadBuiltinSword() : loadModel(path);
+    if (!model) fail(1, model.error());
+    return model.value();
+}
+
+double percentile(std::vector<double> values, double p) {
+    std::sort(values.begin(), values.end());
+    const double position = p * static_cast<double>(values.size() - 1);
+    const auto lower = static_cast<std::size_t>(std::floor(position));
+    const std::size_t upper = std::min(lower + 1, values.size() - 1);
+    return values[lower] + (values[upper] - values[lower]) * (position - static_cast<double>(lower));
+}
+
+std::string jsonEscape(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) >= 0x20) out += c;
+    }
+    return out;
+}
+
+Image readBack(const OsMesaContext& context) {
+    glFinish();
+    Image image;
+    image.width = context.width();
+    image.height = context.height();
+    image.rgba = context.pixels();
+    flipRows(image);  // OSMesa's rows are bottom-up, PNG's top-down
+    for (std::size_t p = 3; p < image.rgba.size(); p += 4) image.rgba[p] = 255;  // opaque output
+    return image;
+}
+
+std::string framePath(const std::string& pattern, int index) {
+    std::vector<char> buffer(pattern.size() + 32);
+    std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), index);
+    return buffer.data();
+}
+
+void runBench(const Options& options, Renderer& renderer, UiContext& ui, const Scene& scene) {
+    using Clock = std::chrono::steady_clock;
+    PictureOptions picture;
+    picture.width = options.width;
+    picture.height = options.height;
+    picture.showPanel = options.ui;
+    std::vector<double> frameMs;
+    std::vector<double> baselineMs;
+    for (int i = 0; i < options.bench; ++i) {
+        Scene animated = scene;
+        animated.camera.yawDeg += 360.0 * i / options.bench;  // a changing picture, not a cached one
+        const auto start = Clock::now();
+        auto drawn = drawPicture(renderer, ui, animated, picture);
+        if (!drawn) fail(1, drawn.error());
+        glFinish();
+        frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    }
+    // The floor: clearing the same buffer and reading it back, nothing drawn.
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(options.width) * options.height * 4);
+    for (int i = 0; i < options.bench; ++i) {
+        const auto start = Clock::now();
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, options.width, options.height);
+        glClearColor(0.1f, 0.1f, 0.1f + 0.001f * static_cast<float>(i % 100), 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+        baselineMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    }
+    const double median = percentile(frameMs, 0.5);
+    const double baseline = percentile(baselineMs, 0.5);
+    std::printf(
+        "{\"frames\": %d, \"width\": %d, \"height\": %d, \"ui\": %s, \"ms_median\": %.3f, \"ms_p95\": %.3f, "
+        "\"fps\": %.1f, \"baseline_clear_readback_ms_median\": %.3f, \"ratio_to_baseline\": %.2f, "
+        "\"antialiasing\": \"%s\", \"gl_renderer\": \"%s\"}\n",
+        options.bench, options.width, options.height, options.ui ? "true" : "false", median,
+        percentile(frameMs, 0.95), 1000.0 / median, baseline, median / baseline,
+        renderer.antiAliasing() == AntiAliasing::Msaa4 ? "msaa4"
+        : renderer.antiAliasing() == AntiAliasing::Fxaa ? "fxaa"
+                                                        : "none",
+        jsonEscape(renderer.info().renderer).c_str());
+}
+
+void printGlInfo() {
+    auto context = OsMesaContext::create(kMinSize, kMinSize);
+    if (!context) fail(1, context.error());
+    auto info = loadGl(OsMesaContext::loader());
+    if (!info) fail(1, info.error());
+    std::printf("GL_VENDOR: %s\nGL_RENDERER: %s\nGL_VERSION: %s\n", info.value().vendor.c_str(),
+                info.value().renderer.c_str(), info.value().version.c_str());
+}
+
+int run(int argc, char** argv) {
+    const Options options = parseArguments(argc, argv);
+    if (options.glInfo) {
+        printGlInfo();
+        return 0;
+    }
+    Scene scene = loadScene(options);
+    if (options.t || options.frames > 0) {
+        if (!scene.path.enabled)
+            usageError(std::string(options.t ? "--t" : "--frames") + ": the scene has no path (path.enabled is false)");
+    }
+    if (options.t) scene.path.t = *options.t;
+    bool fit = false;
+    const Model body = loadBody(options, scene, fit);
+
+    auto context = OsMesaContext::create(options.width, options.height);
+    if (!context) fail(1, context.error());
+    RendererOptions rendererOptions;
+    rendererOptions.antiAliasing = options.antiAliasing;
+    auto created = Renderer::create(OsMesaContext::loader(), rendererOptions);
+    if (!created) fail(1, created.error());
+    std::unique_ptr<Renderer> renderer = created.take();
+    renderer->setBody(body, fit);
+    // Text scales with the image, so every size shows the same layout.
+    UiContext ui(static_cast<float>(std::clamp(std::min(options.width / 1280.0, options.height / 720.0), 0.25, 8.0)));
+    uploadFonts(*renderer, ui);
+
+    if (options.bench > 0) {
+        runBench(options, *renderer, ui, scene);
+        return 0;
+    }
+    PictureOptions picture;
+    picture.width = options.width;
+    picture.height = options.height;
+    picture.showPanel = options.ui;
+    const int frames = std::max(options.frames, 1);
+    for (int i = 0; i < frames; ++i) {
+        if (options.frames > 0) scene.path.t = frames == 1 ? 0.0 : static_cast<double>(i) / (frames - 1);
+        auto drawn = drawPicture(*renderer, ui, scene, picture);
+        if (!drawn) fail(1, drawn.error());
+        const std::string path = options.frames > 0 ? framePath(options.outPath, i) : options.outPath;
+        auto written = writePngAtomic(readBack(*context.value()), path);
+        if (!written) fail(1, written.error());
+    }
+    return 0;
+}
+
+}  // namespace
+}  // namespace gimbal
+
+int main(int argc, char** argv) { return gimbal::run(argc, argv); }

@@ -1,0 +1,41 @@
+// osmesa_context.h — an off-screen OpenGL 3.3 core context from OSMesa
+// (llvmpipe on Debian), rendering into a buffer we own.
+//
+// Known behaviour (DESIGN.md): a 3.3 core request returns a 4.5 core context
+// on llvmpipe; the buffer's rows are bottom-up; every GL function must be
+// loaded through OSMesaGetProcAddress, and nothing may link libGL.
+#pragma once
+
+#include "core/result.h"
+
+#include <glad/gl.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace gimbal {
+
+class OsMesaContext {
+public:
+    // Creates the context and makes it current with a width × height buffer.
+    static Result<std::unique_ptr<OsMesaContext>> create(int width, int height);
+    ~OsMesaContext();
+    OsMesaContext(const OsMesaContext&) = delete;
+    OsMesaContext& operator=(const OsMesaContext&) = delete;
+
+    static GLADloadfunc loader();
+    int width() const { return width_; }
+    int height() const { return height_; }
+    // RGBA8, bottom-up rows, valid after glFinish().
+    const std::vector<std::uint8_t>& pixels() const { return buffer_; }
+
+private:
+    OsMesaContext() = default;
+    void* context_ = nullptr;  // OSMesaContext, kept opaque so GL/osmesa.h stays in the .cpp
+    int width_ = 0;
+    int height_ = 0;
+    std::vector<std::uint8_t> buffer_;
+};
+
+}  // namespace gimbal

@@ -1,0 +1,14 @@
+# gimbal_ui: ImGui panels and the overlay over the views. No GL calls.
+add_library(gimbal_ui STATIC
+  overlay.cpp
+  state_panel.cpp
+  ui_context.cpp)
+target_include_directories(gimbal_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(gimbal_ui PUBLIC gimbal_scene PkgConfig::IMGUI)
+gimbal_warnings(gimbal_ui)
+
+set(GIMBAL_FONT_DIR /usr/share/fonts/truetype/dejavu)
+gimbal_embed_files(gimbal_ui FUNCTION fontFile FILES
+  ${GIMBAL_FONT_DIR}/DejaVuSans.ttf
+  ${GIMBAL_FONT_DIR}/DejaVuSans-Bold.ttf
+  ${GIMBAL_FONT_DIR}/DejaVuSansMono.ttf)

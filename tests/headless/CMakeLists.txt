@@ -1,0 +1,9 @@
+add_executable(gimbal_render_cli_tests test_gimbal_render.cpp)
+target_link_libraries(gimbal_render_cli_tests PRIVATE gimbal_render GTest::gtest_main)
+target_compile_definitions(gimbal_render_cli_tests PRIVATE
+  GIMBAL_RENDER="$<TARGET_FILE:gimbal-render>"
+  GIMBAL_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
+  GIMBAL_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+add_dependencies(gimbal_render_cli_tests gimbal-render)
+gimbal_warnings(gimbal_render_cli_tests)
+gtest_discover_tests(gimbal_render_cli_tests PROPERTIES LABELS headless)

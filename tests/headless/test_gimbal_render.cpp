@@ -1,0 +1,182 @@
+// The gimbal-render command line contract (DESIGN.md): outputs, sizes,
+// frames, benchmark JSON, and a clear one-line error with a non-zero exit and
+// no output file for every bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "render/image.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+class GimbalRender : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::path(GIMBAL_TEST_OUT_DIR) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+
+    Run run(const std::string& args) {
+        const fs::path out = dir_ / "stdout.txt";
+        const fs::path err = dir_ / "stderr.txt";
+        const std::string command = quote(GIMBAL_RENDER) + " " + args + " >" + quote(out) + " 2>" + quote(err);
+        const int raw = std::system(command.c_str());
+        Run r;
+        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        r.out = slurp(out);
+        r.err = slurp(err);
+        return r;
+    }
+
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    static std::string scene(const std::string& name) { return std::string(GIMBAL_SCENES_DIR) + "/" + name; }
+
+    // No PNG and no temporary file in the test folder.
+    void expectNoImages() const {
+        for (const auto& entry : fs::directory_iterator(dir_)) {
+            const std::string name = entry.path().filename().string();
+            EXPECT_EQ(name.find(".png"), std::string::npos) << "left behind: " << name;
+        }
+    }
+
+    static void expectOneLineError(const Run& r, const std::string& needle) {
+        EXPECT_NE(r.status, 0);
+        EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "stderr: " << r.err;
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(GimbalRender, HelpExitsZero) {
+    const Run r = run("--help");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.out.find("--frames"), std::string::npos);
+}
+
+TEST_F(GimbalRender, RendersTheRequestedSizeWithRowsTopDown) {
+    const Run r = run(scene("identity.json") + " -o " + quote(path("a.png")) + " --size 320x200 --ui");
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto image = gimbal::readPng(path("a.png"));
+    ASSERT_TRUE(image.ok()) << image.error();
+    EXPECT_EQ(image.value().width, 320);
+    EXPECT_EQ(image.value().height, 200);
+    // The panel lies at the bottom: its colour is darker than the views'
+    // background at the top. Upside-down rows would swap them.
+    const auto& px = image.value().rgba;
+    auto blueAt = [&](int x, int y) { return static_cast<int>(px[(static_cast<std::size_t>(y) * 320 + x) * 4 + 2]); };
+    EXPECT_GT(blueAt(300, 2), blueAt(300, 197) + 4) << "top " << blueAt(300, 2) << " bottom " << blueAt(300, 197);
+}
+
+TEST_F(GimbalRender, SmallestAndLargestSizesAreChecked) {
+    EXPECT_EQ(run("-o " + quote(path("s.png")) + " --size 16x16").status, 0);
+    expectOneLineError(run("-o " + quote(path("t.png")) + " --size 15x16"), "--size");
+    expectOneLineError(run("-o " + quote(path("t.png")) + " --size 8193x16"), "8192");
+    expectOneLineError(run("-o " + quote(path("t.png")) + " --size 100"), "WxH");
+    expectOneLineError(run("-o " + quote(path("t.png")) + " --size 100x100x"), "WxH");
+}
+
+TEST_F(GimbalRender, UnknownFlagIsAUsageError) {
+    const Run r = run("--frobnicate -o " + quote(path("x.png")));
+    EXPECT_EQ(r.status, 2);
+    expectOneLineError(r, "--frobnicate");
+    expectNoImages();
+}
+
+TEST_F(GimbalRender, MissingOutputIsAUsageError) { expectOneLineError(run(scene("identity.json")), "-o"); }
+
+TEST_F(GimbalRender, MissingSceneFailsWithoutOutput) {
+    const Run r = run(quote(path("nope.json")) + " -o " + quote(path("x.png")));
+    expectOneLineError(r, "nope.json");
+    expectNoImages();
+}
+
+TEST_F(GimbalRender, BadSceneFailsAndKeepsAnExistingOutput) {
+    {
+        std::ofstream(path("bad.json")) << R"({"gimbal_lab_scene": 1, "euler": {"seq": "XYZ", "deg": [0, "ninety", 0]}})";
+        std::ofstream(path("keep.png")) << "previous contents";
+    }
+    const Run r = run(quote(path("bad.json")) + " -o " + quote(path("keep.png")));
+    expectOneLineError(r, "euler.deg[1]");
+    EXPECT_EQ(slurp(path("keep.png")), "previous contents");
+}
+
+TEST_F(GimbalRender, BadModelFailsWithoutOutput) {
+    { std::ofstream(path("broken.glb")) << "glTF not really"; }
+    const Run r = run("--model " + quote(path("broken.glb")) + " -o " + quote(path("x.png")));
+    expectOneLineError(r, "broken.glb");
+    expectNoImages();
+}
+
+TEST_F(GimbalRender, UnwritableOutputFailsCleanly) {
+    const Run r = run("-o " + quote(path("no/such/folder/x.png")) + " --size 64x64");
+    expectOneLineError(r, "x.png");
+    expectNoImages();
+}
+
+TEST_F(GimbalRender, TNeedsAPathAndARange) {
+    expectOneLineError(run(scene("identity.json") + " --t 0.5 -o " + quote(path("x.png"))), "no path");
+    expectOneLineError(run("--t 1.5 -o " + quote(path("x.png"))), "--t");
+}
+
+TEST_F(GimbalRender, FramesNeedAPattern) {
+    expectOneLineError(run("--frames 3 -o " + quote(path("x.png"))), "%d");
+    expectOneLineError(run("--frames 3 -o " + quote(path("x_%d_%d.png"))), "%d");
+    expectOneLineError(run("--frames 3 -o " + quote(path("x_%s.png"))), "%d");
+}
+
+TEST_F(GimbalRender, FramesWriteAnAnimationOverT) {
+    {
+        std::ofstream(path("path.json")) << R"({"gimbal_lab_scene": 1,
+            "path": {"enabled": true, "a_deg": [0, 0, 0], "b_deg": [0, 90, 0]}})";
+    }
+    const Run r = run(quote(path("path.json")) + " --frames 3 --size 96x64 -o " + quote(path("f_%02d.png")));
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto first = gimbal::readPng(path("f_00.png"));
+    auto middle = gimbal::readPng(path("f_01.png"));
+    auto last = gimbal::readPng(path("f_02.png"));
+    ASSERT_TRUE(first.ok() && middle.ok() && last.ok());
+    EXPECT_FALSE(fs::exists(path("f_03.png")));
+    EXPECT_NE(first.value().rgba, last.value().rgba) << "t = 0 and t = 1 drew the same picture";
+    EXPECT_NE(first.value().rgba, middle.value().rgba);
+}
+
+TEST_F(GimbalRender, BenchPrintsOneJsonLine) {
+    const Run r = run("--bench 3 --size 64x64");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* key : {"\"frames\": 3", "\"ms_median\"", "\"ms_p95\"", "\"fps\"", "\"gl_renderer\""})
+        EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+    expectNoImages();
+}
+
+}  // namespace

@@ -1,0 +1,38 @@
+# Golden-image tests: every scene in assets/scenes rendered headless, with and
+# without the panel, and compared with tests/golden/<name>[_ui].png.
+#
+# Tolerance: a pixel may differ by up to 8 in any channel (of 255), and at most
+# 0.1% of the pixels may exceed that. llvmpipe gave byte-identical images for
+# every thread count on one machine; the slack covers llvmpipe code generated
+# for another CPU (AVX2 vs AVX-512 rounding in the FXAA and lighting maths),
+# while a moved ring, a changed colour or a missing label changes far more
+# than 0.1% of the pixels. Regenerate with scripts/update-goldens.
+set(GIMBAL_GOLDEN_SIZE 960x540)
+set(GIMBAL_GOLDEN_CHANNEL_TOLERANCE 8)
+set(GIMBAL_GOLDEN_MAX_FRACTION 0.001)
+
+add_executable(golden_check golden_check.cpp)
+target_link_libraries(golden_check PRIVATE gimbal_render)
+gimbal_warnings(golden_check)
+
+set(out ${CMAKE_CURRENT_BINARY_DIR}/golden-out)
+file(MAKE_DIRECTORY ${out})
+file(GLOB scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
+foreach(scene IN LISTS scenes)
+  get_filename_component(name ${scene} NAME_WE)
+  foreach(variant IN ITEMS "" "_ui")
+    set(extra "")
+    if(variant STREQUAL "_ui")
+      set(extra "--ui")
+    endif()
+    add_test(NAME golden.${name}${variant}
+      COMMAND ${CMAKE_COMMAND}
+        -DRENDER=$<TARGET_FILE:gimbal-render> -DCHECK=$<TARGET_FILE:golden_check>
+        -DSCENE=${scene} -DSIZE=${GIMBAL_GOLDEN_SIZE} -DEXTRA_ARGS=${extra}
+        -DACTUAL=${out}/${name}${variant}.png -DDIFF=${out}/${name}${variant}.diff.png
+        -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden/${name}${variant}.png
+        -DCHANNEL_TOLERANCE=${GIMBAL_GOLDEN_CHANNEL_TOLERANCE} -DMAX_FRACTION=${GIMBAL_GOLDEN_MAX_FRACTION}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
+    set_tests_properties(golden.${name}${variant} PROPERTIES LABELS render)
+  endforeach()
+endforeach()
