@@ -1,0 +1,379 @@
+// batch.cpp — the --batch line format and its bounded line reader (see batch.h).
+#include "cli/batch.h"
+
+#include "cli/batch_scan.h"
+#include "cli/output.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cstring>
+#include <vector>
+
+#include <unistd.h>
+
+namespace gimbal {
+
+namespace {
+
+using Json = nlohmann::json;
+using Problem = std::optional<std::string>;
+
+// Longest piece of nlohmann's own parse message kept: its "last read" part
+// can hold a whole megabyte-long token.
+constexpr std::size_t kMaxParserMessageBytes = 160;
+constexpr std::size_t kReadChunkBytes = std::size_t{64} << 10;
+// Output is written when it grows past this, even in the middle of a chunk.
+constexpr std::size_t kFlushBytes = std::size_t{256} << 10;
+
+constexpr const char* kInputKinds = "euler, quat, matrix, axis_angle, rotvec";
+
+std::string cutMessage(std::string text, std::size_t maxBytes) {
+    if (text.size() <= maxBytes) return text;
+    std::size_t cut = maxBytes;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    text.resize(cut);
+    return text + "...";
+}
+
+// Builds the DOM like nlohmann's own parser, but knows where it is, so it can
+// name the field of a number that overflows (nlohmann's message does not), and
+// it refuses duplicate keys (nlohmann keeps the last) and deep nesting.
+class GuardedDomBuilder final : public nlohmann::json_sax<Json> {
+public:
+    Json root;
+    std::string problem;
+
+    bool null() override { return add(nullptr) != nullptr; }
+    bool boolean(bool value) override { return add(value) != nullptr; }
+    bool number_integer(number_integer_t value) override { return add(value) != nullptr; }
+    bool number_unsigned(number_unsigned_t value) override { return add(value) != nullptr; }
+    bool number_float(number_float_t value, const string_t&) override { return add(value) != nullptr; }
+    bool string(string_t& value) override { return add(std::move(value)) != nullptr; }
+    bool binary(binary_t& value) override { return add(std::move(value)) != nullptr; }
+    bool start_object(std::size_t) override { return open(Json::object()); }
+    bool start_array(std::size_t) override { return open(Json::array()); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+
+    bool key(string_t& name) override {
+        Frame& frame = stack_.back();
+        if (frame.value->contains(name)) {
+            problem = containerPath() + "duplicate key " + quoteForMessage(name);
+            return false;
+        }
+        frame.key = std::move(name);
+        return true;
+    }
+
+    bool parse_error(std::size_t, const std::string& lastToken, const nlohmann::json::exception& error) override {
+        if (error.id == 406) {
+            problem = valuePath() + ": " + cutMessage(lastToken, 40) + " overflows a double (not a finite number)";
+            return false;
+        }
+        std::string message = error.what();
+        // "[json.exception.parse_error.101] parse error at line 1, column 7: ..."
+        // Lines are split before parsing, so "line 1" is noise here.
+        const auto idEnd = message.find("] ");
+        if (idEnd != std::string::npos) message.erase(0, idEnd + 2);
+        const std::string atLine = "parse error at line 1, column ";
+        if (message.compare(0, atLine.size(), atLine) == 0)
+            message.replace(0, atLine.size(), "at column ");
+        problem = "malformed JSON " + cutMessage(message, kMaxParserMessageBytes);
+        return false;
+    }
+
+private:
+    struct Frame {
+        Json* value;
+        std::string key;  // the key being read, for objects
+    };
+
+    Json* add(Json&& value) {
+        if (stack_.empty()) {
+            root = std::move(value);
+            return &root;
+        }
+        Frame& frame = stack_.back();
+        if (frame.value->is_object()) {
+            Json& slot = (*frame.value)[frame.key];
+            slot = std::move(value);
+            return &slot;
+        }
+        // Only the innermost open container grows, so pointers to the open
+        // containers on the stack stay valid.
+        frame.value->push_back(std::move(value));
+        return &frame.value->back();
+    }
+
+    bool open(Json&& container) {
+        if (stack_.size() >= static_cast<std::size_t>(kMaxBatchJsonDepth)) {
+            problem = "nesting deeper than " + std::to_string(kMaxBatchJsonDepth) + " levels";
+            return false;
+        }
+        Json* value = add(std::move(container));
+        stack_.push_back({value, {}});
+        return true;
+    }
+
+    bool close() {
+        stack_.pop_back();
+        return true;
+    }
+
+    // The field of the value being read: "quat[2]", "matrix[1][2]".
+    std::string valuePath() const {
+        const std::string path = pathThrough(stack_.size(), true);
+        return path.empty() ? "value" : path;
+    }
+
+    // The field of the innermost open object, as "euler: ", or "" at the top.
+    std::string containerPath() const {
+        const std::string path = pathThrough(stack_.size() - 1, false);
+        return path.empty() ? path : path + ": ";
+    }
+
+    // The path through the outermost `depth` open containers. Each names its
+    // open child: an object by the key being read, an array by the index of
+    // its last element; the innermost array of a value being read names the
+    // index that value will get.
+    std::string pathThrough(std::size_t depth, bool readingValue) const {
+        std::string path;
+        for (std::size_t n = 0; n < depth; ++n) {
+            const Frame& frame = stack_[n];
+            if (frame.value->is_object()) {
+                if (!path.empty()) path += '.';
+                path += frame.key;
+            } else {
+                const bool pending = readingValue && n + 1 == depth;
+                path += '[' + std::to_string(frame.value->size() - (pending ? 0 : 1)) + ']';
+            }
+        }
+        return path;
+    }
+
+    std::vector<Frame> stack_;
+};
+
+std::string describe(const Json& value) {
+    if (value.is_string()) return "the string " + quoteForMessage(value.get_ref<const std::string&>());
+    if (value.is_array()) return "an array of " + std::to_string(value.size());
+    if (value.is_object()) return "an object";
+    if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+    return value.type_name();
+}
+
+Problem readNumber(const Json& value, const std::string& field, double& out) {
+    if (!value.is_number()) return field + ": expected a number, got " + describe(value);
+    out = value.get<double>();
+    return std::nullopt;
+}
+
+template <std::size_t N>
+Problem readNumbers(const Json& value, const std::string& field, std::array<double, N>& out) {
+    if (!value.is_array() || value.size() != N)
+        return field + ": expected an array of " + std::to_string(N) + " numbers, got " + describe(value);
+    for (std::size_t n = 0; n < N; ++n)
+        if (auto problem = readNumber(value[n], field + '[' + std::to_string(n) + ']', out[n])) return problem;
+    return std::nullopt;
+}
+
+Problem readString(const Json& value, const std::string& field, const char* example, std::string& out) {
+    if (!value.is_string()) return field + ": expected a string such as " + example + ", got " + describe(value);
+    out = value.get<std::string>();
+    return std::nullopt;
+}
+
+// An object with exactly the keys `first` and `second`.
+Problem checkObjectKeys(const Json& value, const std::string& field, const char* first, const char* second) {
+    const std::string expected = std::string("an object with keys \"") + first + "\" and \"" + second + "\"";
+    if (!value.is_object()) return field + ": expected " + expected + ", got " + describe(value);
+    for (const auto& item : value.items())
+        if (item.key() != first && item.key() != second)
+            return field + ": unknown key " + quoteForMessage(item.key()) + "; expected " + expected;
+    for (const char* key : {first, second})
+        if (!value.contains(key)) return field + ": missing key \"" + key + "\"; expected " + expected;
+    return std::nullopt;
+}
+
+Problem readInput(const std::string& kind, const Json& value, RotationInput& out) {
+    if (kind == "euler") {
+        EulerInput euler;
+        if (auto problem = checkObjectKeys(value, "euler", "seq", "deg")) return problem;
+        if (auto problem = readString(value["seq"], "euler.seq", "\"XYZ\"", euler.seq)) return problem;
+        if (auto problem = readNumbers(value["deg"], "euler.deg", euler.deg)) return problem;
+        out = euler;
+    } else if (kind == "quat") {
+        QuatInput quat;
+        if (auto problem = readNumbers(value, "quat", quat.wxyz)) return problem;
+        out = quat;
+    } else if (kind == "matrix") {
+        MatrixInput matrix;
+        if (!value.is_array() || value.size() != 3)
+            return "matrix: expected an array of 3 rows of 3 numbers, got " + describe(value);
+        for (std::size_t r = 0; r < 3; ++r)
+            if (auto problem = readNumbers(value[r], "matrix[" + std::to_string(r) + "]", matrix.rows[r]))
+                return problem;
+        out = matrix;
+    } else if (kind == "axis_angle") {
+        AxisAngleInput axisAngle;
+        if (auto problem = checkObjectKeys(value, "axis_angle", "axis", "deg")) return problem;
+        if (auto problem = readNumbers(value["axis"], "axis_angle.axis", axisAngle.axis)) return problem;
+        if (auto problem = readNumber(value["deg"], "axis_angle.deg", axisAngle.deg)) return problem;
+        out = axisAngle;
+    } else {
+        RotvecInput rotvec;
+        if (auto problem = readNumbers(value, "rotvec", rotvec.rad)) return problem;
+        out = rotvec;
+    }
+    return std::nullopt;
+}
+
+bool isInputKind(const std::string& key) {
+    return key == "euler" || key == "quat" || key == "matrix" || key == "axis_angle" || key == "rotvec";
+}
+
+bool isBlank(std::string_view line) {
+    return line.find_first_not_of(" \t\r") == std::string_view::npos;
+}
+
+bool writeAll(int fd, std::string& buffer, std::string& ioError) {
+    std::size_t done = 0;
+    while (done < buffer.size()) {
+        const ssize_t written = ::write(fd, buffer.data() + done, buffer.size() - done);
+        if (written < 0) {
+            if (errno == EINTR) continue;
+            ioError = std::string("cannot write the output: ") + std::strerror(errno);
+            return false;
+        }
+        done += static_cast<std::size_t>(written);
+    }
+    buffer.clear();
+    return true;
+}
+
+}  // namespace
+
+Result<ConversionRequest> parseBatchRequest(std::string_view line) {
+    ConversionRequest request;
+    if (scanBatchRequest(line, request)) return Result<ConversionRequest>::success(std::move(request));
+    return parseBatchRequestJson(line);
+}
+
+Result<ConversionRequest> parseBatchRequestJson(std::string_view line) {
+    using R = Result<ConversionRequest>;
+    if (isBlank(line)) return R::failure("empty line; expected one JSON object such as {\"quat\": [1, 0, 0, 0]}");
+    GuardedDomBuilder builder;
+    if (!Json::sax_parse(line.begin(), line.end(), &builder)) return R::failure(builder.problem);
+    const Json& root = builder.root;
+    if (!root.is_object())
+        return R::failure("expected a JSON object such as {\"quat\": [1, 0, 0, 0]}, got " + describe(root));
+
+    ConversionRequest request;
+    std::string kind;
+    for (const auto& item : root.items()) {
+        const std::string& key = item.key();
+        if (key == "to_seq") {
+            std::string toSeq;
+            if (auto problem = readString(item.value(), "to_seq", "\"ZYX\"", toSeq)) return R::failure(*problem);
+            request.toSeq = std::move(toSeq);
+        } else if (isInputKind(key)) {
+            if (!kind.empty())
+                return R::failure("more than one rotation given (" + kind + " and " + key + "); expected exactly one of " +
+                                  kInputKinds);
+            kind = key;
+        } else {
+            return R::failure("unknown key " + quoteForMessage(key) + "; expected one of " + kInputKinds +
+                              ", and optionally to_seq");
+        }
+    }
+    if (kind.empty()) return R::failure(std::string("no rotation given; expected exactly one of ") + kInputKinds);
+    if (auto problem = readInput(kind, root[kind], request.input)) return R::failure(*problem);
+    return R::success(std::move(request));
+}
+
+void appendLineError(std::uint64_t lineNumber, std::string_view message, std::string& out) {
+    appendErrorJson("line " + std::to_string(lineNumber) + ": " + std::string(message), out);
+    out += '\n';
+}
+
+bool convertBatchLine(std::string_view line, std::uint64_t lineNumber, std::string& out) {
+    const auto request = parseBatchRequest(line);
+    if (!request) {
+        appendLineError(lineNumber, request.error(), out);
+        return false;
+    }
+    const auto conversion = convert(request.value());
+    if (!conversion) {
+        appendLineError(lineNumber, conversion.error(), out);
+        return false;
+    }
+    appendConversionJson(conversion.value(), out);
+    out += '\n';
+    return true;
+}
+
+BatchSummary runBatch(int inputFd, int outputFd, const BatchOptions& options) {
+    BatchSummary summary;
+    std::vector<char> chunk(kReadChunkBytes);
+    std::string pending;  // a line split across reads; never longer than maxLineBytes
+    bool overlong = false;
+    std::string out;
+    out.reserve(kFlushBytes + 4096);
+
+    auto endLine = [&](std::string_view line) {
+        ++summary.lines;
+        bool ok = false;
+        if (overlong) {
+            appendLineError(summary.lines, "longer than " + std::to_string(options.maxLineBytes) +
+                                               " bytes, the limit for one line; skipped", out);
+        } else {
+            // A Windows line end leaves a '\r' that is not part of the JSON text.
+            if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+            ok = convertBatchLine(line, summary.lines, out);
+        }
+        if (!ok) ++summary.badLines;
+        overlong = false;
+    };
+
+    for (;;) {
+        // Flush before every read: the read may wait for a writer that waits
+        // for these answers.
+        if (!writeAll(outputFd, out, summary.ioError)) return summary;
+        const ssize_t got = ::read(inputFd, chunk.data(), chunk.size());
+        if (got < 0) {
+            if (errno == EINTR) continue;
+            summary.ioError = std::string("cannot read the input: ") + std::strerror(errno);
+            return summary;
+        }
+        if (got == 0) break;
+        const char* p = chunk.data();
+        const char* const end = p + got;
+        while (p < end) {
+            const char* newline = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+            const std::size_t length = static_cast<std::size_t>((newline ? newline : end) - p);
+            if (!overlong && pending.size() + length > options.maxLineBytes) {
+                overlong = true;
+                pending.clear();
+            }
+            if (!newline) {
+                if (!overlong) pending.append(p, length);
+                break;
+            }
+            if (overlong || pending.empty()) {
+                endLine(std::string_view(p, length));  // straight from the chunk: no copy
+            } else {
+                pending.append(p, length);
+                endLine(pending);
+                pending.clear();
+            }
+            p = newline + 1;
+            if (out.size() >= kFlushBytes && !writeAll(outputFd, out, summary.ioError)) return summary;
+        }
+    }
+    if (overlong || !pending.empty()) endLine(pending);  // a last line without its newline
+    writeAll(outputFd, out, summary.ioError);
+    return summary;
+}
+
+}  // namespace gimbal

@@ -1,0 +1,240 @@
+// command_line.cpp — flag parsing and help for gimbal-convert (see command_line.h).
+#include "cli/command_line.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace gimbal {
+
+namespace {
+
+using Problem = std::optional<std::string>;
+
+struct InputFlag {
+    const char* name;
+    const char* valueNames;  // for messages
+    std::size_t valueCount;
+};
+
+constexpr InputFlag kInputFlags[] = {
+    {"--euler", "SEQ A1 A2 A3", 4},
+    {"--quat", "W X Y Z", 4},
+    {"--matrix", "M00 M01 M02 M10 M11 M12 M20 M21 M22", 9},
+    {"--axis-angle", "AX AY AZ DEG", 4},
+    {"--rotvec", "RX RY RZ", 3},
+};
+
+bool isFlagLike(const std::string& arg) { return arg.size() >= 2 && arg[0] == '-' && arg[1] == '-'; }
+
+// A plain decimal number. std::strtod alone would also read "nan", "inf",
+// "infinity" and hexadecimal floats, none of which is an angle or a
+// coordinate anyone types on purpose.
+Problem parseDecimal(const std::string& text, const std::string& field, double& out) {
+    const std::string notNumber = field + ": " + quoteForMessage(text) + " is not a decimal number";
+    bool hasDigit = false;
+    for (char letter : text) {
+        if (letter >= '0' && letter <= '9') {
+            hasDigit = true;
+        } else if (letter != '+' && letter != '-' && letter != '.' && letter != 'e' && letter != 'E') {
+            return notNumber;
+        }
+    }
+    if (!hasDigit) return notNumber;
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size()) return notNumber;
+    // ERANGE also flags underflow (1e-400), which is a harmless 0; only
+    // overflow loses the number.
+    if (errno == ERANGE && std::isinf(value))
+        return field + ": " + quoteForMessage(text) + " overflows a double (not a finite number)";
+    out = value;
+    return std::nullopt;
+}
+
+// The values after flag, checked for count; the caller parses them.
+Problem takeValues(const std::vector<std::string>& args, std::size_t& next, const InputFlag& flag,
+                   std::vector<std::string>& values) {
+    values.clear();
+    while (values.size() < flag.valueCount && next < args.size()) {
+        const std::string& arg = args[next];
+        if (isFlagLike(arg)) break;
+        values.push_back(arg);
+        ++next;
+    }
+    if (values.size() < flag.valueCount)
+        return std::string(flag.name) + ": expected " + std::to_string(flag.valueCount) + " values (" +
+               flag.valueNames + "), got " + std::to_string(values.size());
+    return std::nullopt;
+}
+
+template <std::size_t N>
+Problem parseNumbers(const std::vector<std::string>& texts, std::size_t first, const std::string& field,
+                     std::array<double, N>& out) {
+    for (std::size_t n = 0; n < N; ++n)
+        if (auto problem = parseDecimal(texts[first + n], field + '[' + std::to_string(n) + ']', out[n]))
+            return problem;
+    return std::nullopt;
+}
+
+// Fills the input of one input flag. Fields are named as in the batch JSON, so
+// that a message reads the same in both modes.
+Problem parseInput(const InputFlag& flag, const std::vector<std::string>& values, RotationInput& out) {
+    const std::string name = flag.name;
+    if (name == "--euler") {
+        EulerInput euler;
+        euler.seq = values[0];
+        if (auto problem = parseNumbers(values, 1, "euler.deg", euler.deg)) return problem;
+        out = euler;
+    } else if (name == "--quat") {
+        QuatInput quat;
+        if (auto problem = parseNumbers(values, 0, "quat", quat.wxyz)) return problem;
+        out = quat;
+    } else if (name == "--matrix") {
+        MatrixInput matrix;
+        for (std::size_t r = 0; r < 3; ++r)
+            if (auto problem = parseNumbers(values, 3 * r, "matrix[" + std::to_string(r) + "]", matrix.rows[r]))
+                return problem;
+        out = matrix;
+    } else if (name == "--axis-angle") {
+        AxisAngleInput axisAngle;
+        if (auto problem = parseNumbers(values, 0, "axis_angle.axis", axisAngle.axis)) return problem;
+        if (auto problem = parseDecimal(values[3], "axis_angle.deg", axisAngle.deg)) return problem;
+        out = axisAngle;
+    } else {
+        RotvecInput rotvec;
+        if (auto problem = parseNumbers(values, 0, "rotvec", rotvec.rad)) return problem;
+        out = rotvec;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
+    using R = Result<CommandLine>;
+    CommandLine commandLine;
+    for (const std::string& arg : args) {
+        if (arg == "--help" || arg == "-h") {
+            commandLine.mode = CliMode::Help;
+            return R::success(commandLine);
+        }
+    }
+
+    const InputFlag* inputFlag = nullptr;
+    bool batch = false;
+    bool toSeqGiven = false;
+    std::vector<std::string> values;
+    for (std::size_t next = 0; next < args.size();) {
+        const std::string& arg = args[next++];
+        const InputFlag* flag = nullptr;
+        for (const InputFlag& candidate : kInputFlags)
+            if (arg == candidate.name) flag = &candidate;
+        if (flag) {
+            if (inputFlag)
+                return R::failure(std::string("give exactly one rotation: ") + inputFlag->name + " and " + flag->name +
+                                  " both given");
+            inputFlag = flag;
+            if (auto problem = takeValues(args, next, *flag, values)) return R::failure(*problem);
+            if (auto problem = parseInput(*flag, values, commandLine.request.input)) return R::failure(*problem);
+        } else if (arg == "--to-seq") {
+            if (toSeqGiven) return R::failure("--to-seq given twice");
+            if (next == args.size() || isFlagLike(args[next]))
+                return R::failure("--to-seq: expected a sequence such as ZYX");
+            toSeqGiven = true;
+            commandLine.request.toSeq = args[next++];
+        } else if (arg == "--json") {
+            commandLine.json = true;
+        } else if (arg == "--batch") {
+            batch = true;
+        } else if (isFlagLike(arg) || (arg.size() > 1 && arg[0] == '-')) {
+            return R::failure("unknown flag " + quoteForMessage(arg));
+        } else {
+            return R::failure("unexpected argument " + quoteForMessage(arg));
+        }
+    }
+
+    if (batch) {
+        if (args.size() != 1)
+            return R::failure("--batch takes no other arguments: it reads one JSON object per line from stdin");
+        commandLine.mode = CliMode::Batch;
+        return R::success(commandLine);
+    }
+    if (!inputFlag)
+        return R::failure("no rotation given: use one of --euler, --quat, --matrix, --axis-angle, --rotvec, or --batch");
+    return R::success(commandLine);
+}
+
+const char* helpText() {
+    return R"(gimbal-convert: convert one 3D rotation into every form the lecture uses:
+quaternion, rotation matrix, axis-angle, rotation vector and Euler angles,
+with the gimbal-lock flag.
+
+Usage:
+  gimbal-convert ROTATION [--to-seq SEQ] [--json]
+  gimbal-convert --batch  < lines.jsonl > answers.jsonl
+  gimbal-convert --help
+
+ROTATION is exactly one of:
+  --euler SEQ A1 A2 A3      Euler angles in degrees. SEQ is three of X, Y, Z with
+                            no two neighbours equal: UPPERCASE is intrinsic,
+                            XYZ(a1,a2,a3) = Rx(a1)·Ry(a2)·Rz(a3); lowercase is
+                            extrinsic, xyz(a1,a2,a3) = Rz(a3)·Ry(a2)·Rx(a1).
+  --quat W X Y Z            quaternion; its norm must be within 0.001 of 1
+                            (it is then normalised).
+  --matrix M00 M01 M02 M10 M11 M12 M20 M21 M22
+                            rotation matrix, row by row; it must be a proper
+                            rotation within 1e-4 (max |(MᵀM − I)ij|).
+  --axis-angle AX AY AZ DEG axis (any non-zero length, normalised) and angle
+                            in degrees.
+  --rotvec RX RY RZ         rotation vector: angle times unit axis, in radians.
+Options:
+  --to-seq SEQ              Euler sequence of the output (default: the input's
+                            sequence for --euler, else XYZ).
+  --json                    print one JSON object (as --batch does) instead of text.
+
+Angles up to 1e9 degrees in magnitude are accepted and wrapped.
+Output: quaternion (w, x, y, z) with w >= 0; matrix rows; axis-angle with the
+angle in [0°, 180°]; rotation vector (rad); Euler a1, a3 in (−180°, 180°],
+a2 in [−90°, 90°] (XYZ-like) or [0°, 180°] (ZXZ-like). At gimbal lock a3 is
+set to 0 and a1 carries the whole turn.
+
+Examples (from the lecture):
+  gimbal-convert --euler XYZ 10 90 30
+      gimbal lock: R = Rx(10°)·Ry(90°)·Rz(30°) depends only on 10° + 30°,
+      so it reads back as XYZ (40°, 90°, 0°) with gimbal lock: yes.
+  gimbal-convert --axis-angle 0 1 0 90
+      90° about y: quaternion (cos π/4, 0, sin π/4, 0) = (0.707107, 0, 0.707107, 0).
+  gimbal-convert --quat 0.683013 -0.183013 0.683013 -0.183013
+      the sword: q = q1·q0 with q0 = 90° about y, q1 = −30° about x
+      (w = cos(−π/12)cos(π/4), x = sin(−π/12)cos(π/4), y = cos(−π/12)sin(π/4),
+      z = sin(−π/12)sin(π/4)); the same rotation as --euler yxz 90 -30 0.
+  gimbal-convert --euler xyz 10 20 30 --to-seq XYZ --json
+      extrinsic xyz (10°, 20°, 30°) written as intrinsic XYZ, as one JSON object.
+
+Batch mode (--batch):
+  Reads stdin, one JSON object per line; writes one JSON object per line, in
+  the same order. Each line holds exactly one of
+    "euler": {"seq": "XYZ", "deg": [a1, a2, a3]}
+    "quat": [w, x, y, z]
+    "matrix": [[m00, m01, m02], [m10, m11, m12], [m20, m21, m22]]
+    "axis_angle": {"axis": [x, y, z], "deg": angle}
+    "rotvec": [x, y, z]                       (radians)
+  and optionally "to_seq": "ZYX". The answer has the keys
+    "quat", "matrix", "axis_angle" {"axis", "deg"}, "rotvec",
+    "euler" {"seq", "deg", "gimbal_lock"}
+  with numbers at full precision. A bad line (malformed JSON, unknown or
+  duplicate key, wrong count or type, not a rotation, an empty line, a line
+  over 1 MiB) is answered by {"error": "line N: ..."} and the rest goes on.
+  Example:
+    printf '%s\n' '{"euler": {"seq": "XYZ", "deg": [10, 90, 30]}}' \
+                  '{"quat": [0.7071, 0, 0.7071, 0], "to_seq": "ZYX"}' \
+        | gimbal-convert --batch
+
+Exit status: 0 on success; 1 if the input is not a rotation (in --batch: if
+any line was bad); 2 if the command line cannot be read.
+)";
+}
+
+}  // namespace gimbal

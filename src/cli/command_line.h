@@ -1,0 +1,39 @@
+// command_line.h — the flags of gimbal-convert and its --help text.
+//
+//   gimbal-convert (--euler SEQ A1 A2 A3 | --quat W X Y Z | --matrix M00 ... M22
+//                   | --axis-angle AX AY AZ DEG | --rotvec RX RY RZ)
+//                  [--to-seq SEQ] [--json]
+//   gimbal-convert --batch
+//   gimbal-convert --help
+//
+// Parsing only reads the command line: a flag that is unknown, a value that is
+// missing or is not a decimal number (so "nan", "inf", 0x1p3 and 1e999 are
+// refused here) is a usage error, exit status kExitUsage. Whether the numbers
+// make a rotation is convert()'s business (exit status kExitBadInput).
+#pragma once
+
+#include "cli/convert.h"
+
+#include <string>
+#include <vector>
+
+namespace gimbal {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 1;  // not a rotation; in --batch, any bad line
+inline constexpr int kExitUsage = 2;     // the command line cannot be read
+
+enum class CliMode { Convert, Batch, Help };
+
+struct CommandLine {
+    CliMode mode = CliMode::Convert;
+    ConversionRequest request;
+    bool json = false;  // one JSON object, as --batch writes, instead of text
+};
+
+// args excludes the program name.
+Result<CommandLine> parseCommandLine(const std::vector<std::string>& args);
+
+const char* helpText();
+
+}  // namespace gimbal

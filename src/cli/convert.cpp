@@ -1,0 +1,183 @@
+// convert.cpp — the checks of one gimbal-convert request, then the core's
+// conversions (see convert.h).
+#include "cli/convert.h"
+
+#include "core/matrix.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace gimbal {
+
+namespace {
+
+// Longest piece of user text quoted back in a message.
+constexpr std::size_t kMaxQuotedBytes = 40;
+
+using Problem = std::optional<std::string>;
+
+std::string formatNumber(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", value);
+    return buffer;
+}
+
+// A field name such as "matrix[2][0]", built only when a message needs it:
+// most lines are good, and a string per number would cost more than the maths.
+struct Field {
+    const char* base;
+    int index = -1;
+    int subIndex = -1;
+
+    std::string str() const {
+        std::string name = base;
+        for (int n : {index, subIndex})
+            if (n >= 0) name += '[' + std::to_string(n) + ']';
+        return name;
+    }
+};
+
+Problem checkFinite(double value, const Field& field) {
+    if (std::isfinite(value)) return std::nullopt;
+    return field.str() + ": " + formatNumber(value) + " is not a finite number";
+}
+
+Problem checkAngle(double value, const Field& field, double limit, const char* unit) {
+    if (auto problem = checkFinite(value, field)) return problem;
+    if (std::abs(value) <= limit) return std::nullopt;
+    return field.str() + ": " + formatNumber(value) + unit + " is beyond ±" + formatNumber(limit) + unit +
+           ", where a double no longer holds the angle to a useful precision";
+}
+
+// Wrapping in degrees first is exact (remainder() is), so 360030° gives
+// exactly the rotation of 30°; converting first would carry the rounding of
+// the large radian value into sin and cos.
+double wrappedDegToRad(double angleDeg) { return degToRad(std::remainder(angleDeg, 360.0)); }
+
+template <std::size_t N>
+Problem checkAllFinite(const std::array<double, N>& values, const char* field) {
+    for (std::size_t n = 0; n < N; ++n)
+        if (auto problem = checkFinite(values[n], {field, static_cast<int>(n)})) return problem;
+    return std::nullopt;
+}
+
+Result<Quat> fail(std::string message) { return Result<Quat>::failure(std::move(message)); }
+
+Result<Quat> quatOf(const EulerInput& input) {
+    const auto seq = parseEulerSeq(input.seq, "euler.seq");
+    if (!seq) return fail(seq.error());
+    glm::dvec3 anglesRad;
+    for (std::size_t n = 0; n < 3; ++n) {
+        if (auto problem = checkAngle(input.deg[n], {"euler.deg", static_cast<int>(n)}, kMaxAngleDeg, "°"))
+            return fail(*problem);
+        anglesRad[static_cast<glm::length_t>(n)] = wrappedDegToRad(input.deg[n]);
+    }
+    return Result<Quat>::success(eulerToQuat(seq.value(), anglesRad));
+}
+
+Result<Quat> quatOf(const QuatInput& input) {
+    if (auto problem = checkAllFinite(input.wxyz, "quat")) return fail(*problem);
+    const auto& c = input.wxyz;
+    const Quat q(c[0], c[1], c[2], c[3]);
+    const double n = norm(q);
+    if (n == 0.0) return fail("quat: (0, 0, 0, 0) has norm 0 and is not a rotation");
+    if (!(std::abs(n - 1.0) <= kQuatNormTolerance))
+        return fail("quat: norm " + formatNumber(n) + " is not within " + formatNumber(kQuatNormTolerance) +
+                    " of 1; a rotation quaternion has norm 1");
+    return normalized(q);
+}
+
+Result<Quat> quatOf(const MatrixInput& input) {
+    glm::dvec3 rows[3];
+    for (std::size_t r = 0; r < 3; ++r) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            const double entry = input.rows[r][c];
+            if (auto problem = checkFinite(entry, {"matrix", static_cast<int>(r), static_cast<int>(c)})) return fail(*problem);
+            rows[r][static_cast<glm::length_t>(c)] = entry;
+        }
+    }
+    const auto rotation = asRotation(matrixFromRows(rows[0], rows[1], rows[2]));
+    if (!rotation) {
+        // The core's messages already start with "matrix ..." (the field).
+        const std::string& why = rotation.error();
+        return fail(why.rfind("matrix", 0) == 0 ? why : "matrix: " + why);
+    }
+    return Result<Quat>::success(matrixToQuat(rotation.value()));
+}
+
+Result<Quat> quatOf(const AxisAngleInput& input) {
+    if (auto problem = checkAllFinite(input.axis, "axis_angle.axis")) return fail(*problem);
+    if (auto problem = checkAngle(input.deg, {"axis_angle.deg"}, kMaxAngleDeg, "°")) return fail(*problem);
+    glm::dvec3 axis(input.axis[0], input.axis[1], input.axis[2]);
+    // Scaling by the largest component first keeps the squares in the length
+    // from overflowing (1e200) or underflowing (1e-200) to a false zero.
+    const double largest = std::max({std::abs(axis.x), std::abs(axis.y), std::abs(axis.z)});
+    if (largest == 0.0)
+        return fail("axis_angle.axis: (0, 0, 0) has zero length; an axis needs a direction");
+    axis /= largest;
+    axis /= glm::length(axis);
+    return Result<Quat>::success(quatFromAxisAngle(axis, wrappedDegToRad(input.deg)));
+}
+
+Result<Quat> quatOf(const RotvecInput& input) {
+    for (std::size_t n = 0; n < 3; ++n)
+        if (auto problem = checkAngle(input.rad[n], {"rotvec", static_cast<int>(n)}, kMaxAngleRad, " rad"))
+            return fail(*problem);
+    return Result<Quat>::success(quatFromRotationVector({input.rad[0], input.rad[1], input.rad[2]}));
+}
+
+}  // namespace
+
+std::string quoteForMessage(std::string_view text) {
+    std::string quoted = "\"";
+    std::size_t cut = text.size();
+    if (cut > kMaxQuotedBytes) {
+        cut = kMaxQuotedBytes;
+        // Never cut a UTF-8 sequence in two: back off over continuation bytes.
+        while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    }
+    for (char letter : text.substr(0, cut))
+        quoted += static_cast<unsigned char>(letter) < 0x20 || letter == 0x7F ? '?' : letter;
+    if (cut < text.size()) quoted += "...";
+    quoted += '"';
+    return quoted;
+}
+
+const char* inputKindName(const RotationInput& input) {
+    static constexpr const char* kNames[] = {"euler", "quat", "matrix", "axis_angle", "rotvec"};
+    return kNames[input.index()];
+}
+
+Result<EulerSeq> parseEulerSeq(std::string_view text, std::string_view field) {
+    if (auto seq = EulerSeq::parse(text)) return Result<EulerSeq>::success(*seq);
+    return Result<EulerSeq>::failure(
+        std::string(field) + ": unknown Euler sequence " + quoteForMessage(text) +
+        ": expected three of the letters X, Y, Z with no two neighbours equal, all uppercase "
+        "(intrinsic, e.g. \"XYZ\") or all lowercase (extrinsic, e.g. \"zxz\")");
+}
+
+Result<Conversion> convert(const ConversionRequest& request) {
+    const Result<Quat> q = std::visit([](const auto& input) { return quatOf(input); }, request.input);
+    if (!q) return Result<Conversion>::failure(q.error());
+
+    EulerSeq seq;  // intrinsic XYZ unless told otherwise
+    if (request.toSeq) {
+        const auto parsed = parseEulerSeq(*request.toSeq, "to_seq");
+        if (!parsed) return Result<Conversion>::failure(parsed.error());
+        seq = parsed.value();
+    } else if (const auto* euler = std::get_if<EulerInput>(&request.input)) {
+        seq = *EulerSeq::parse(euler->seq);  // checked by quatOf above
+    }
+
+    Conversion result;
+    result.quat = canonical(q.value());
+    result.matrix = quatToMatrix(result.quat);
+    result.axisAngle = toAxisAngle(result.quat);
+    result.rotationVectorRad = toRotationVector(result.quat);
+    result.seq = seq;
+    result.euler = quatToEuler(seq, result.quat);
+    return Result<Conversion>::success(result);
+}
+
+}  // namespace gimbal

@@ -1,0 +1,99 @@
+// convert.h — one rotation as gimbal-convert reads it, checked and converted
+// into every representation the lecture uses.
+//
+// Both front ends (command-line flags and --batch JSON lines) fill the same
+// ConversionRequest; convert() does every semantic check and calls the core
+// for the maths. Conventions are the core's (DESIGN.md, "Rotation
+// conventions"): angles in degrees at this edge, quaternions (w, x, y, z) and
+// printed canonical, matrices by rows.
+//
+// Error messages name the field as the batch JSON spells it ("quat",
+// "euler.deg[1]", "matrix[2][0]", "axis_angle.axis", "to_seq"), so a message
+// reads the same in both modes.
+// Depends on gimbal_core only.
+#pragma once
+
+#include "core/angles.h"
+#include "core/axis_angle.h"
+#include "core/euler.h"
+#include "core/result.h"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+namespace gimbal {
+
+// A quaternion is accepted if |‖q‖ − 1| ≤ kQuatNormTolerance and is then
+// normalised: values typed to four decimals, (0.7071, 0, 0.7071, 0), are off by
+// about 1e-5, so they pass; a quaternion off by a tenth is a mistake, not
+// round-off, and is refused rather than silently rescaled.
+inline constexpr double kQuatNormTolerance = 1e-3;
+
+// Angles beyond ±kMaxAngleDeg are refused. Up to it a double still holds the
+// typed angle to 1.2e-7° (its spacing at 1e9), so wrapping it modulo 360° is
+// meaningful; at 1e300 the spacing is ~1e284°, and the angle mod 360° is noise.
+inline constexpr double kMaxAngleDeg = 1e9;
+// The same bound for the rotation vector, whose components are radians.
+inline constexpr double kMaxAngleRad = kMaxAngleDeg * (kPi / 180.0);
+
+struct EulerInput {
+    std::string seq;  // unparsed, so that a bad sequence is reported with its field
+    std::array<double, 3> deg{};
+};
+
+struct QuatInput {
+    std::array<double, 4> wxyz{};
+};
+
+struct MatrixInput {
+    std::array<std::array<double, 3>, 3> rows{};
+};
+
+struct AxisAngleInput {
+    std::array<double, 3> axis{};  // any non-zero length: it is normalised
+    double deg = 0.0;
+};
+
+struct RotvecInput {
+    std::array<double, 3> rad{};
+};
+
+using RotationInput = std::variant<EulerInput, QuatInput, MatrixInput, AxisAngleInput, RotvecInput>;
+
+struct ConversionRequest {
+    RotationInput input = QuatInput{{1.0, 0.0, 0.0, 0.0}};
+    // The Euler sequence of the output; unset means the input's sequence for
+    // Euler input and intrinsic XYZ (the lecture's Rx·Ry·Rz) otherwise.
+    std::optional<std::string> toSeq;
+};
+
+// One rotation in every representation.
+struct Conversion {
+    Quat quat;  // unit, canonical
+    glm::dmat3 matrix{1.0};
+    AxisAngle axisAngle;
+    glm::dvec3 rotationVectorRad{0.0};
+    EulerSeq seq;
+    EulerAngles euler;  // in seq, radians, with the lock flag
+};
+
+// The name of an input kind as a batch key: "euler", "quat", "matrix",
+// "axis_angle" or "rotvec".
+const char* inputKindName(const RotationInput& input);
+
+// The sequence named by text, or an error naming field that lists what a
+// sequence may be.
+Result<EulerSeq> parseEulerSeq(std::string_view text, std::string_view field);
+
+// text in double quotes for an error message, cut to a few dozen bytes so that
+// a megabyte of garbage does not come back as a megabyte of error.
+std::string quoteForMessage(std::string_view text);
+
+// Checks the request (finite numbers, angle range, known sequences, unit
+// quaternion, proper rotation matrix, non-zero axis) and converts it.
+Result<Conversion> convert(const ConversionRequest& request);
+
+}  // namespace gimbal
