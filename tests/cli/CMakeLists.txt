@@ -1,1 +1,17 @@
-
+# Tests of gimbal-convert: the library (conversions against DESIGN.md's
+# reference table, every bad input and the field its message names, the fast
+# batch scanner against the full parser) and the built binary end to end.
+add_executable(gimbal_convert_tests
+  test_batch.cpp
+  test_batch_scan.cpp
+  test_command_line.cpp
+  test_convert.cpp
+  test_gimbal_convert_binary.cpp)
+target_link_libraries(gimbal_convert_tests PRIVATE gimbal_convert_lib GTest::gtest_main)
+# The end-to-end tests run the binary by its build path, never by the
+# working directory.
+target_compile_definitions(gimbal_convert_tests PRIVATE
+  GIMBAL_CONVERT_PATH="$<TARGET_FILE:gimbal-convert>")
+add_dependencies(gimbal_convert_tests gimbal-convert)
+gimbal_warnings(gimbal_convert_tests)
+gtest_discover_tests(gimbal_convert_tests TEST_PREFIX "gimbal_convert." DISCOVERY_TIMEOUT 30)
