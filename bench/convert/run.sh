@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# bench/convert/run.sh — the speed requirement of gimbal-convert --batch: at
+# least 20 times faster than a per-line Python script doing the same
+# conversions with json and scipy's Rotation (scipy_convert.py).
+#
+# Builds gimbal-convert in Release (build-rel/ unless GIMBAL_BENCH_BUILD says
+# otherwise), writes N mixed input lines (make_input.py, default 100000),
+# times both tools on them in this one run (ours: best of 3, the baseline:
+# once), prints seconds, lines/s and the ratio, then checks that the two
+# outputs agree (compare.py). Wall-clock ratio is the requirement; the CPU
+# (user + sys) ratio is printed too, because other work on a shared machine
+# slows both tools' wall clock unevenly.
+#
+# Usage: bench/convert/run.sh [N]
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/../.." && pwd)
+lines=${1:-100000}
+build=${GIMBAL_BENCH_BUILD:-$root/build-rel}
+# Debian's python has scipy 1.10.1; a pyenv python3 earlier on PATH may not.
+python=/usr/bin/python3
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+  -DGIMBAL_BUILD_TESTS=OFF -DGIMBAL_BUILD_BENCH=OFF > /dev/null
+cmake --build "$build" --target gimbal-convert -j "$(nproc)" > /dev/null
+tool="$build/src/cli/gimbal-convert"
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$python" "$here/make_input.py" "$lines" > "$work/input.jsonl"
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
+
+# Prints "real user+sys" in seconds for one run of "$@" on the input.
+measure() {
+  local output=$1 status=0
+  shift
+  local TIMEFORMAT='%R %U %S'
+  { time "$@" < "$work/input.jsonl" > "$output" 2> "$work/stderr" || status=$?; } 2> "$work/time"
+  if [ "$status" -ne 0 ]; then
+    echo "run.sh: $* failed with status $status:" >&2
+    head -5 "$work/stderr" >&2
+    exit 1
+  fi
+  awk '{ printf "%s %.3f\n", $1, $2 + $3 }' "$work/time"
+}
+
+best_real=""
+best_cpu=""
+for run in 1 2 3; do
+  read -r real cpu < <(measure "$work/ours.jsonl" "$tool" --batch)
+  if [ -z "$best_real" ] || awk -v a="$real" -v b="$best_real" 'BEGIN { exit !(a < b) }'; then
+    best_real=$real
+    best_cpu=$cpu
+  fi
+done
+read -r scipy_real scipy_cpu < <(measure "$work/scipy.jsonl" "$python" "$here/scipy_convert.py")
+
+cpu_model=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
+echo "gimbal-convert --batch vs scipy_convert.py, $lines mixed lines"
+echo "machine: $(nproc) cores, $cpu_model; load average before: $load_before"
+awk -v n="$lines" -v ours="$best_real" -v ours_cpu="$best_cpu" -v py="$scipy_real" -v py_cpu="$scipy_cpu" 'BEGIN {
+  printf "  %-28s %8.3f s wall %10.0f lines/s   %8.3f s cpu\n", "gimbal-convert (best of 3)", ours, n / ours, ours_cpu
+  printf "  %-28s %8.3f s wall %10.0f lines/s   %8.3f s cpu\n", "scipy 1.10.1, per line", py, n / py, py_cpu
+  printf "  ratio: %.1fx wall, %.1fx cpu (required: 20x wall): %s\n", py / ours, py_cpu / ours_cpu, (py / ours >= 20 ? "met" : "NOT MET")
+}'
+echo "agreement:"
+"$python" "$here/compare.py" "$work/ours.jsonl" "$work/scipy.jsonl"
