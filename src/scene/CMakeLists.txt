@@ -1,5 +1,6 @@
-# gimbal_scene: the demo state (scene.h), its JSON form and, later, the frame
-# description built from it. Depends on the core and nlohmann::json only.
+# gimbal_scene: the demo state (scene.h), its JSON form (scene_json) and the
+# frame description built from it (frame). Depends on the core, GLM and
+# nlohmann::json only. One source per line.
 add_library(gimbal_scene STATIC
   frame.cpp
   scene_json.cpp)

@@ -1,1 +1,14 @@
-# placeholder
+# Unit tests of gimbal_scene's JSON form: exact round trips, every error
+# message, warnings, hostile input (duplicates, deep nesting, size), atomic
+# saving, and every scene shipped in assets/scenes.
+add_executable(gimbal_scene_tests
+  test_scene_assets.cpp
+  test_scene_errors.cpp
+  test_scene_files.cpp
+  test_scene_round_trip.cpp)
+target_link_libraries(gimbal_scene_tests PRIVATE gimbal_scene nlohmann_json::nlohmann_json GTest::gtest_main)
+# Test data by absolute path, never through the working directory.
+target_compile_definitions(gimbal_scene_tests PRIVATE GIMBAL_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+gimbal_warnings(gimbal_scene_tests)
+# The prefix lets `ctest -R scene` select exactly these tests.
+gtest_discover_tests(gimbal_scene_tests TEST_PREFIX "scene." DISCOVERY_TIMEOUT 30)

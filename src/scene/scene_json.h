@@ -1,0 +1,71 @@
+// scene_json.h — the versioned JSON form of a Scene, read and written.
+//
+// The format is documented key by key in docs/scene-format.md. In short: an
+// object whose key "gimbal_lab_scene" holds the format version (1), and every
+// other key optional, defaulting to Scene's own defaults.
+//
+// Reading is strict, because a lecturer should see a wrong scene fail loudly
+// rather than show a silently different picture:
+// - wrong types, non-finite numbers and out-of-range values are errors;
+// - a duplicate key in any object is an error (nlohmann::json would keep the
+//   last one silently, so a separate SAX pass finds them);
+// - unknown keys are warnings, so a file written by a newer minor revision
+//   still loads;
+// - the text is capped at kMaxSceneBytes and the nesting at kMaxSceneDepth,
+//   so hostile input ends in an error, not in memory or stack exhaustion.
+// Every error is one line: "SOURCE: JSON.PATH: problem", for example
+// "scenes/lock.json: euler.deg[1]: expected a finite number ...".
+//
+// Writing is exact: parseScene(sceneToJson(s)) gives back s field for field,
+// doubles included. writeSceneFile replaces a file atomically (temporary file
+// in the same folder, fsync, rename), so a failed save never damages the old
+// file.
+// Depends on the core, nlohmann::json and POSIX file calls.
+#pragma once
+
+#include "core/result.h"
+#include "scene/scene.h"
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gimbal {
+
+// 4 MiB: a scene is a few kilobytes; anything this large is a wrong file or
+// an attack, and is refused before it is parsed.
+inline constexpr std::size_t kMaxSceneBytes = 4u * 1024u * 1024u;
+// The format itself nests three levels deep; 32 leaves room for unknown keys
+// from later revisions while keeping hostile nesting harmless.
+inline constexpr int kMaxSceneDepth = 32;
+// At most this many warnings are listed one by one; the rest are counted in
+// one final line, so a file full of unknown keys cannot flood the terminal.
+inline constexpr std::size_t kMaxSceneWarnings = 20;
+
+struct SceneLoad {
+    Scene scene;
+    std::vector<std::string> warnings;  // one line each, prefixed like errors
+};
+
+// Reads a scene from JSON text. sourceName prefixes every message (usually
+// the file's path); when it is empty, messages start with the JSON path.
+Result<SceneLoad> parseScene(std::string_view jsonText, const std::string& sourceName);
+
+// Reads and parses a scene file. Files over kMaxSceneBytes, folders and
+// unreadable paths are errors naming the path.
+Result<SceneLoad> readSceneFile(const std::string& path);
+
+// The scene as pretty JSON (two-space indent, keys in the documented order,
+// doubles in the shortest form that reads back to the same bits), ending in a
+// newline. Strings that are not valid UTF-8 have the bad bytes replaced by
+// U+FFFD, since JSON cannot hold them.
+std::string sceneToJson(const Scene& scene);
+
+// Saves the scene atomically over path. The value is always true on success.
+// A scene that would not load back (an out-of-range or non-finite value) is
+// refused before anything is written; on any failure the file at path is
+// unchanged and no temporary file is left behind.
+Result<bool> writeSceneFile(const Scene& scene, const std::string& path);
+
+}  // namespace gimbal
