@@ -29,11 +29,17 @@ private:
 };
 
 double angleBetweenMatrices(const glm::dmat3& a, const glm::dmat3& b) {
-    // The rotation angle of aᵀ·b from its trace; for a drifted float matrix,
-    // clamp so a scaled trace still yields an angle.
-    const glm::dmat3 d = glm::transpose(a) * b;
+    // The rotation angle of aᵀ·b, from its antisymmetric part (2·sin θ·axis)
+    // and its trace (1 + 2·cos θ). acos of the trace alone is ill-conditioned
+    // for small angles and reads a drifted matrix's scale as a rotation (1e-5
+    // of shrink gives 2e-3 rad); atan2 of the two parts does neither.
+    const glm::dmat3 d = glm::transpose(a) * b;  // d[column][row]
+    const double sx = d[1][2] - d[2][1];
+    const double sy = d[2][0] - d[0][2];
+    const double sz = d[0][1] - d[1][0];
+    const double s = 0.5 * std::sqrt(sx * sx + sy * sy + sz * sz);
     const double c = 0.5 * (d[0][0] + d[1][1] + d[2][2] - 1.0);
-    return std::acos(std::fmax(-1.0, std::fmin(1.0, c)));
+    return std::atan2(s, c);
 }
 
 }  // namespace
