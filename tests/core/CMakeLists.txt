@@ -15,4 +15,5 @@ target_link_libraries(gimbal_core_tests PRIVATE gimbal_core GTest::gtest_main)
 # For glm/gtx/euler_angles.hpp, which the lock tests compare against.
 target_compile_definitions(gimbal_core_tests PRIVATE GLM_ENABLE_EXPERIMENTAL)
 gimbal_warnings(gimbal_core_tests)
-gtest_discover_tests(gimbal_core_tests DISCOVERY_TIMEOUT 30)
+# Prefixed and labelled so `ctest -L core` (or -R "^core\.") runs exactly these.
+gtest_discover_tests(gimbal_core_tests TEST_PREFIX "core." PROPERTIES LABELS core DISCOVERY_TIMEOUT 30)
