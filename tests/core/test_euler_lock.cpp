@@ -126,18 +126,16 @@ TEST(EulerLockAllSeqs, NearAndAtTheLock) {
     });
 }
 
-// At the lock the whole freedom goes into a1, so a1 is the combination the
-// sequence leaves: for Tait–Bryan intrinsic ABC at a2 = ±90°, R = R_A(a1 ± s·a3)·R_B(a2)
-// for one fixed sign s per sequence; we check the extracted a1 reproduces the
-// rotation and depends on a1 and a3 only through that combination.
+// At the lock a1 and a3 turn the body about the same world axis, so the
+// rotation depends on them only through a1 + a3 or a1 − a3 (which one depends
+// on the sequence and the lock value). Moving both along that invariant
+// direction must leave the extracted angles, with the freedom all in a1, unchanged.
 TEST(EulerLockAllSeqs, AtTheLockOnlyTheCombinationMatters) {
     gimbal_test::forEachSeq([&](const EulerSeq& seq) {
         for (const LockApproach& lock : locksOf(seq)) {
             const glm::dvec3 base(degToRad(10), lock.lockRad, degToRad(30));
             const gimbal::EulerAngles e = gimbal::quatToEuler(seq, gimbal::eulerToQuat(seq, base));
             ASSERT_TRUE(e.gimbalLock) << describe(seq, base);
-            // Moving a1 and a3 by ±d in the direction that keeps the rotation fixed
-            // leaves the extracted angles unchanged.
             bool foundInvariant = false;
             for (double sign : {+1.0, -1.0}) {
                 const glm::dvec3 moved = base + glm::dvec3(degToRad(25), 0.0, sign * degToRad(25));
