@@ -5,8 +5,8 @@
 #
 # Builds gimbal-convert in Release (build-rel/ unless GIMBAL_BENCH_BUILD says
 # otherwise), writes N mixed input lines (make_input.py, default 100000),
-# times both tools on them in this one run (ours: best of 3, the baseline:
-# once), prints seconds, lines/s and the ratio, then checks that the two
+# times both tools on them in this one run (the fastest of 5 runs of ours and
+# of 2 of the baseline), prints seconds, lines/s and the ratio, then checks that the two
 # outputs agree (compare.py). Wall-clock ratio is the requirement; the CPU
 # (user + sys) ratio is printed too, because other work on a shared machine
 # slows both tools' wall clock unevenly.
@@ -45,23 +45,32 @@ measure() {
   awk '{ printf "%s %.3f\n", $1, $2 + $3 }' "$work/time"
 }
 
-best_real=""
-best_cpu=""
-for run in 1 2 3; do
-  read -r real cpu < <(measure "$work/ours.jsonl" "$tool" --batch)
-  if [ -z "$best_real" ] || awk -v a="$real" -v b="$best_real" 'BEGIN { exit !(a < b) }'; then
-    best_real=$real
-    best_cpu=$cpu
-  fi
-done
-read -r scipy_real scipy_cpu < <(measure "$work/scipy.jsonl" "$python" "$here/scipy_convert.py")
+# The fastest of several runs of each tool: on a shared machine the minimum
+# is the run least slowed by others.
+fastest() {
+  local runs=$1 output=$2 best_real="" best_cpu="" real cpu
+  shift 2
+  for _ in $(seq "$runs"); do
+    read -r real cpu < <(measure "$output" "$@")
+    if [ -z "$best_real" ] || awk -v a="$real" -v b="$best_real" 'BEGIN { exit !(a < b) }'; then
+      best_real=$real
+      best_cpu=$cpu
+    fi
+  done
+  echo "$best_real $best_cpu"
+}
+
+read -r best_real best_cpu < <(fastest 5 "$work/ours.jsonl" "$tool" --batch)
+read -r scipy_real scipy_cpu < <(fastest 2 "$work/scipy.jsonl" "$python" "$here/scipy_convert.py")
+# measure() reports a failed run and prints nothing from its subshell.
+if [ -z "${best_real:-}" ] || [ -z "${scipy_real:-}" ]; then exit 1; fi
 
 cpu_model=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
 echo "gimbal-convert --batch vs scipy_convert.py, $lines mixed lines"
 echo "machine: $(nproc) cores, $cpu_model; load average before: $load_before"
 awk -v n="$lines" -v ours="$best_real" -v ours_cpu="$best_cpu" -v py="$scipy_real" -v py_cpu="$scipy_cpu" 'BEGIN {
-  printf "  %-28s %8.3f s wall %10.0f lines/s   %8.3f s cpu\n", "gimbal-convert (best of 3)", ours, n / ours, ours_cpu
-  printf "  %-28s %8.3f s wall %10.0f lines/s   %8.3f s cpu\n", "scipy 1.10.1, per line", py, n / py, py_cpu
+  printf "  %-28s %8.3f s wall %10.0f lines/s   %8.3f s cpu\n", "gimbal-convert (best of 5)", ours, n / ours, ours_cpu
+  printf "  %-28s %8.3f s wall %10.0f lines/s   %8.3f s cpu\n", "scipy 1.10.1 (best of 2)", py, n / py, py_cpu
   printf "  ratio: %.1fx wall, %.1fx cpu (required: 20x wall): %s\n", py / ours, py_cpu / ours_cpu, (py / ours >= 20 ? "met" : "NOT MET")
 }'
 echo "agreement:"
