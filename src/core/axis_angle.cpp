@@ -32,8 +32,8 @@ glm::dvec3 toRotationVector(const Quat& unitQ) {
 Quat quatFromRotationVector(const glm::dvec3& rotationVectorRad) {
     const double angle = glm::length(rotationVectorRad);
     const double half = 0.5 * angle;
-    // sin(θ/2)/θ, by its Taylor series below 1e-4 rad where the quotient would
-    // lose digits (the next term, θ⁴/3840, is below 1e-19 there).
+    // sin(θ/2)/θ, by its Taylor series below 1e-4 rad, which also covers θ = 0
+    // where the quotient is 0/0 (the next term, θ⁴/3840, is below 1e-19 there).
     const double sinHalfOverAngle =
         angle < 1e-4 ? 0.5 - angle * angle / 48.0 : std::sin(half) / angle;
     const glm::dvec3 v = rotationVectorRad * sinHalfOverAngle;

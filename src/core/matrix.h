@@ -21,8 +21,10 @@ double maxOrthogonalityError(const glm::dmat3& m);  // max |(MᵀM − I)ᵢⱼ|
 bool isFinite(const glm::dmat3& m);
 
 // Checks that m is a proper rotation within kRotationMatrixTolerance (finite,
-// orthonormal columns, det > 0; a reflection is not a rotation) and returns the
-// nearest exact rotation. The error names what failed.
+// orthonormal columns, det > 0; a reflection is not a rotation) and returns an
+// exact rotation within O(tolerance) of it (the rotation of its normalised
+// Shepperd quaternion; not the polar-decomposition nearest one, which differs
+// by the same order). The error names what failed.
 Result<glm::dmat3> asRotation(const glm::dmat3& m, double tolerance = kRotationMatrixTolerance);
 
 // Classical Gram–Schmidt on the columns: x, then y against x, z = x × y.

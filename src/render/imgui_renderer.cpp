@@ -65,6 +65,7 @@ void ImGuiRenderer::render(ImDrawData* drawData, int framebufferWidth, int frame
     glUseProgram(program_.id());
     glUniformMatrix4fv(projectionLocation_, 1, GL_FALSE, projection);
     glBindVertexArray(vao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());  // not part of the VAO's state
     glActiveTexture(GL_TEXTURE0);
 
     const ImVec2 scale = drawData->FramebufferScale;

@@ -91,15 +91,15 @@ glm::vec3 ringNormal(int k, const LockAnalysis& lock) {
     }
 }
 
-void addRings(const Scene& scene, const LockAnalysis& lock, float warning, ViewDescription& view) {
+void addRings(const LockAnalysis& lock, float warning, ViewDescription& view) {
     constexpr MeshKind kRings[3] = {MeshKind::RingOuter, MeshKind::RingMiddle, MeshKind::RingInner};
     constexpr float kStandLength = 0.16f;
     for (int k = 0; k < 3; ++k) {
         const GimbalRing& ring = lock.rings[static_cast<std::size_t>(k)];
         const glm::mat3 frame(ring.frame);
         glm::vec4 color = axisColor(ring.axis);
-        // The outer and inner rings are the two whose axes meet at the lock.
-        if (k != 1) color = mix(color, warningColor(), warning);
+        // The outer and middle rings are the two that fall into one plane.
+        if (k != 2) color = mix(color, warningColor(), warning);
         view.items.push_back({kRings[k], placed(frame * frameAlong(ringNormal(k, lock)), glm::vec3(0.0f),
                                                 glm::vec3(1.0f)),
                               color});
@@ -108,11 +108,14 @@ void addRings(const Scene& scene, const LockAnalysis& lock, float warning, ViewD
         const glm::vec3 axis = glm::normalize(glm::vec3(ring.axisWorld));
         const float inner = kRingRadius[k];
         const float outer = k == 0 ? kRingRadius[0] + kStandLength : kRingRadius[k - 1];
+        // The outer ring's stand and the inner ring's pins are the two axes
+        // that line up at the lock.
+        const glm::vec4 pinColor = k != 1 ? mix(axisColor(ring.axis), warningColor(), warning) : axisColor(ring.axis);
         for (float side : {1.0f, -1.0f}) {
             view.items.push_back({MeshKind::Pin,
                                   placed(frameAlong(side * axis), side * axis * (inner - kRingTubeRadius),
                                          glm::vec3(1.0f, 1.0f, outer - inner + 2.0f * kRingTubeRadius)),
-                                  axisColor(ring.axis)});
+                                  pinColor});
             if (k == 0) {
                 view.items.push_back({MeshKind::Sphere,
                                       placed(glm::mat3(1.0f), side * axis * outer, glm::vec3(0.06f)),
@@ -122,7 +125,6 @@ void addRings(const Scene& scene, const LockAnalysis& lock, float warning, ViewD
         const glm::vec3 labelAt = axis * (kRingRadius[0] + kStandLength + 0.12f);
         if (k == 0) view.labels.push_back({labelAt, axisName(ring.axis), axisColor(ring.axis)});
     }
-    (void)scene;
 }
 
 std::string lockSentence(const EulerSeq& seq, const LockAnalysis& lock, double distanceDeg, double a2Deg) {
@@ -133,8 +135,8 @@ std::string lockSentence(const EulerSeq& seq, const LockAnalysis& lock, double d
     const char* innerName = seq.isIntrinsic() ? kAngleNames[2] : kAngleNames[0];
     if (lock.atLock) {
         return std::string(kAngleNames[1]) + " = " + degrees(a2Deg) + ": the inner ring's axis (" + inner +
-               ") lies along the outer ring's (" + outer + "); " + outerName + " and " + innerName +
-               " now turn the sword about the same axis.";
+               ") lies along the outer ring's (" + outer + ") and two rings share one plane; " + outerName +
+               " and " + innerName + " now turn the sword about the same axis.";
     }
     if (distanceDeg < 15.0) {
         return std::string(kAngleNames[1]) + " is " + degrees(distanceDeg) + " from the lock: " + outerName +
@@ -154,12 +156,12 @@ void describeEulerView(const Scene& scene, const glm::dvec3& anglesDeg, ViewDesc
     view.atLock = lock.atLock;
     view.showLockMeter = scene.view.showLockMeter;
     const float warning = scene.view.showLockMeter ? lockWarningWeight(view.lockDistanceDeg) : 0.0f;
-    if (scene.view.showRings) addRings(scene, lock, warning, view);
+    if (scene.view.showRings) addRings(lock, warning, view);
 
     // At (and very near) the lock: the direction no slider can turn about.
     if (scene.view.showLostDirection && view.lockDistanceDeg < 10.0) {
         const glm::vec3 lost = glm::vec3(lock.lostDirectionWorld);
-        const float length = kRingRadius[0] + 0.45f;
+        const float length = kRingRadius[0] + 0.3f;
         const glm::vec4 color(0.95f, 0.35f, 0.85f, 1.0f);
         for (float side : {1.0f, -1.0f}) {
             view.items.push_back({MeshKind::Arrow,

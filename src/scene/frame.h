@@ -30,8 +30,8 @@ enum class MeshKind { Body, RingOuter, RingMiddle, RingInner, Pin, Arrow, Sphere
 // Sizes shared by the frame description and the renderer's meshes, in sword
 // lengths (the sword reaches from −0.3 to 1.0 along its x-axis).
 inline constexpr float kRingRadius[3] = {1.58f, 1.36f, 1.14f};  // outer, middle, inner
-inline constexpr float kRingTubeRadius = 0.035f;
-inline constexpr float kPinRadius = 0.024f;
+inline constexpr float kRingTubeRadius = 0.04f;
+inline constexpr float kPinRadius = 0.03f;
 
 struct DrawItem {
     MeshKind mesh = MeshKind::Body;

@@ -23,8 +23,8 @@ enum class SliderAxes { World, Body };
 
 struct Camera {
     double yawDeg = 35.0;     // about the world z-axis (z is up on screen)
-    double pitchDeg = 20.0;   // elevation above the xy-plane, in (−90°, 90°)
-    double distance = 7.5;    // from the pivot, in sword lengths
+    double pitchDeg = 25.0;   // elevation above the xy-plane, in [−89°, 89°]
+    double distance = 8.0;    // from the pivot, in sword lengths
     double fovDeg = 30.0;     // field of view across the shorter side of a view
 };
 

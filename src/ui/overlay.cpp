@@ -36,9 +36,8 @@ bool project(const ViewDescription& view, const glm::vec3& world, ImVec2& out) {
     return true;
 }
 
-void drawAxesGizmo(ImDrawList* list, const ViewDescription& view, const UiFonts& fonts, float s) {
-    const ImVec2 origin(static_cast<float>(view.viewport.x) + 46.0f * s,
-                        static_cast<float>(view.viewport.y + view.viewport.w) - 46.0f * s);
+void drawAxesGizmo(ImDrawList* list, const ViewDescription& view, const UiFonts& fonts, float s, float bottom) {
+    const ImVec2 origin(static_cast<float>(view.viewport.x) + 46.0f * s, bottom - 46.0f * s);
     const glm::mat3 rotation(view.view);
     std::array<int, 3> order{0, 1, 2};
     // Far axes first, so the nearest is drawn on top.
@@ -79,7 +78,8 @@ void drawLockMeter(ImDrawList* list, const ViewDescription& view, const UiFonts&
          view.atLock ? toColor(locked) : kText, status);
 }
 
-void drawView(ImDrawList* list, const ViewDescription& view, const UiFonts& fonts, float s) {
+// `bottom`: the lowest y free for this view's marks (above the caption).
+void drawView(ImDrawList* list, const ViewDescription& view, const UiFonts& fonts, float s, float bottom) {
     const ImVec2 corner(static_cast<float>(view.viewport.x) + 16.0f * s, static_cast<float>(view.viewport.y) + 12.0f * s);
     text(list, fonts.heading, 21.0f * s, corner, kText, view.heading);
     float y = corner.y + 28.0f * s;
@@ -89,24 +89,32 @@ void drawView(ImDrawList* list, const ViewDescription& view, const UiFonts& font
     }
     for (const Label& label : view.labels) {
         ImVec2 at;
-        if (project(view, label.positionWorld, at))
-            text(list, fonts.body, 16.0f * s, ImVec2(at.x - 6.0f * s, at.y - 9.0f * s), toColor(label.color), label.text);
+        if (!project(view, label.positionWorld, at)) continue;
+        // Keep labels inside the view, clear of the heading and the caption.
+        const ImVec2 size = fonts.body->CalcTextSizeA(16.0f * s, FLT_MAX, 0.0f, label.text.c_str());
+        const float left = static_cast<float>(view.viewport.x) + 6.0f * s;
+        const float right = static_cast<float>(view.viewport.x + view.viewport.z) - size.x - 6.0f * s;
+        at.x = std::clamp(at.x - 6.0f * s, left, std::max(left, right));
+        at.y = std::clamp(at.y - 9.0f * s, y + 4.0f * s, std::max(y + 4.0f * s, bottom - size.y - 4.0f * s));
+        text(list, fonts.body, 16.0f * s, at, toColor(label.color), label.text);
     }
     if (view.showLockMeter) drawLockMeter(list, view, fonts, s);
     if (!view.lockSentence.empty()) {
-        const float wrap = static_cast<float>(view.viewport.z) - 32.0f * s;
+        const float wrap = static_cast<float>(view.viewport.z) - 116.0f * s;
         const ImVec2 size = fonts.body->CalcTextSizeA(17.0f * s, FLT_MAX, wrap, view.lockSentence.c_str());
-        const ImVec2 at(corner.x, static_cast<float>(view.viewport.y + view.viewport.w) - size.y - 84.0f * s);
+        const ImVec2 at(corner.x + 84.0f * s, bottom - size.y - 10.0f * s);
         text(list, fonts.body, 17.0f * s, at, toColor(view.atLock ? glm::vec4(1.0f, 0.55f, 0.35f, 1.0f) : warningColor()),
              view.lockSentence, wrap);
     }
-    drawAxesGizmo(list, view, fonts, s);
+    drawAxesGizmo(list, view, fonts, s, bottom);
 }
 
-void drawCaption(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float s) {
-    if (frame.title.empty() && frame.caption.empty()) return;
+// Draws the title and caption centred at the bottom of the views; returns the
+// top of the box (or the views' bottom when there is nothing to show).
+float drawCaption(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float s) {
     const float bottom = static_cast<float>(frame.euler.viewport.y + frame.euler.viewport.w);
-    const float wrap = static_cast<float>(frame.width) * 0.62f;
+    if (frame.title.empty() && frame.caption.empty()) return bottom;
+    const float wrap = static_cast<float>(frame.width) - 60.0f * s;
     const std::string line = frame.title.empty() ? frame.caption
                              : frame.caption.empty() ? frame.title
                                                      : frame.title + " — " + frame.caption;
@@ -115,6 +123,7 @@ void drawCaption(ImDrawList* list, const FrameDescription& frame, const UiFonts&
     list->AddRectFilled(ImVec2(at.x - 10.0f * s, at.y - 6.0f * s), ImVec2(at.x + size.x + 10.0f * s, at.y + size.y + 6.0f * s),
                         IM_COL32(10, 12, 18, 170), 5.0f * s);
     text(list, fonts.body, 17.0f * s, at, kText, line, wrap);
+    return at.y - 6.0f * s;
 }
 
 }  // namespace
@@ -126,9 +135,9 @@ void drawOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiSc
     list->AddLine(ImVec2(split, static_cast<float>(frame.quat.viewport.y)),
                   ImVec2(split, static_cast<float>(frame.quat.viewport.y + frame.quat.viewport.w)),
                   IM_COL32(255, 255, 255, 40), 1.0f);
-    drawView(list, frame.euler, fonts, uiScale);
-    drawView(list, frame.quat, fonts, uiScale);
-    drawCaption(list, frame, fonts, uiScale);
+    const float captionTop = drawCaption(list, frame, fonts, uiScale);
+    drawView(list, frame.euler, fonts, uiScale, captionTop);
+    drawView(list, frame.quat, fonts, uiScale, captionTop);
 }
 
 }  // namespace gimbal
