@@ -24,9 +24,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/euler_angles.hpp>
@@ -57,9 +59,15 @@ void cycled(benchmark::State& state, Op op) {
     state.SetItemsProcessed(state.iterations());
 }
 
+// The fastest repetition. On a shared machine other jobs only ever add time,
+// so with many short, randomly interleaved repetitions the minimum is the
+// estimate least disturbed by them; run-core.sh reports it beside the median.
+double fastest(const std::vector<double>& values) { return *std::min_element(values.begin(), values.end()); }
+
 template <class Op>
 void add(const std::string& name, Op op) {
-    benchmark::RegisterBenchmark(name.c_str(), [op](benchmark::State& state) { cycled(state, op); });
+    benchmark::RegisterBenchmark(name.c_str(), [op](benchmark::State& state) { cycled(state, op); })
+        ->ComputeStatistics("min", fastest);
 }
 
 void registerAll() {
@@ -126,22 +134,22 @@ void registerAll() {
             [&in, seq](std::size_t n) { return quatToEuler(seq, in.quats[n]); });
         add(std::string("QuatToEulerSeq/proto-wrap-once/") + name,
             [&in, seq](std::size_t n) { return proto::quatToEulerWrapOnce(seq, in.quats[n]); });
-        add(std::string("QuatToEulerSeq/proto-asin-middle/") + name,
-            [&in, seq](std::size_t n) { return proto::quatToEulerAsinMiddle(seq, in.quats[n]); });
+        add(std::string("QuatToEulerSeq/proto-atan-middle/") + name,
+            [&in, seq](std::size_t n) { return proto::quatToEulerAtanMiddle(seq, in.quats[n]); });
     }
 
     // Prototypes of the changes recommended in docs/performance.md.
-    add("QuatToEuler/proto-wrap-once/double",
-        [&in, xyzExtrinsic](std::size_t n) { return proto::quatToEulerWrapOnce(xyzExtrinsic, in.quats[n]); });
-    add("QuatToEuler/proto-asin-middle/double",
-        [&in, xyzExtrinsic](std::size_t n) { return proto::quatToEulerAsinMiddle(xyzExtrinsic, in.quats[n]); });
-    add("QuatToEuler/proto-asin-all/double",
-        [&in, xyzExtrinsic](std::size_t n) { return proto::quatToEulerAsinAll(xyzExtrinsic, in.quats[n]); });
+    add("QuatToEuler/proto-wrap-once/double", [&in, xyzExtrinsic](std::size_t n) {
+        return proto::quatToEulerWrapOnce(xyzExtrinsic, in.quats[n]);
+    });
+    add("QuatToEuler/proto-atan-middle/double", [&in, xyzExtrinsic](std::size_t n) {
+        return proto::quatToEulerAtanMiddle(xyzExtrinsic, in.quats[n]);
+    });
     add("MatrixToEuler/proto-wrap-once-recip/double", [&in, xyzIntrinsic](std::size_t n) {
         return proto::matrixToEulerWrapOnce(xyzIntrinsic, in.matrices[n]);
     });
-    add("MatrixToEuler/proto-asin-middle-recip/double", [&in, xyzIntrinsic](std::size_t n) {
-        return proto::matrixToEulerAsinMiddle(xyzIntrinsic, in.matrices[n]);
+    add("MatrixToEuler/proto-atan-middle-recip/double", [&in, xyzIntrinsic](std::size_t n) {
+        return proto::matrixToEulerAtanMiddle(xyzIntrinsic, in.matrices[n]);
     });
     add("MatrixToQuat/proto-recip/double",
         [&in](std::size_t n) { return proto::matrixToQuatReciprocal(in.matrices[n]); });
@@ -162,7 +170,8 @@ void registerAll() {
     add("Libm/asin", [&in](std::size_t n) { return std::asin(in.quats[n].x); });
     add("Libm/acos", [&in](std::size_t n) { return std::acos(in.quats[n].x); });
     add("Libm/sqrt", [&in](std::size_t n) { return std::sqrt(in.t[n]); });
-    add("Libm/remainder(x,2pi)", [&in](std::size_t n) { return std::remainder(3.0 * in.anglesRad[n].x, 2.0 * kPi); });
+    add("Libm/remainder(x,2pi)",
+        [&in](std::size_t n) { return std::remainder(3.0 * in.anglesRad[n].x, 2.0 * kPi); });
     add("Libm/divide", [&in](std::size_t n) { return in.quats[n].x / in.t[n]; });
 }
 

@@ -87,10 +87,9 @@ bool checkEquivalence() {
     // The prototypes against the core functions they would replace; same
     // sign conventions, so quaternions are compared component-wise.
     Worst protoWrapOnce{"proto quatToEulerWrapOnce, 24 seqs [rad]", kDoubleTolerance};
-    Worst protoAsinMiddle{"proto quatToEulerAsinMiddle, 24 seqs [rad]", kDoubleTolerance};
-    Worst protoAsinAll{"proto quatToEulerAsinAll, 24 seqs [rad]", kDoubleTolerance};
+    Worst protoAtanMiddle{"proto quatToEulerAtanMiddle, 24 seqs [rad]", kDoubleTolerance};
     Worst protoMatrixEuler{"proto matrixToEulerWrapOnce, 24 seqs [rad]", kDoubleTolerance};
-    Worst protoMatrixEulerAsin{"proto matrixToEulerAsinMiddle, 24 seqs [rad]", kDoubleTolerance};
+    Worst protoMatrixEulerAtan{"proto matrixToEulerAtanMiddle, 24 seqs [rad]", kDoubleTolerance};
     Worst protoMatrixQuat{"proto matrixToQuatReciprocal |q - q_core|", kDoubleTolerance};
     Worst protoSlerp{"proto slerpOneSin |q - q_core|", kDoubleTolerance};
     Worst protoSlerpAsin{"proto slerpOneSinAsin |q - q_core|", kDoubleTolerance};
@@ -139,24 +138,38 @@ bool checkEquivalence() {
         for (const EulerSeq& seq : EulerSeq::all()) {
             const glm::dvec3 core = quatToEuler(seq, q).anglesRad;
             protoWrapOnce.update(maxAngleDifference(core, proto::quatToEulerWrapOnce(seq, q).anglesRad));
-            protoAsinMiddle.update(maxAngleDifference(core, proto::quatToEulerAsinMiddle(seq, q).anglesRad));
-            protoAsinAll.update(maxAngleDifference(core, proto::quatToEulerAsinAll(seq, q).anglesRad));
+            protoAtanMiddle.update(maxAngleDifference(core, proto::quatToEulerAtanMiddle(seq, q).anglesRad));
             const glm::dvec3 coreM = matrixToEuler(seq, m).anglesRad;
             protoMatrixEuler.update(maxAngleDifference(coreM, proto::matrixToEulerWrapOnce(seq, m).anglesRad));
-            protoMatrixEulerAsin.update(
-                maxAngleDifference(coreM, proto::matrixToEulerAsinMiddle(seq, m).anglesRad));
+            protoMatrixEulerAtan.update(
+                maxAngleDifference(coreM, proto::matrixToEulerAtanMiddle(seq, m).anglesRad));
         }
         protoMatrixQuat.update(quatDifference(matrixToQuat(m), proto::matrixToQuatReciprocal(m)));
         protoSlerp.update(quatDifference(slerpCore, proto::slerpOneSin(q, qB, in.t[n])));
         protoSlerpAsin.update(quatDifference(slerpCore, proto::slerpOneSinAsin(q, qB, in.t[n])));
     }
 
+    // Nearly equal keyframes, where the core's SLERP is built to stay exact:
+    // the prototypes must too (their Ω comes from the same chords).
+    Worst protoSlerpClose{"proto slerpOneSin, keyframes 1e-2..1e-12 apart", kDoubleTolerance};
+    Worst protoSlerpAsinClose{"proto slerpOneSinAsin, keyframes 1e-2..1e-12 apart", kDoubleTolerance};
+    for (std::size_t n = 0; n < 256; ++n) {
+        for (int exponent = 2; exponent <= 12; ++exponent) {
+            const double apartRad = std::pow(10.0, -exponent);
+            const Quat& q = in.quats[n];
+            const Quat qB = q * quatAbout(Axis::Y, apartRad);
+            const Quat core = slerp(q, qB, in.t[n]);
+            protoSlerpClose.update(quatDifference(core, proto::slerpOneSin(q, qB, in.t[n])));
+            protoSlerpAsinClose.update(quatDifference(core, proto::slerpOneSinAsin(q, qB, in.t[n])));
+        }
+    }
+
     bool allOk = true;
     for (const Worst* w : {&eulerToQuatD, &eulerToQuatF, &eulerToMatrixD, &eulerToMatrixF, &quatToEulerD,
                            &quatToEulerF, &matrixToEulerD, &matrixToEulerF, &quatToMatrixD, &quatToMatrixF,
-                           &matrixToQuatD, &matrixToQuatF, &slerpD, &slerpF, &protoWrapOnce, &protoAsinMiddle,
-                           &protoAsinAll, &protoMatrixEuler, &protoMatrixEulerAsin, &protoMatrixQuat,
-                           &protoSlerp, &protoSlerpAsin}) {
+                           &matrixToQuatD, &matrixToQuatF, &slerpD, &slerpF, &protoWrapOnce, &protoAtanMiddle,
+                           &protoMatrixEuler, &protoMatrixEulerAtan, &protoMatrixQuat,
+                           &protoSlerp, &protoSlerpAsin, &protoSlerpClose, &protoSlerpAsinClose}) {
         const bool ok = w->value <= w->tolerance;
         std::fprintf(stderr, "check %-52s worst %9.3g (limit %.0e) %s\n", w->what, w->value, w->tolerance,
                      ok ? "ok" : "MISMATCH");

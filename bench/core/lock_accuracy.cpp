@@ -56,7 +56,9 @@ struct Method {
 // The angle between two rotations given as matrices, through their
 // quaternions (Shepperd's method stays accurate for nearly equal rotations,
 // where acos((trace − 1)/2) does not).
-double matrixAngle(const glm::dmat3& a, const glm::dmat3& b) { return angleBetween(matrixToQuat(a), matrixToQuat(b)); }
+double matrixAngle(const glm::dmat3& a, const glm::dmat3& b) {
+    return angleBetween(matrixToQuat(a), matrixToQuat(b));
+}
 
 std::vector<Method> methods() {
     const EulerSeq xyz = *EulerSeq::parse("xyz");
@@ -92,17 +94,13 @@ std::vector<Method> methods() {
              const glm::mat4 m(glm::dmat4(quatToMatrix(s.xyzIntrinsic)));
              glm::vec3 a;
              glm::extractEulerAngleXYZ(m, a.x, a.y, a.z);
-             return matrixAngle(glm::dmat3(glm::mat3(m)), glm::dmat3(glm::mat3(glm::eulerAngleXYZ(a.x, a.y, a.z))));
+             const glm::mat3 recomposed(glm::eulerAngleXYZ(a.x, a.y, a.z));
+             return matrixAngle(glm::dmat3(glm::mat3(m)), glm::dmat3(recomposed));
          }},
-        {"proto quatToEulerAsinMiddle xyz",
+        {"proto quatToEulerAtanMiddle xyz",
          [xyz](const Sample& s) {
              return angleBetween(s.xyzExtrinsic,
-                                 eulerToQuat(xyz, proto::quatToEulerAsinMiddle(xyz, s.xyzExtrinsic).anglesRad));
-         }},
-        {"proto quatToEulerAsinAll xyz",
-         [xyz](const Sample& s) {
-             return angleBetween(s.xyzExtrinsic,
-                                 eulerToQuat(xyz, proto::quatToEulerAsinAll(xyz, s.xyzExtrinsic).anglesRad));
+                                 eulerToQuat(xyz, proto::quatToEulerAtanMiddle(xyz, s.xyzExtrinsic).anglesRad));
          }},
     };
 }

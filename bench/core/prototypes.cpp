@@ -8,36 +8,15 @@ namespace gimbal::bench::proto {
 
 namespace {
 
-// Which angle functions the extraction uses. Atan2 is the core's method;
-// the others replace some of its three atan2 calls by one asin each
-// (glibc 2.36's atan2 costs about four of its asin: Libm/* rows).
+// How the extraction computes its middle angle e2 = 2·atan2(√B, √A), with
+// A = a² + b², B = c² + d².
 enum class Method {
-    Atan2,       // the core
-    AsinMiddle,  // a2 from asin, a1 and a3 still from atan2
-    AsinAll,     // all three from asin
+    Atan2,  // the core: two square roots and an atan2
+    Atan,   // 2·atan(√(B/A)): one division, one square root and an atan, which
+            // glibc computes faster than atan2 (Libm/* rows). B/A is exact to an
+            // ulp and atan is well conditioned on all of [0, ∞], so accuracy is
+            // kept up to the lock, where A → 0 gives atan(∞) = π/2 exactly.
 };
-
-// atan2(√b2, √a2) for a2, b2 ≥ 0, a2 + b2 > 0: the angle in [0, π/2] of the
-// point (√a2, √b2). asin takes the smaller of the two coordinates over the
-// radius, at most √2/2, where it is well conditioned (error within a few ulps
-// of the angle); the larger angle is π/2 minus it. Written as selects, not
-// branches, because random rotations make the choice unpredictable.
-double quarterAngle(double a2, double b2) {
-    const double phi = std::asin(std::sqrt(std::fmin(a2, b2) / (a2 + b2)));
-    return b2 <= a2 ? phi : 0.5 * kPi - phi;
-}
-
-// atan2(y, x) through quarterAngle, with atan2's quadrants and signs.
-// (0, 0) is handed to atan2 itself; it occurs only at the lock, whose path
-// discards a1 and a3 anyway.
-double atan2ViaAsin(double y, double x) {
-    const double x2 = x * x;
-    const double y2 = y * y;
-    if (x2 + y2 == 0.0) return std::atan2(y, x);
-    const double firstQuadrant = quarterAngle(x2, y2);
-    const double upperHalf = std::signbit(x) ? kPi - firstQuadrant : firstQuadrant;
-    return std::copysign(upperHalf, y);
-}
 
 // Copied from src/core/euler.cpp (file-local there), so that each prototype
 // differs from the core only in what `method` selects.
@@ -58,19 +37,14 @@ glm::dvec3 extrinsicAnglesFromQuat(int i, int j, int kSeq, const Quat& q) {
         c = q[j] + q.w;
         d = q[k] * sign - q[i];
     }
-    double e2, halfSum, halfDiff;
+    double e2;
     if constexpr (method == Method::Atan2) {
         e2 = 2.0 * std::atan2(std::sqrt(c * c + d * d), std::sqrt(a * a + b * b));
     } else {
-        e2 = 2.0 * quarterAngle(a * a + b * b, c * c + d * d);
+        e2 = 2.0 * std::atan(std::sqrt((c * c + d * d) / (a * a + b * b)));
     }
-    if constexpr (method == Method::AsinAll) {
-        halfSum = atan2ViaAsin(b, a);
-        halfDiff = atan2ViaAsin(d, c);
-    } else {
-        halfSum = std::atan2(b, a);
-        halfDiff = std::atan2(d, c);
-    }
+    const double halfSum = std::atan2(b, a);
+    const double halfDiff = std::atan2(d, c);
     glm::dvec3 angles(halfSum - halfDiff, e2, halfSum + halfDiff);
     if (!proper) {
         angles.z *= sign;
@@ -151,20 +125,16 @@ EulerAngles quatToEulerWrapOnce(const EulerSeq& seq, const Quat& unitQ) {
     return quatToEulerWith<Method::Atan2>(seq, unitQ);
 }
 
-EulerAngles quatToEulerAsinMiddle(const EulerSeq& seq, const Quat& unitQ) {
-    return quatToEulerWith<Method::AsinMiddle>(seq, unitQ);
-}
-
-EulerAngles quatToEulerAsinAll(const EulerSeq& seq, const Quat& unitQ) {
-    return quatToEulerWith<Method::AsinAll>(seq, unitQ);
+EulerAngles quatToEulerAtanMiddle(const EulerSeq& seq, const Quat& unitQ) {
+    return quatToEulerWith<Method::Atan>(seq, unitQ);
 }
 
 EulerAngles matrixToEulerWrapOnce(const EulerSeq& seq, const glm::dmat3& rotation) {
     return quatToEulerWrapOnce(seq, matrixToQuatReciprocal(rotation));
 }
 
-EulerAngles matrixToEulerAsinMiddle(const EulerSeq& seq, const glm::dmat3& rotation) {
-    return quatToEulerAsinMiddle(seq, matrixToQuatReciprocal(rotation));
+EulerAngles matrixToEulerAtanMiddle(const EulerSeq& seq, const glm::dmat3& rotation) {
+    return quatToEulerAtanMiddle(seq, matrixToQuatReciprocal(rotation));
 }
 
 Quat slerpOneSin(const Quat& q0, const Quat& q1, double t) {

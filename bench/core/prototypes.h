@@ -15,16 +15,12 @@ namespace gimbal::bench::proto {
 // by one conditional ±2π: the angles leave the extraction in [−2π, 2π], so one
 // step always suffices. The lock path is unchanged.
 EulerAngles quatToEulerWrapOnce(const EulerSeq& seq, const Quat& unitQ);
-// quatToEulerWrapOnce with a2 = 2·atan2(√B, √A) (A = a² + b², B = c² + d²
-// in the core's notation) taken as asin of the smaller of √A, √B over the
-// radius (at most √2/2, well conditioned) or π/2 minus it: one asin instead
-// of one atan2.
-EulerAngles quatToEulerAsinMiddle(const EulerSeq& seq, const Quat& unitQ);
-// quatToEulerAsinMiddle with a1 and a3 through the same asin-based atan2.
-EulerAngles quatToEulerAsinAll(const EulerSeq& seq, const Quat& unitQ);
+// quatToEulerWrapOnce with the middle angle from one atan of a quotient
+// instead of an atan2 of two square roots (see Method in prototypes.cpp).
+EulerAngles quatToEulerAtanMiddle(const EulerSeq& seq, const Quat& unitQ);
 // matrixToEuler = matrixToQuatReciprocal, then the quatToEuler prototype.
 EulerAngles matrixToEulerWrapOnce(const EulerSeq& seq, const glm::dmat3& rotation);
-EulerAngles matrixToEulerAsinMiddle(const EulerSeq& seq, const glm::dmat3& rotation);
+EulerAngles matrixToEulerAtanMiddle(const EulerSeq& seq, const glm::dmat3& rotation);
 
 // slerp computing sin Ω once, from the two chords it already has
 // (sin Ω = ‖q1 − q0‖·‖q1 + q0‖ / 2), instead of in each of two sinRatio calls:
