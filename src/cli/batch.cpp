@@ -28,14 +28,6 @@ constexpr std::size_t kFlushBytes = std::size_t{256} << 10;
 
 constexpr const char* kInputKinds = "euler, quat, matrix, axis_angle, rotvec";
 
-std::string cutMessage(std::string text, std::size_t maxBytes) {
-    if (text.size() <= maxBytes) return text;
-    std::size_t cut = maxBytes;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
-    text.resize(cut);
-    return text + "...";
-}
-
 // Builds the DOM like nlohmann's own parser, but knows where it is, so it can
 // name the field of a number that overflows (nlohmann's message does not), and
 // it refuses duplicate keys (nlohmann keeps the last) and deep nesting.
@@ -44,13 +36,13 @@ public:
     Json root;
     std::string problem;
 
-    bool null() override { return add(nullptr) != nullptr; }
-    bool boolean(bool value) override { return add(value) != nullptr; }
-    bool number_integer(number_integer_t value) override { return add(value) != nullptr; }
-    bool number_unsigned(number_unsigned_t value) override { return add(value) != nullptr; }
-    bool number_float(number_float_t value, const string_t&) override { return add(value) != nullptr; }
-    bool string(string_t& value) override { return add(std::move(value)) != nullptr; }
-    bool binary(binary_t& value) override { return add(std::move(value)) != nullptr; }
+    bool null() override { return add(nullptr); }
+    bool boolean(bool value) override { return add(value); }
+    bool number_integer(number_integer_t value) override { return add(value); }
+    bool number_unsigned(number_unsigned_t value) override { return add(value); }
+    bool number_float(number_float_t value, const string_t&) override { return add(value); }
+    bool string(string_t& value) override { return add(std::move(value)); }
+    bool binary(binary_t& value) override { return add(std::move(value)); }
     bool start_object(std::size_t) override { return open(Json::object()); }
     bool start_array(std::size_t) override { return open(Json::array()); }
     bool end_object() override { return close(); }
@@ -68,7 +60,7 @@ public:
 
     bool parse_error(std::size_t, const std::string& lastToken, const nlohmann::json::exception& error) override {
         if (error.id == 406) {
-            problem = valuePath() + ": " + cutMessage(lastToken, 40) + " overflows a double (not a finite number)";
+            problem = valuePath() + ": " + cutForMessage(lastToken, 40) + " overflows a double (not a finite number)";
             return false;
         }
         std::string message = error.what();
@@ -79,7 +71,7 @@ public:
         const std::string atLine = "parse error at line 1, column ";
         if (message.compare(0, atLine.size(), atLine) == 0)
             message.replace(0, atLine.size(), "at column ");
-        problem = "malformed JSON " + cutMessage(message, kMaxParserMessageBytes);
+        problem = "malformed JSON " + cutForMessage(message, kMaxParserMessageBytes);
         return false;
     }
 
@@ -89,7 +81,14 @@ private:
         std::string key;  // the key being read, for objects
     };
 
-    Json* add(Json&& value) {
+    // Puts a value where the parser is; always succeeds (true, for the SAX
+    // interface).
+    bool add(Json&& value) {
+        place(std::move(value));
+        return true;
+    }
+
+    Json* place(Json&& value) {
         if (stack_.empty()) {
             root = std::move(value);
             return &root;
@@ -111,7 +110,7 @@ private:
             problem = "nesting deeper than " + std::to_string(kMaxBatchJsonDepth) + " levels";
             return false;
         }
-        Json* value = add(std::move(container));
+        Json* value = place(std::move(container));
         stack_.push_back({value, {}});
         return true;
     }

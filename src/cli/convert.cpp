@@ -129,18 +129,18 @@ Result<Quat> quatOf(const RotvecInput& input) {
 
 }  // namespace
 
+std::string cutForMessage(std::string_view text, std::size_t maxBytes) {
+    if (text.size() <= maxBytes) return std::string(text);
+    std::size_t cut = maxBytes;
+    // Back off over UTF-8 continuation bytes to the start of a letter.
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    return std::string(text.substr(0, cut)) + "...";
+}
+
 std::string quoteForMessage(std::string_view text) {
-    std::string quoted = "\"";
-    std::size_t cut = text.size();
-    if (cut > kMaxQuotedBytes) {
-        cut = kMaxQuotedBytes;
-        // Never cut a UTF-8 sequence in two: back off over continuation bytes.
-        while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
-    }
-    for (char letter : text.substr(0, cut))
-        quoted += static_cast<unsigned char>(letter) < 0x20 || letter == 0x7F ? '?' : letter;
-    if (cut < text.size()) quoted += "...";
-    quoted += '"';
+    std::string quoted = "\"" + cutForMessage(text, kMaxQuotedBytes) + "\"";
+    for (char& letter : quoted)
+        if (static_cast<unsigned char>(letter) < 0x20 || letter == 0x7F) letter = '?';
     return quoted;
 }
 

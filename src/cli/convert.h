@@ -88,8 +88,13 @@ const char* inputKindName(const RotationInput& input);
 // sequence may be.
 Result<EulerSeq> parseEulerSeq(std::string_view text, std::string_view field);
 
-// text in double quotes for an error message, cut to a few dozen bytes so that
-// a megabyte of garbage does not come back as a megabyte of error.
+// text cut to at most maxBytes (plus "..." when cut), never inside a UTF-8
+// letter, so that a megabyte of garbage does not come back as a megabyte of
+// error.
+std::string cutForMessage(std::string_view text, std::size_t maxBytes);
+
+// text in double quotes for an error message, cut to a few dozen bytes, with
+// control bytes shown as '?'.
 std::string quoteForMessage(std::string_view text);
 
 // Checks the request (finite numbers, angle range, known sequences, unit
