@@ -2,6 +2,9 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -10,6 +13,8 @@
 namespace gimbal {
 
 struct Renderer::GpuMesh {
+    glm::vec3 boundsMin{0.0f};
+    glm::vec3 boundsMax{0.0f};
     GlObject vao;
     GlObject vertices;
     GlObject indices;
@@ -56,12 +61,12 @@ void uploadPrimitive(const Primitive& primitive, GLuint vao, GLuint vbo, GLuint 
 
 Primitive shapeFor(MeshKind kind) {
     switch (kind) {
-        case MeshKind::RingOuter: return makeTorus(kRingRadius[0], kRingTubeRadius, 64, 10);
-        case MeshKind::RingMiddle: return makeTorus(kRingRadius[1], kRingTubeRadius, 64, 10);
-        case MeshKind::RingInner: return makeTorus(kRingRadius[2], kRingTubeRadius, 64, 10);
+        case MeshKind::RingOuter: return makeTorus(kRingRadius[0], kRingTubeRadius, 48, 8);
+        case MeshKind::RingMiddle: return makeTorus(kRingRadius[1], kRingTubeRadius, 48, 8);
+        case MeshKind::RingInner: return makeTorus(kRingRadius[2], kRingTubeRadius, 48, 8);
         case MeshKind::Pin: return makeCylinder(kPinRadius, 1.0f, 12);
         case MeshKind::Arrow: return makeArrow(0.022f, 0.065f, 0.14f, 16);
-        case MeshKind::Sphere: return makeSphere(1.0f, 10, 16);
+        case MeshKind::Sphere: return makeSphere(1.0f, 8, 12);
         case MeshKind::Body: break;
     }
     return {};
@@ -119,6 +124,11 @@ Result<bool> Renderer::init(GLADloadfunc load, const RendererOptions& options) {
         gpu.indices = GlObject::buffer();
         uploadPrimitive(shape, gpu.vao.id(), gpu.vertices.id(), gpu.indices.id());
         gpu.indexCount = static_cast<GLsizei>(shape.indices.size());
+        Model bounds;
+        bounds.primitives.push_back(shape);
+        updateBounds(bounds);
+        gpu.boundsMin = bounds.boundsMin;
+        gpu.boundsMax = bounds.boundsMax;
         gpu.metallic = 0.35f;
         gpu.roughness = 0.35f;
     }
@@ -166,6 +176,8 @@ void Renderer::setBody(const Model& model, bool fit) {
     }
     // The inner ring's inside radius, less a margin, holds the whole model.
     bodyTransform_ = fit ? fitTransform(model, kRingRadius[2] - kRingTubeRadius - 0.1f) : glm::mat4(1.0f);
+    bodyBoundsMin_ = model.boundsMin;
+    bodyBoundsMax_ = model.boundsMax;
 }
 
 void Renderer::setUiFontAtlas(const unsigned char* rgba, int width, int height) {
@@ -243,11 +255,49 @@ void Renderer::drawView(const ViewDescription& view, int frameHeight) {
     }
 }
 
-Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLuint targetFramebuffer) {
-    auto targets = ensureTargets(frame.width, frame.height);
-    if (!targets) return targets;
+glm::ivec4 Renderer::coveredRect(const ViewDescription& view, int frameHeight) const {
+    const glm::ivec4& vp = view.viewport;
+    const glm::ivec4 whole(vp.x, frameHeight - vp.y - vp.w, vp.z, vp.w);
+    const glm::mat4 viewProjection = view.projection * view.view;
+    glm::vec2 low(1e9f);
+    glm::vec2 high(-1e9f);
+    for (const DrawItem& item : view.items) {
+        const bool body = item.mesh == MeshKind::Body;
+        const glm::mat4 transform = body ? item.transform * bodyTransform_ : item.transform;
+        const GpuMesh* mesh = body ? nullptr : &shapeMeshes_[static_cast<std::size_t>(item.mesh)];
+        const glm::vec3 lo = body ? bodyBoundsMin_ : mesh->boundsMin;
+        const glm::vec3 hi = body ? bodyBoundsMax_ : mesh->boundsMax;
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::vec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
+            const glm::vec4 clip = viewProjection * transform * glm::vec4(p, 1.0f);
+            if (clip.w <= 1e-3f) return whole;  // behind the eye: no useful bound
+            const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+            low = glm::min(low, ndc);
+            high = glm::max(high, ndc);
+        }
+    }
+    if (low.x > high.x) return glm::ivec4(0);
+    // NDC to pixels, two pixels wider for the edge filter's reach.
+    const auto toPixel = [](float ndc, int origin, int size) {
+        return static_cast<float>(origin) + (ndc * 0.5f + 0.5f) * static_cast<float>(size);
+    };
+    const int x0 = std::max(whole.x, static_cast<int>(std::floor(toPixel(low.x, whole.x, whole.z))) - 2);
+    const int y0 = std::max(whole.y, static_cast<int>(std::floor(toPixel(low.y, whole.y, whole.w))) - 2);
+    const int x1 = std::min(whole.x + whole.z, static_cast<int>(std::ceil(toPixel(high.x, whole.x, whole.z))) + 2);
+    const int y1 = std::min(whole.y + whole.w, static_cast<int>(std::ceil(toPixel(high.y, whole.y, whole.w))) + 2);
+    if (x1 <= x0 || y1 <= y0) return glm::ivec4(0);
+    return {x0, y0, x1 - x0, y1 - y0};
+}
 
-    glBindFramebuffer(GL_FRAMEBUFFER, sceneFbo_.id());
+Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLuint targetFramebuffer) {
+    // Without anti-aliasing the meshes go straight into the target; otherwise
+    // into an off-screen target first.
+    const bool offscreen = antiAliasing_ != AntiAliasing::None;
+    if (offscreen) {
+        auto targets = ensureTargets(frame.width, frame.height);
+        if (!targets) return targets;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, offscreen ? sceneFbo_.id() : targetFramebuffer);
     glViewport(0, 0, frame.width, frame.height);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
@@ -261,23 +311,34 @@ Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLu
     drawView(frame.quat, frame.height);
     glDisable(GL_DEPTH_TEST);
 
-    if (antiAliasing_ == AntiAliasing::Fxaa) {
+    if (antiAliasing_ == AntiAliasing::Msaa4) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, sceneFbo_.id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, targetFramebuffer);
+        glBlitFramebuffer(0, 0, frame.width, frame.height, 0, 0, frame.width, frame.height, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+    } else if (antiAliasing_ == AntiAliasing::Fxaa) {
+        // Outside the meshes' rectangles the picture is plain background: a
+        // clear gives it for free, and the filter, which on software GL costs
+        // about as much per pixel as the lit meshes, runs only where edges can be.
         glBindFramebuffer(GL_FRAMEBUFFER, targetFramebuffer);
         glViewport(0, 0, frame.width, frame.height);
+        glClear(GL_COLOR_BUFFER_BIT);
         glUseProgram(fxaaProgram_.id());
         glUniform2f(uniforms_.fxaaTexel, 1.0f / static_cast<float>(frame.width),
                     1.0f / static_cast<float>(frame.height));
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, sceneColor_.id());
         glBindVertexArray(emptyVao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-    } else {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, sceneFbo_.id());
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, targetFramebuffer);
-        glBlitFramebuffer(0, 0, frame.width, frame.height, 0, 0, frame.width, frame.height, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-        glBindFramebuffer(GL_FRAMEBUFFER, targetFramebuffer);
+        glEnable(GL_SCISSOR_TEST);
+        for (const ViewDescription* view : {&frame.euler, &frame.quat}) {
+            const glm::ivec4 rect = coveredRect(*view, frame.height);
+            if (rect.z <= 0 || rect.w <= 0) continue;
+            glScissor(rect.x, rect.y, rect.z, rect.w);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
+        glDisable(GL_SCISSOR_TEST);
     }
+    glBindFramebuffer(GL_FRAMEBUFFER, targetFramebuffer);
     ui_.render(ui, frame.width, frame.height);
     glBindVertexArray(0);
 

@@ -56,6 +56,9 @@ private:
     Result<bool> init(GLADloadfunc load, const RendererOptions& options);
     Result<bool> ensureTargets(int width, int height);
     void drawView(const ViewDescription& view, int frameHeight);
+    // The pixels (x, y from the bottom, width, height) that the view's meshes
+    // can cover, so FXAA can skip the empty background.
+    glm::ivec4 coveredRect(const ViewDescription& view, int frameHeight) const;
     void drawMesh(const GpuMesh& mesh, const glm::mat4& transform, const glm::vec4& tint);
 
     // Uniform locations, looked up once.
@@ -74,6 +77,8 @@ private:
     std::vector<GpuMesh> bodyMeshes_;
     std::vector<GlObject> bodyTextures_;
     glm::mat4 bodyTransform_{1.0f};
+    glm::vec3 bodyBoundsMin_{0.0f};
+    glm::vec3 bodyBoundsMax_{0.0f};
     std::vector<GpuMesh> shapeMeshes_;  // indexed by MeshKind (Body unused)
     ImGuiRenderer ui_;
 
