@@ -13,9 +13,9 @@ namespace {
 enum class Method {
     Atan2,  // the core: two square roots and an atan2
     Atan,   // 2·atan(√(B/A)): one division, one square root and an atan, which
-            // glibc computes faster than atan2 (Libm/* rows). B/A is exact to an
-            // ulp and atan is well conditioned on all of [0, ∞], so accuracy is
-            // kept up to the lock, where A → 0 gives atan(∞) = π/2 exactly.
+            // glibc computes faster than atan2 (Libm/* rows). B/A is accurate
+            // to a few ulps and atan is well conditioned on all of [0, ∞], so
+            // accuracy is kept up to the lock, where A = 0 gives atan(∞) = π/2.
 };
 
 // Copied from src/core/euler.cpp (file-local there), so that each prototype

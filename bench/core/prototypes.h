@@ -22,9 +22,10 @@ EulerAngles quatToEulerAtanMiddle(const EulerSeq& seq, const Quat& unitQ);
 EulerAngles matrixToEulerWrapOnce(const EulerSeq& seq, const glm::dmat3& rotation);
 EulerAngles matrixToEulerAtanMiddle(const EulerSeq& seq, const glm::dmat3& rotation);
 
-// slerp computing sin Ω once, from the two chords it already has
-// (sin Ω = ‖q1 − q0‖·‖q1 + q0‖ / 2), instead of in each of two sinRatio calls:
-// two sines instead of four. Ω still from atan2 of the chords.
+// slerp taking sin Ω from the two chords it already has
+// (sin Ω = ‖q1 − q0‖·‖q1 + q0‖ / 2) instead of calling sin: two sines instead
+// of three (GCC already shares sin Ω between the core's two sinRatio calls),
+// one division instead of two, the norms inline. Ω still from atan2.
 Quat slerpOneSin(const Quat& q0, const Quat& q1, double t);
 // As slerpOneSin, with Ω = 2·asin(‖q1 − q0‖/2) instead of the atan2: on the
 // shorter arc the argument is at most √2/2, where asin is well conditioned,
