@@ -13,7 +13,9 @@ namespace {
 
 const ImWchar kGlyphRanges[] = {
     0x0020, 0x00FF,  // Basic Latin, Latin-1 (°, ·, ×, ², ³, ¹)
+    0x0100, 0x017F,  // Latin Extended-A (ŷ for unit vectors)
     0x0370, 0x03FF,  // Greek
+    0x1D00, 0x1DBF,  // phonetic extensions (ᵀ for transposes)
     0x2010, 0x2027,  // dashes, bullets, ‖
     0x2070, 0x209F,  // superscripts and subscripts (⁻¹)
     0x2190, 0x21FF,  // arrows
@@ -22,10 +24,11 @@ const ImWchar kGlyphRanges[] = {
     0,
 };
 
-ImFont* addFont(const char* fileName, float pixels) {
+ImFont* addFont(const char* fileName, float pixels, bool merge = false) {
     const std::string_view data = fontFile(fileName);
     assert(!data.empty() && "font not embedded");
     ImFontConfig config;
+    config.MergeMode = merge;
     config.FontDataOwnedByAtlas = false;  // the bytes live in the binary
     config.OversampleH = 2;
     config.OversampleV = 1;
@@ -46,6 +49,8 @@ UiContext::UiContext(float uiScale) : uiScale_(uiScale) {
     fonts_.body = addFont("DejaVuSans.ttf", 17.0f * uiScale);
     fonts_.heading = addFont("DejaVuSans-Bold.ttf", 21.0f * uiScale);
     fonts_.mono = addFont("DejaVuSansMono.ttf", 16.0f * uiScale);
+    // DejaVu Sans Mono lacks a few symbols (ᵀ): take them from DejaVu Sans.
+    addFont("DejaVuSans.ttf", 16.0f * uiScale, true);
     io.FontDefault = fonts_.body;
     io.Fonts->Build();
 
