@@ -48,6 +48,9 @@ struct Model {
     std::vector<Texture> textures;
     glm::vec3 boundsMin{0.0f};
     glm::vec3 boundsMax{0.0f};
+    // Non-fatal notes from loading, one line each, naming the file (e.g. a
+    // primitive of mode LINES that was skipped). Empty for a clean load.
+    std::vector<std::string> warnings;
 
     std::size_t triangleCount() const {
         std::size_t n = 0;

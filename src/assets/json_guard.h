@@ -1,0 +1,36 @@
+// json_guard.h — what the loader does with JSON text before tinygltf sees it.
+//
+// - checkJsonDepth: a scan of the raw text for bracket nesting (outside
+//   strings), because tinygltf 2.7.0 turns `extras` and `extensions` into
+//   tinygltf::Value recursively and overflows the stack on deep input
+//   (100,000 nested arrays crash it). The scan itself is a loop, not a parser.
+// - parseJson: nlohmann's parser (iterative, so safe once the depth is known);
+//   on a syntax error the message names the JSON path where it happened, e.g.
+//   `nodes[0].translation[0]: number overflow parsing '1e999'`.
+// - printable: quotes file-supplied text (URIs, keys) so that every message
+//   stays one line of valid UTF-8, whatever the file contained.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <string>
+
+namespace gimbal {
+namespace detail {
+
+// Returns "" if no bracket nests deeper than maxDepth, else the problem.
+std::string checkJsonDepth(const char* text, std::size_t size, std::size_t maxDepth);
+
+// Parses the text into `out`. Returns "" on success, else the problem.
+std::string parseJson(const char* text, std::size_t size, nlohmann::json& out);
+
+// `text` made safe for a one-line message: control bytes and invalid UTF-8
+// become \xNN, and anything past maxChars is cut off with "...".
+std::string printable(const std::string& text, std::size_t maxChars = 80);
+
+// A JSON value as it would be written, shortened, for "got ..." messages.
+std::string printableJson(const nlohmann::json& value);
+
+}  // namespace detail
+}  // namespace gimbal
