@@ -6,12 +6,7 @@ namespace gimbal {
 
 namespace {
 
-// sin(x·Ω)/sin(Ω) for x in [0, 1], by its Taylor series where Ω is so small
-// that the quotient would lose digits (error below 1e-17 there).
-double sinRatio(double x, double omega) {
-    if (omega < 1e-5) return x * (1.0 + (1.0 - x * x) * omega * omega / 6.0);
-    return std::sin(x * omega) / std::sin(omega);
-}
+double chord(const Quat& d) { return std::sqrt(glm::dot(d, d)); }
 
 }  // namespace
 
@@ -25,10 +20,24 @@ Quat nlerp(const Quat& q0, const Quat& q1, double t) {
 
 Quat slerp(const Quat& q0, const Quat& q1, double t) {
     const Quat target = glm::dot(q0, q1) < 0.0 ? -q1 : q1;
-    // Ω, the angle between the two as unit 4-vectors, from the chord lengths:
-    // accurate for nearly equal inputs, where acos(dot) loses half the digits.
-    const double omega = 2.0 * std::atan2(norm(target - q0), norm(target + q0));
-    return sinRatio(1.0 - t, omega) * q0 + sinRatio(t, omega) * target;
+    // For unit 4-vectors at angle Ω, ‖q1 − q0‖ = 2 sin(Ω/2): Ω by asin, whose
+    // argument is at most sin(π/4) on the shorter arc, where asin is well
+    // conditioned (acos(dot) would lose half the digits for nearly equal inputs).
+    const double omega = 2.0 * std::asin(0.5 * chord(target - q0));
+    double w0, w1;
+    if (omega < 1e-5) {
+        // sin(xΩ)/sin Ω by its Taylor series, where the quotient would lose
+        // digits (the next term is below 1e-20 here).
+        const double s = 1.0 - t;
+        w0 = s * (1.0 + (1.0 - s * s) * omega * omega / 6.0);
+        w1 = t * (1.0 + (1.0 - t * t) * omega * omega / 6.0);
+    } else {
+        // Dividing by the same sin Ω keeps the ends exact: w0 = 1 at t = 0.
+        const double sinOmega = std::sin(omega);
+        w0 = std::sin((1.0 - t) * omega) / sinOmega;
+        w1 = std::sin(t * omega) / sinOmega;
+    }
+    return w0 * q0 + w1 * target;
 }
 
 }  // namespace gimbal

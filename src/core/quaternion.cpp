@@ -69,18 +69,22 @@ Quat matrixToQuat(const glm::dmat3& m) {
     Quat q;
     if (fourW2 >= fourX2 && fourW2 >= fourY2 && fourW2 >= fourZ2) {
         const double s = 2.0 * std::sqrt(fourW2);  // 4w
-        q = Quat(0.25 * s, (e(2, 1) - e(1, 2)) / s, (e(0, 2) - e(2, 0)) / s, (e(1, 0) - e(0, 1)) / s);
+        const double r = 1.0 / s;
+        q = Quat(0.25 * s, (e(2, 1) - e(1, 2)) * r, (e(0, 2) - e(2, 0)) * r, (e(1, 0) - e(0, 1)) * r);
     } else if (fourX2 >= fourY2 && fourX2 >= fourZ2) {
         const double s = 2.0 * std::sqrt(fourX2);  // 4x
-        q = Quat((e(2, 1) - e(1, 2)) / s, 0.25 * s, (e(0, 1) + e(1, 0)) / s, (e(0, 2) + e(2, 0)) / s);
+        const double r = 1.0 / s;
+        q = Quat((e(2, 1) - e(1, 2)) * r, 0.25 * s, (e(0, 1) + e(1, 0)) * r, (e(0, 2) + e(2, 0)) * r);
     } else if (fourY2 >= fourZ2) {
         const double s = 2.0 * std::sqrt(fourY2);  // 4y
-        q = Quat((e(0, 2) - e(2, 0)) / s, (e(0, 1) + e(1, 0)) / s, 0.25 * s, (e(1, 2) + e(2, 1)) / s);
+        const double r = 1.0 / s;
+        q = Quat((e(0, 2) - e(2, 0)) * r, (e(0, 1) + e(1, 0)) * r, 0.25 * s, (e(1, 2) + e(2, 1)) * r);
     } else {
         const double s = 2.0 * std::sqrt(fourZ2);  // 4z
-        q = Quat((e(1, 0) - e(0, 1)) / s, (e(0, 2) + e(2, 0)) / s, (e(1, 2) + e(2, 1)) / s, 0.25 * s);
+        const double r = 1.0 / s;
+        q = Quat((e(1, 0) - e(0, 1)) * r, (e(0, 2) + e(2, 0)) * r, (e(1, 2) + e(2, 1)) * r, 0.25 * s);
     }
-    return canonical(q / norm(q));
+    return canonical(q * (1.0 / norm(q)));
 }
 
 Quat canonical(const Quat& q) {

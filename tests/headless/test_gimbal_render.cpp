@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct ProcessResult {
     int status = -1;
     std::string out;
     std::string err;
@@ -45,12 +45,12 @@ protected:
         fs::create_directories(dir_);
     }
 
-    Run run(const std::string& args) {
+    ProcessResult run(const std::string& args) {
         const fs::path out = dir_ / "stdout.txt";
         const fs::path err = dir_ / "stderr.txt";
         const std::string command = quote(GIMBAL_RENDER) + " " + args + " >" + quote(out) + " 2>" + quote(err);
         const int raw = std::system(command.c_str());
-        Run r;
+        ProcessResult r;
         r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
         r.out = slurp(out);
         r.err = slurp(err);
@@ -68,7 +68,7 @@ protected:
         }
     }
 
-    static void expectOneLineError(const Run& r, const std::string& needle) {
+    static void expectOneLineError(const ProcessResult& r, const std::string& needle) {
         EXPECT_NE(r.status, 0);
         EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "stderr: " << r.err;
@@ -78,13 +78,13 @@ protected:
 };
 
 TEST_F(GimbalRender, HelpExitsZero) {
-    const Run r = run("--help");
+    const ProcessResult r = run("--help");
     EXPECT_EQ(r.status, 0);
     EXPECT_NE(r.out.find("--frames"), std::string::npos);
 }
 
 TEST_F(GimbalRender, RendersTheRequestedSizeWithRowsTopDown) {
-    const Run r = run(scene("identity.json") + " -o " + quote(path("a.png")) + " --size 320x200 --ui");
+    const ProcessResult r = run(scene("identity.json") + " -o " + quote(path("a.png")) + " --size 320x200 --ui");
     ASSERT_EQ(r.status, 0) << r.err;
     auto image = gimbal::readPng(path("a.png"));
     ASSERT_TRUE(image.ok()) << image.error();
@@ -106,7 +106,7 @@ TEST_F(GimbalRender, SmallestAndLargestSizesAreChecked) {
 }
 
 TEST_F(GimbalRender, UnknownFlagIsAUsageError) {
-    const Run r = run("--frobnicate -o " + quote(path("x.png")));
+    const ProcessResult r = run("--frobnicate -o " + quote(path("x.png")));
     EXPECT_EQ(r.status, 2);
     expectOneLineError(r, "--frobnicate");
     expectNoImages();
@@ -115,7 +115,7 @@ TEST_F(GimbalRender, UnknownFlagIsAUsageError) {
 TEST_F(GimbalRender, MissingOutputIsAUsageError) { expectOneLineError(run(scene("identity.json")), "-o"); }
 
 TEST_F(GimbalRender, MissingSceneFailsWithoutOutput) {
-    const Run r = run(quote(path("nope.json")) + " -o " + quote(path("x.png")));
+    const ProcessResult r = run(quote(path("nope.json")) + " -o " + quote(path("x.png")));
     expectOneLineError(r, "nope.json");
     expectNoImages();
 }
@@ -125,20 +125,20 @@ TEST_F(GimbalRender, BadSceneFailsAndKeepsAnExistingOutput) {
         std::ofstream(path("bad.json")) << R"({"gimbal_lab_scene": 1, "euler": {"seq": "XYZ", "deg": [0, "ninety", 0]}})";
         std::ofstream(path("keep.png")) << "previous contents";
     }
-    const Run r = run(quote(path("bad.json")) + " -o " + quote(path("keep.png")));
+    const ProcessResult r = run(quote(path("bad.json")) + " -o " + quote(path("keep.png")));
     expectOneLineError(r, "euler.deg[1]");
     EXPECT_EQ(slurp(path("keep.png")), "previous contents");
 }
 
 TEST_F(GimbalRender, BadModelFailsWithoutOutput) {
     { std::ofstream(path("broken.glb")) << "glTF not really"; }
-    const Run r = run("--model " + quote(path("broken.glb")) + " -o " + quote(path("x.png")));
+    const ProcessResult r = run("--model " + quote(path("broken.glb")) + " -o " + quote(path("x.png")));
     expectOneLineError(r, "broken.glb");
     expectNoImages();
 }
 
 TEST_F(GimbalRender, UnwritableOutputFailsCleanly) {
-    const Run r = run("-o " + quote(path("no/such/folder/x.png")) + " --size 64x64");
+    const ProcessResult r = run("-o " + quote(path("no/such/folder/x.png")) + " --size 64x64");
     expectOneLineError(r, "x.png");
     expectNoImages();
 }
@@ -159,7 +159,7 @@ TEST_F(GimbalRender, FramesWriteAnAnimationOverT) {
         std::ofstream(path("path.json")) << R"({"gimbal_lab_scene": 1,
             "path": {"enabled": true, "a_deg": [0, 0, 0], "b_deg": [0, 90, 0]}})";
     }
-    const Run r = run(quote(path("path.json")) + " --frames 3 --size 96x64 -o " + quote(path("f_%02d.png")));
+    const ProcessResult r = run(quote(path("path.json")) + " --frames 3 --size 96x64 -o " + quote(path("f_%02d.png")));
     ASSERT_EQ(r.status, 0) << r.err;
     auto first = gimbal::readPng(path("f_00.png"));
     auto middle = gimbal::readPng(path("f_01.png"));
@@ -171,7 +171,7 @@ TEST_F(GimbalRender, FramesWriteAnAnimationOverT) {
 }
 
 TEST_F(GimbalRender, BenchPrintsOneJsonLine) {
-    const Run r = run("--bench 3 --size 64x64");
+    const ProcessResult r = run("--bench 3 --size 64x64");
     ASSERT_EQ(r.status, 0) << r.err;
     for (const char* key : {"\"frames\": 3", "\"ms_median\"", "\"ms_p95\"", "\"fps\"", "\"gl_renderer\""})
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
