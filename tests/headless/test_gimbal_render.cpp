@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 #include "render/image.h"
@@ -177,6 +178,67 @@ TEST_F(GimbalRender, BenchPrintsOneJsonLine) {
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
     expectNoImages();
+}
+
+// A cube 100 units wide, 500 units from the origin: far outside the picture
+// unless gimbal-render centres and scales it into the inner ring.
+std::string farAwayCubeGltf() {
+    std::vector<unsigned char> bytes;
+    auto put = [&](const void* p, std::size_t n) {
+        const auto* c = static_cast<const unsigned char*>(p);
+        bytes.insert(bytes.end(), c, c + n);
+    };
+    for (int i = 0; i < 8; ++i) {
+        const float v[3] = {500.0f + ((i & 1) ? 50.0f : -50.0f), (i & 2) ? 50.0f : -50.0f, (i & 4) ? 50.0f : -50.0f};
+        put(v, sizeof v);
+    }
+    const unsigned short faces[36] = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                                      2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+    put(faces, sizeof faces);
+    static const char* kBase64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string encoded;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        const unsigned n = (bytes[i] << 16) | ((i + 1 < bytes.size() ? bytes[i + 1] : 0) << 8) |
+                           (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+        encoded += kBase64[(n >> 18) & 63];
+        encoded += kBase64[(n >> 12) & 63];
+        encoded += i + 1 < bytes.size() ? kBase64[(n >> 6) & 63] : '=';
+        encoded += i + 2 < bytes.size() ? kBase64[n & 63] : '=';
+    }
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+      "buffers": [{"byteLength": 168, "uri": "data:application/octet-stream;base64,)" +
+           encoded + R"("}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 96}, {"buffer": 0, "byteOffset": 96, "byteLength": 72}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 8, "type": "VEC3",
+                     "min": [450, -50, -50], "max": [550, 50, 50]},
+                    {"bufferView": 1, "componentType": 5123, "count": 36, "type": "SCALAR"}]})";
+}
+
+TEST_F(GimbalRender, AUserModelIsCentredAndScaledIntoTheRing) {
+    { std::ofstream(path("cube.gltf")) << farAwayCubeGltf(); }
+    const ProcessResult r = run(scene("identity.json") + " --model " + quote(path("cube.gltf")) + " --size 960x540 -o " +
+                      quote(path("cube.png")));
+    ASSERT_EQ(r.status, 0) << r.err;
+    auto image = gimbal::readPng(path("cube.png"));
+    ASSERT_TRUE(image.ok()) << image.error();
+    // In the quaternion view (right half; identity, so no axis arrow) the
+    // cube must be drawn, and only within about one sword length of the
+    // view's centre (720, 270): 1 unit is about 126 pixels at this size.
+    const auto& px = image.value().rgba;
+    int inside = 0;
+    int outside = 0;
+    for (int y = 110; y < 430; ++y) {
+        for (int x = 490; x < 950; ++x) {
+            const std::size_t i = (static_cast<std::size_t>(y) * 960 + x) * 4;
+            const bool background = std::abs(px[i] - 27) <= 3 && std::abs(px[i + 1] - 31) <= 3 &&
+                                    std::abs(px[i + 2] - 41) <= 3;
+            if (background) continue;
+            (std::abs(x - 720) < 160 && std::abs(y - 270) < 160 ? inside : outside) += 1;
+        }
+    }
+    EXPECT_GT(inside, 2000) << "the model is not drawn near the centre";
+    EXPECT_EQ(outside, 0) << "the model reaches beyond the inner ring";
 }
 
 }  // namespace
