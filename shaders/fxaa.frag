@@ -17,11 +17,15 @@ const float kEdgeThreshold = 1.0 / 16.0;
 float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
 
 void main() {
-    vec3 rgbM = texture(uColor, vUv).rgb;
-    float lumaNW = luma(texture(uColor, vUv + vec2(-0.5, -0.5) * uTexel).rgb);
-    float lumaNE = luma(texture(uColor, vUv + vec2(0.5, -0.5) * uTexel).rgb);
-    float lumaSW = luma(texture(uColor, vUv + vec2(-0.5, 0.5) * uTexel).rgb);
-    float lumaSE = luma(texture(uColor, vUv + vec2(0.5, 0.5) * uTexel).rgb);
+    // The centre and its four diagonal neighbours, unfiltered: on llvmpipe a
+    // texelFetch costs a fraction of a bilinear sample.
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    ivec2 last = textureSize(uColor, 0) - 1;
+    vec3 rgbM = texelFetch(uColor, p, 0).rgb;
+    float lumaNW = luma(texelFetch(uColor, clamp(p + ivec2(-1, -1), ivec2(0), last), 0).rgb);
+    float lumaNE = luma(texelFetch(uColor, clamp(p + ivec2(1, -1), ivec2(0), last), 0).rgb);
+    float lumaSW = luma(texelFetch(uColor, clamp(p + ivec2(-1, 1), ivec2(0), last), 0).rgb);
+    float lumaSE = luma(texelFetch(uColor, clamp(p + ivec2(1, 1), ivec2(0), last), 0).rgb);
     float lumaM = luma(rgbM);
     float lumaMin = min(lumaM, min(min(lumaNW, lumaNE), min(lumaSW, lumaSE)));
     float lumaMax = max(lumaM, max(max(lumaNW, lumaNE), max(lumaSW, lumaSE)));

@@ -10,12 +10,10 @@ uniform mat4 uView;
 uniform mat4 uProjection;
 
 out vec3 vNormalView;
-out vec3 vPositionView;
 out vec2 vTexcoord;
 
 void main() {
     vec4 positionView = uView * uModel * vec4(aPosition, 1.0);
-    vPositionView = positionView.xyz;
     vNormalView = mat3(uView) * (uNormalMatrix * aNormal);
     vTexcoord = aTexcoord;
     gl_Position = uProjection * positionView;
