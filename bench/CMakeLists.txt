@@ -8,8 +8,7 @@
 add_executable(gimbal_bench_core
   core/bench_core.cpp
   core/equivalence.cpp
-  core/inputs.cpp
-  core/prototypes.cpp)
+  core/inputs.cpp)
 target_include_directories(gimbal_bench_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(gimbal_bench_core PRIVATE gimbal_core benchmark::benchmark)
 # glm/gtx/euler_angles.hpp refuses to compile without it (DESIGN.md: defines
@@ -17,9 +16,7 @@ target_link_libraries(gimbal_bench_core PRIVATE gimbal_core benchmark::benchmark
 target_compile_definitions(gimbal_bench_core PRIVATE GLM_ENABLE_EXPERIMENTAL)
 gimbal_warnings(gimbal_bench_core)
 
-add_executable(gimbal_lock_accuracy
-  core/lock_accuracy.cpp
-  core/prototypes.cpp)
+add_executable(gimbal_lock_accuracy core/lock_accuracy.cpp)
 target_include_directories(gimbal_lock_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(gimbal_lock_accuracy PRIVATE gimbal_core)
 target_compile_definitions(gimbal_lock_accuracy PRIVATE GLM_ENABLE_EXPERIMENTAL)

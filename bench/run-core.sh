@@ -65,27 +65,14 @@ for op, target in pairs:
     print(f"| {op} | {ns(ours)} | {ns(glm)} | {ratio:.2f} | {median[ours] / median[glm]:.2f} "
           f"| {ns(op + '/glm/float')} | {verdict} |")
 
-print("\nPrototypes of recommended core changes (bench/core/prototypes.h):\n")
-print("| operation | variant | ns/op | vs ours | vs GLM double |")
-print("|---|---|---:|---:|---:|")
-for name in sorted(fastest):
-    op, side = (name.split("/") + [""])[:2]
-    if not side.startswith("proto") or op == "QuatToEulerSeq":
-        continue
-    ours, glm = fastest.get(f"{op}/ours/double"), fastest.get(f"{op}/glm/double")
-    if ours and glm:
-        print(f"| {op} | {side} | {ns(name)} | {fastest[name] / ours:.2f} | {fastest[name] / glm:.2f} |")
-
 seqs = {"XYZ": "Tait–Bryan, intrinsic", "xyz": "Tait–Bryan, extrinsic",
         "ZXZ": "proper, intrinsic", "zxz": "proper, extrinsic"}
-variants = sorted({n.split("/")[1] for n in fastest if n.startswith("QuatToEulerSeq/")},
-                  key=lambda v: (v != "ours", v))
-if variants:
+if any(n.startswith("QuatToEulerSeq/") for n in fastest):
     print("\nOur quatToEuler by kind of sequence:\n")
-    print("| sequence | kind | " + " | ".join(variants) + " |")
-    print("|---|---|" + "---:|" * len(variants))
+    print("| sequence | kind | ns/op |")
+    print("|---|---|---:|")
     for seq, kind in seqs.items():
-        print(f"| {seq} | {kind} | " + " | ".join(ns(f"QuatToEulerSeq/{v}/{seq}") for v in variants) + " |")
+        print(f"| {seq} | {kind} | {ns(f'QuatToEulerSeq/ours/{seq}')} |")
 
 calls = sorted(n for n in fastest if n.startswith(("Libm/", "Harness/")))
 if calls:

@@ -13,9 +13,7 @@
 //   matrix → quaternion matrixToQuat           glm::quat_cast
 //   SLERP               slerp                  glm::slerp                 both take the shorter arc
 // plus our quatToEuler in four conventions (Tait–Bryan/proper × intrinsic/
-// extrinsic), and prototypes of changes recommended for the core
-// (prototypes.h), each in its own translation unit like the core, so that
-// neither gets inlined where the other does not.
+// extrinsic), and the libm calls these are made of.
 //
 // Names are operation/side/precision; run-core.sh turns them into the table of
 // docs/performance.md. Times are per operation on independent inputs, so they
@@ -39,7 +37,6 @@
 #include "core/quaternion.h"
 #include "equivalence.h"
 #include "inputs.h"
-#include "prototypes.h"
 
 namespace gimbal::bench {
 
@@ -132,31 +129,7 @@ void registerAll() {
         const EulerSeq seq = *EulerSeq::parse(name);
         add(std::string("QuatToEulerSeq/ours/") + name,
             [&in, seq](std::size_t n) { return quatToEuler(seq, in.quats[n]); });
-        add(std::string("QuatToEulerSeq/proto-wrap-once/") + name,
-            [&in, seq](std::size_t n) { return proto::quatToEulerWrapOnce(seq, in.quats[n]); });
-        add(std::string("QuatToEulerSeq/proto-atan-middle/") + name,
-            [&in, seq](std::size_t n) { return proto::quatToEulerAtanMiddle(seq, in.quats[n]); });
     }
-
-    // Prototypes of the changes recommended in docs/performance.md.
-    add("QuatToEuler/proto-wrap-once/double", [&in, xyzExtrinsic](std::size_t n) {
-        return proto::quatToEulerWrapOnce(xyzExtrinsic, in.quats[n]);
-    });
-    add("QuatToEuler/proto-atan-middle/double", [&in, xyzExtrinsic](std::size_t n) {
-        return proto::quatToEulerAtanMiddle(xyzExtrinsic, in.quats[n]);
-    });
-    add("MatrixToEuler/proto-wrap-once-recip/double", [&in, xyzIntrinsic](std::size_t n) {
-        return proto::matrixToEulerWrapOnce(xyzIntrinsic, in.matrices[n]);
-    });
-    add("MatrixToEuler/proto-atan-middle-recip/double", [&in, xyzIntrinsic](std::size_t n) {
-        return proto::matrixToEulerAtanMiddle(xyzIntrinsic, in.matrices[n]);
-    });
-    add("MatrixToQuat/proto-recip/double",
-        [&in](std::size_t n) { return proto::matrixToQuatReciprocal(in.matrices[n]); });
-    add("Slerp/proto-one-sin/double",
-        [&in](std::size_t n) { return proto::slerpOneSin(in.quats[n], in.quatsB[n], in.t[n]); });
-    add("Slerp/proto-one-sin-asin/double",
-        [&in](std::size_t n) { return proto::slerpOneSinAsin(in.quats[n], in.quatsB[n], in.t[n]); });
 
     // The libm calls the functions above are made of, one call per operation
     // on the same kind of arguments, to account for where the time goes.

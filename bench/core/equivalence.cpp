@@ -11,7 +11,6 @@
 #include "core/interpolation.h"
 #include "core/quaternion.h"
 #include "inputs.h"
-#include "prototypes.h"
 
 namespace gimbal::bench {
 
@@ -39,12 +38,6 @@ double maxAngleDifference(const glm::dvec3& a, const glm::dvec3& b) {
     double worst = 0.0;
     for (int i = 0; i < 3; ++i) worst = std::fmax(worst, std::abs(wrapAngleRad(a[i] - b[i])));
     return worst;
-}
-
-// Euclidean distance of two quaternions as 4-vectors (no sign folding).
-double quatDifference(const Quat& a, const Quat& b) {
-    const Quat d = a - b;
-    return std::sqrt(glm::dot(d, d));
 }
 
 // The worst error of one check over all inputs. std::fmax would drop a NaN;
@@ -84,15 +77,6 @@ bool checkEquivalence() {
     Worst matrixToQuatF{"MatrixToQuat vs glm::quat_cast, float [rad]", kFloatTolerance};
     Worst slerpD{"Slerp vs glm::slerp, double [rad]", kSlerpTolerance};
     Worst slerpF{"Slerp vs glm::slerp, float [rad]", kFloatTolerance};
-    // The prototypes against the core functions they would replace; same
-    // sign conventions, so quaternions are compared component-wise.
-    Worst protoWrapOnce{"proto quatToEulerWrapOnce, 24 seqs [rad]", kDoubleTolerance};
-    Worst protoAtanMiddle{"proto quatToEulerAtanMiddle, 24 seqs [rad]", kDoubleTolerance};
-    Worst protoMatrixEuler{"proto matrixToEulerWrapOnce, 24 seqs [rad]", kDoubleTolerance};
-    Worst protoMatrixEulerAtan{"proto matrixToEulerAtanMiddle, 24 seqs [rad]", kDoubleTolerance};
-    Worst protoMatrixQuat{"proto matrixToQuatReciprocal |q - q_core|", kDoubleTolerance};
-    Worst protoSlerp{"proto slerpOneSin |q - q_core|", kDoubleTolerance};
-    Worst protoSlerpAsin{"proto slerpOneSinAsin |q - q_core|", kDoubleTolerance};
 
     for (std::size_t n = 0; n < kInputCount; ++n) {
         const glm::dvec3& a = in.anglesRad[n];
@@ -130,46 +114,15 @@ bool checkEquivalence() {
         matrixToQuatD.update(angleBetween(matrixToQuat(m), glm::quat_cast(m)));
         matrixToQuatF.update(angleBetween(matrixToQuat(mF), Quat(glm::quat_cast(in.matricesF[n]))));
 
-        const Quat slerpCore = slerp(q, qB, in.t[n]);
-        slerpD.update(angleBetween(slerpCore, glm::slerp(q, qB, in.t[n])));
+        slerpD.update(angleBetween(slerp(q, qB, in.t[n]), glm::slerp(q, qB, in.t[n])));
         slerpF.update(angleBetween(slerp(qF, qBF, static_cast<double>(in.tF[n])),
                                    Quat(glm::slerp(in.quatsF[n], in.quatsBF[n], in.tF[n]))));
-
-        for (const EulerSeq& seq : EulerSeq::all()) {
-            const glm::dvec3 core = quatToEuler(seq, q).anglesRad;
-            protoWrapOnce.update(maxAngleDifference(core, proto::quatToEulerWrapOnce(seq, q).anglesRad));
-            protoAtanMiddle.update(maxAngleDifference(core, proto::quatToEulerAtanMiddle(seq, q).anglesRad));
-            const glm::dvec3 coreM = matrixToEuler(seq, m).anglesRad;
-            protoMatrixEuler.update(maxAngleDifference(coreM, proto::matrixToEulerWrapOnce(seq, m).anglesRad));
-            protoMatrixEulerAtan.update(
-                maxAngleDifference(coreM, proto::matrixToEulerAtanMiddle(seq, m).anglesRad));
-        }
-        protoMatrixQuat.update(quatDifference(matrixToQuat(m), proto::matrixToQuatReciprocal(m)));
-        protoSlerp.update(quatDifference(slerpCore, proto::slerpOneSin(q, qB, in.t[n])));
-        protoSlerpAsin.update(quatDifference(slerpCore, proto::slerpOneSinAsin(q, qB, in.t[n])));
-    }
-
-    // Nearly equal keyframes, where the core's SLERP is built to stay exact:
-    // the prototypes must too (their Ω comes from the same chords).
-    Worst protoSlerpClose{"proto slerpOneSin, keyframes 1e-2..1e-12 apart", kDoubleTolerance};
-    Worst protoSlerpAsinClose{"proto slerpOneSinAsin, keyframes 1e-2..1e-12 apart", kDoubleTolerance};
-    for (std::size_t n = 0; n < 256; ++n) {
-        for (int exponent = 2; exponent <= 12; ++exponent) {
-            const double apartRad = std::pow(10.0, -exponent);
-            const Quat& q = in.quats[n];
-            const Quat qB = q * quatAbout(Axis::Y, apartRad);
-            const Quat core = slerp(q, qB, in.t[n]);
-            protoSlerpClose.update(quatDifference(core, proto::slerpOneSin(q, qB, in.t[n])));
-            protoSlerpAsinClose.update(quatDifference(core, proto::slerpOneSinAsin(q, qB, in.t[n])));
-        }
     }
 
     bool allOk = true;
     for (const Worst* w : {&eulerToQuatD, &eulerToQuatF, &eulerToMatrixD, &eulerToMatrixF, &quatToEulerD,
                            &quatToEulerF, &matrixToEulerD, &matrixToEulerF, &quatToMatrixD, &quatToMatrixF,
-                           &matrixToQuatD, &matrixToQuatF, &slerpD, &slerpF, &protoWrapOnce, &protoAtanMiddle,
-                           &protoMatrixEuler, &protoMatrixEulerAtan, &protoMatrixQuat,
-                           &protoSlerp, &protoSlerpAsin, &protoSlerpClose, &protoSlerpAsinClose}) {
+                           &matrixToQuatD, &matrixToQuatF, &slerpD, &slerpF}) {
         const bool ok = w->value <= w->tolerance;
         std::fprintf(stderr, "check %-52s worst %9.3g (limit %.0e) %s\n", w->what, w->value, w->tolerance,
                      ok ? "ok" : "MISMATCH");

@@ -30,7 +30,6 @@
 #include "core/angles.h"
 #include "core/euler.h"
 #include "core/quaternion.h"
-#include "prototypes.h"
 
 namespace gimbal::bench {
 
@@ -96,11 +95,6 @@ std::vector<Method> methods() {
              glm::extractEulerAngleXYZ(m, a.x, a.y, a.z);
              const glm::mat3 recomposed(glm::eulerAngleXYZ(a.x, a.y, a.z));
              return matrixAngle(glm::dmat3(glm::mat3(m)), glm::dmat3(recomposed));
-         }},
-        {"proto quatToEulerAtanMiddle xyz",
-         [xyz](const Sample& s) {
-             return angleBetween(s.xyzExtrinsic,
-                                 eulerToQuat(xyz, proto::quatToEulerAtanMiddle(xyz, s.xyzExtrinsic).anglesRad));
          }},
     };
 }
