@@ -36,3 +36,10 @@ foreach(scene IN LISTS scenes)
     set_tests_properties(golden.${name}${variant} PROPERTIES LABELS render)
   endforeach()
 endforeach()
+
+# A missing golden is its own failure (see missing_golden_test.cmake).
+add_test(NAME golden.missing_golden_is_a_failure
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:golden_check>
+    -DIMAGE=${PROJECT_SOURCE_DIR}/tests/golden/identity.png
+    -DMISSING=${out}/no-such-golden.png
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/missing_golden_test.cmake)
