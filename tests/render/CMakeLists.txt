@@ -43,3 +43,11 @@ add_test(NAME golden.missing_golden_is_a_failure
     -DIMAGE=${PROJECT_SOURCE_DIR}/tests/golden/identity.png
     -DMISSING=${out}/no-such-golden.png
     -P ${CMAKE_CURRENT_SOURCE_DIR}/missing_golden_test.cmake)
+
+# A mismatch fails, writes a diff and prints the paths (golden_mismatch_test.cmake).
+add_test(NAME golden.mismatch_writes_a_diff
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:golden_check>
+    -DACTUAL=${PROJECT_SOURCE_DIR}/tests/golden/general.png
+    -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden/identity.png
+    -DDIFF=${out}/mismatch.diff.png
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_mismatch_test.cmake)
