@@ -7,3 +7,8 @@ target_compile_definitions(gimbal_render_cli_tests PRIVATE
 add_dependencies(gimbal_render_cli_tests gimbal-render)
 gimbal_warnings(gimbal_render_cli_tests)
 gtest_discover_tests(gimbal_render_cli_tests PROPERTIES LABELS headless)
+
+add_test(NAME headless.no_libgl
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:gimbal-render>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/no_libgl_test.cmake)
+set_tests_properties(headless.no_libgl PROPERTIES LABELS headless)
