@@ -31,6 +31,7 @@ add_subdirectory(src/assets)
 add_subdirectory(src/ui)
 add_subdirectory(src/render)
 add_subdirectory(src/headless)
+add_subdirectory(src/app)
 add_subdirectory(src/cli)
 add_subdirectory(tools)
 

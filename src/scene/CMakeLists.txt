@@ -3,6 +3,7 @@
 # nlohmann::json only. One source per line.
 add_library(gimbal_scene STATIC
   frame.cpp
+  scene_edit.cpp
   scene_json.cpp)
 target_include_directories(gimbal_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gimbal_scene PUBLIC gimbal_core PRIVATE nlohmann_json::nlohmann_json)

@@ -1,5 +1,6 @@
 # gimbal_ui: ImGui panels and the overlay over the views. No GL calls.
 add_library(gimbal_ui STATIC
+  control_panel.cpp
   overlay.cpp
   state_panel.cpp
   ui_context.cpp)

@@ -1,0 +1,34 @@
+# gimbal-lab: the interactive lecture window. GLFW gives the window, the GL
+# context (its loader goes to the renderer through glad) and input; ImGui's
+# GLFW backend from Debian's libimgui turns that input into ImGui's; our own
+# renderer draws everything (never imgui_impl_opengl3).
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+
+# What needs no window: the command line, scripted input, presets, the
+# orientation dump and the key table; the tests link this.
+add_library(gimbal_app_lib STATIC
+  command_line.cpp
+  keys.cpp
+  orientation_dump.cpp
+  presets.cpp
+  script.cpp)
+target_include_directories(gimbal_app_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# keys.cpp needs only GLFW's key constants, not the library.
+target_include_directories(gimbal_app_lib PRIVATE ${GLFW3_INCLUDE_DIRS})
+target_link_libraries(gimbal_app_lib PUBLIC gimbal_scene PRIVATE nlohmann_json::nlohmann_json)
+gimbal_warnings(gimbal_app_lib)
+
+# The presets, embedded so gimbal-lab runs from any folder. The order of the
+# panel is kPresetFiles in presets.cpp.
+set(GIMBAL_PRESET_SCENES
+  identity lock_xyz sword_example lock_zxz xyz_extrinsic_lock yxz_near_lock
+  lock_sides_differ general zyx_general zyz_general path_euler_vs_slerp path_matrix_lerp)
+list(TRANSFORM GIMBAL_PRESET_SCENES PREPEND ${PROJECT_SOURCE_DIR}/assets/scenes/)
+list(TRANSFORM GIMBAL_PRESET_SCENES APPEND .json)
+gimbal_embed_files(gimbal_app_lib FUNCTION presetScene FILES ${GIMBAL_PRESET_SCENES})
+
+add_executable(gimbal-lab main.cpp app.cpp glfw_window.cpp)
+target_link_libraries(gimbal-lab PRIVATE gimbal_app_lib gimbal_render gimbal_ui gimbal_scene PkgConfig::GLFW3
+                                         PkgConfig::IMGUI)
+gimbal_warnings(gimbal-lab)
+install(TARGETS gimbal-lab)

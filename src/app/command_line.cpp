@@ -1,0 +1,118 @@
+#include "app/command_line.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace gimbal {
+
+namespace {
+
+using Parsed = Result<AppOptions>;
+
+bool parseCount(const std::string& text, int maximum, int& out) {
+    char* end = nullptr;
+    errno = 0;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno != 0 || value < 1 || value > maximum) return false;
+    out = static_cast<int>(value);
+    return true;
+}
+
+bool parseScale(const std::string& text, float& out) {
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(value) || value < kMinUiScale || value > kMaxUiScale)
+        return false;
+    out = static_cast<float>(value);
+    return true;
+}
+
+bool parseSize(const std::string& text, int& width, int& height) {
+    int w = 0;
+    int h = 0;
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &extra) != 2) return false;
+    if (w < kMinWindowSide || h < kMinWindowSide || w > kMaxWindowSide || h > kMaxWindowSide) return false;
+    width = w;
+    height = h;
+    return true;
+}
+
+}  // namespace
+
+const char* usageText() {
+    return "usage: gimbal-lab [SCENE.json] [--model FILE.glb] [--fullscreen] [--ui-scale S]\n"
+           "                  [--window-size WxH] [--frames N] [--screenshot OUT.png]\n"
+           "                  [--bench-frames N] [--script FILE] [--dump-orientations OUT.json]\n"
+           "  SCENE.json            a scene to open (docs/scene-format.md)\n"
+           "  --model FILE          a .glb or .gltf to show instead of the sword\n"
+           "  --fullscreen          start fullscreen (F11 toggles)\n"
+           "  --ui-scale S          text and panel size, 0.25 to 4, times the automatic scale\n"
+           "  --window-size WxH     window size in screen pixels (default: from the monitor)\n"
+           "  --frames N            draw N frames (after the script), then exit\n"
+           "  --screenshot OUT.png  with --frames: save the last frame, panel included (default N: 2)\n"
+           "  --bench-frames N      redraw N frames as fast as possible, print timings as JSON, exit\n"
+           "                        (after the script, if any, which sets up what is measured)\n"
+           "  --script FILE         scripted input, one command per frame (docs/window.md)\n"
+           "  --dump-orientations OUT.json  write both sides' orientations after every script step\n"
+           "Without a display, use gimbal-render for pictures.\n";
+}
+
+Result<AppOptions> parseCommandLine(const std::vector<std::string>& args) {
+    AppOptions options;
+    bool framesGiven = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        auto value = [&](std::string& out) {
+            if (i + 1 >= args.size()) return false;
+            out = args[++i];
+            return true;
+        };
+        std::string v;
+        const bool takesValue = arg == "--model" || arg == "--ui-scale" || arg == "--window-size" ||
+                                arg == "--frames" || arg == "--screenshot" || arg == "--bench-frames" ||
+                                arg == "--script" || arg == "--dump-orientations";
+        if (takesValue && !value(v)) return Parsed::failure(arg + ": missing value");
+        if (arg == "-h" || arg == "--help") {
+            options.help = true;
+        } else if (arg == "--fullscreen") {
+            options.fullscreen = true;
+        } else if (arg == "--model") {
+            options.modelPath = v;
+        } else if (arg == "--ui-scale") {
+            if (!parseScale(v, options.uiScale))
+                return Parsed::failure("--ui-scale: expected a number from 0.25 to 4, got \"" + v + "\"");
+        } else if (arg == "--window-size") {
+            if (!parseSize(v, options.windowWidth, options.windowHeight))
+                return Parsed::failure("--window-size: expected WxH from 200x200 to 16384x16384, got \"" + v + "\"");
+        } else if (arg == "--frames") {
+            if (!parseCount(v, kMaxFrames, options.frames))
+                return Parsed::failure("--frames: expected a whole number from 1 to 1000000, got \"" + v + "\"");
+            framesGiven = true;
+        } else if (arg == "--bench-frames") {
+            if (!parseCount(v, kMaxFrames, options.benchFrames))
+                return Parsed::failure("--bench-frames: expected a whole number from 1 to 1000000, got \"" + v + "\"");
+        } else if (arg == "--screenshot") {
+            options.screenshotPath = v;
+        } else if (arg == "--script") {
+            options.scriptPath = v;
+        } else if (arg == "--dump-orientations") {
+            options.dumpPath = v;
+        } else if (!arg.empty() && arg[0] == '-') {
+            return Parsed::failure("unknown option " + arg);
+        } else if (options.scenePath.empty()) {
+            options.scenePath = arg;
+        } else {
+            return Parsed::failure("more than one scene given: " + options.scenePath + " and " + arg);
+        }
+    }
+    if (options.help) return Parsed::success(options);
+    if (!options.screenshotPath.empty() && !framesGiven) options.frames = kDefaultScreenshotFrames;
+    if (options.benchFrames > 0 && (framesGiven || !options.screenshotPath.empty() || !options.dumpPath.empty()))
+        return Parsed::failure("--bench-frames only measures: drop --frames, --screenshot and --dump-orientations");
+    return Parsed::success(options);
+}
+
+}  // namespace gimbal

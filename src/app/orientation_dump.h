@@ -1,0 +1,59 @@
+// orientation_dump.h — what --dump-orientations writes: both sides'
+// orientations after every scripted step, so a test can show from the
+// numbers what a lecturer sees (at the lock, α and γ turn the left sword
+// about one world axis while the right sword turns about different ones).
+//
+//   {"gimbal_lab_orientations": 1, "steps": [
+//     {"step": 0, "command": "(start)",
+//      "sequence": "XYZ", "slider_axes": "world", "euler_deg": [α, β, γ],
+//      "euler": {"matrix": [[row], [row], [row]], "quaternion": [w, x, y, z],
+//                "extracted_deg": [a1, a2, a3], "gimbal_lock": false,
+//                "turn": {"axis": [x, y, z], "deg": θ}},
+//      "quat": { the same, for the right view },
+//      "camera": {...}, "model": "", "path_enabled": false,
+//      "message": "", "message_kind": "none" | "note" | "error",
+//      "error_banner_drawn": false, "jump_highlight_drawn": false,
+//      "help_drawn": false, "panel_shown": true, "caption_shown": true,
+//      "history_jump": false}, ...]}
+//
+// Matrices are rows (v' = R·v). "turn" is the rotation from the previous
+// step to this one in world axes, R_now·R_beforeᵀ, as axis and angle (the
+// axis is (1, 0, 0) for no turn). Quaternions are canonical.
+#pragma once
+
+#include "core/result.h"
+#include "scene/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace gimbal {
+
+struct DumpStep {
+    std::string command;
+    Scene scene;
+    std::string model;            // the model shown, "" for the built-in sword
+    std::string message;
+    std::string messageKind;      // "none", "note" or "error"
+    bool errorBannerDrawn = false;
+    bool jumpHighlightDrawn = false;
+    bool helpDrawn = false;
+    bool panelShown = true;
+    bool captionShown = true;
+    bool historyJump = false;     // the quaternion side's newest history sample is a jump
+};
+
+class OrientationDump {
+public:
+    void add(DumpStep step) { steps_.push_back(std::move(step)); }
+    std::size_t size() const { return steps_.size(); }
+    std::string toJson() const;
+    // Writes to a temporary file in the same folder and renames it, so a
+    // reader never sees half a dump.
+    Result<bool> write(const std::string& path) const;
+
+private:
+    std::vector<DumpStep> steps_;
+};
+
+}  // namespace gimbal

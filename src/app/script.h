@@ -1,0 +1,40 @@
+// script.h — scripted input for gimbal-lab (--script FILE): the moves a
+// lecturer would make, one command per line, carried out one per frame.
+//
+//   # a comment; blank lines are skipped
+//   set beta 90            the slider to 90° (alpha, beta, gamma or α, β, γ)
+//   move alpha 10          the slider by +10° from where it is
+//   sequence ZXZ           one of the 24 conventions
+//   axes body              the quaternion side turns about world or body axes
+//   sync | reset           quaternion side ← Euler side | both to the identity
+//   preset lock_xyz        by file name, or by number from 1 as in the panel
+//   open FILE | drop FILE... | save FILE
+//   camera YAW PITCH DISTANCE | orbit DX DY | zoom STEPS | reset-camera
+//   key F1                 a shortcut, as if pressed (names as in the help)
+//   screenshot OUT.png     the window with its panel, as the F12 key writes it
+//   wait N                 N frames with nothing else
+//   quit
+//
+// A file name may be written in double quotes (for spaces); relative names
+// are relative to the script's folder, like a scene's model. Parsing only,
+// no window: an error names the line, e.g. "moves.txt:3: unknown command".
+#pragma once
+
+#include "app/commands.h"
+#include "core/result.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gimbal {
+
+// Scripts are a few lines written by hand or by a test; anything larger is a
+// wrong file.
+inline constexpr std::size_t kMaxScriptBytes = 1024u * 1024u;
+
+Result<std::vector<Command>> parseScript(std::string_view text, const std::string& sourceName,
+                                         const std::string& folder);
+Result<std::vector<Command>> readScriptFile(const std::string& path);
+
+}  // namespace gimbal

@@ -1,0 +1,562 @@
+#include "ui/control_panel.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+
+#include "core/angles.h"
+#include "core/axis_angle.h"
+#include "core/matrix.h"
+
+namespace gimbal {
+
+namespace {
+
+constexpr const char* kAngleNames[3] = {"α", "β", "γ"};
+// Largest value a typed slider entry may take: the scene format's bound, so
+// whatever the panel accepts can be saved and read back.
+constexpr double kMaxTypedDeg = 1e6;
+constexpr double kPathMin = 0.0;
+constexpr double kPathMax = 1.0;
+// Narrowest columns (at UI scale 1) for the controls and the plot; the
+// readouts take the width of their widest line.
+constexpr float kControlsMinWidth = 370.0f;
+constexpr float kPlotMinWidth = 150.0f;
+// The plot's x step is the box width over at least this many samples.
+constexpr std::size_t kPlotMinSlots = 24;
+
+const ImVec4 kDimText(0.67f, 0.70f, 0.76f, 1.0f);
+const ImVec4 kLockText(1.0f, 0.45f, 0.30f, 1.0f);
+const ImVec4 kJumpText(1.0f, 0.86f, 0.30f, 1.0f);
+// α, β, γ in the history plot: three hues that differ for every viewer and
+// do not claim an axis (proper sequences use one axis letter twice).
+const ImU32 kPlotColors[3] = {IM_COL32(255, 196, 70, 255), IM_COL32(90, 220, 255, 255), IM_COL32(255, 110, 200, 255)};
+
+ImVec4 toImVec4(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a); }
+
+// Rounds −0 and print noise to 0, so readouts never show "-0.0000".
+double clean(double v) { return std::abs(v) < 5e-5 ? 0.0 : v; }
+
+void heading(const UiFonts& fonts, const char* text, const ImVec4& color) {
+    ImGui::PushFont(fonts.heading);
+    ImGui::TextColored(color, "%s", text);
+    ImGui::PopFont();
+}
+
+// One label column wide enough for the longest label, so the widgets line up.
+void rowLabel(const char* text, float labelWidth) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(text);
+    ImGui::SameLine(labelWidth);
+}
+
+void sliders(Scene& scene, float s, PanelActions& actions) {
+    for (int i = 0; i < kSliderCount; ++i) {
+        ImGui::PushID(i);
+        const Axis axis = scene.sequence.axis(i);
+        ImGui::AlignTextToFramePadding();
+        ImGui::TextUnformatted(kAngleNames[i]);
+        ImGui::SameLine(22.0f * s);
+        ImGui::TextColored(toImVec4(axisColor(axis)), "%c", axisLetter(axis));
+        ImGui::SameLine(44.0f * s);
+        ImGui::SetNextItemWidth(-FLT_MIN);
+        const SliderRange range = sliderRange(scene.sequence, i);
+        double value = scene.eulerDeg[i];
+        // No AlwaysClamp: a typed 270° stays 270°, as the scene format keeps it.
+        if (ImGui::SliderScalar("##angle", ImGuiDataType_Double, &value, &range.minDeg, &range.maxDeg, "%.1f°")) {
+            if (std::isfinite(value)) {
+                moveSlider(scene, i, std::clamp(value, -kMaxTypedDeg, kMaxTypedDeg));
+                actions.sceneEdited = true;
+            }
+        }
+        ImGui::PopID();
+    }
+}
+
+void sequenceRow(Scene& scene, float s, float labelWidth, PanelActions& actions) {
+    rowLabel("Sequence", labelWidth);
+    const EulerFrame frame = scene.sequence.frame();
+    const std::string letters = EulerSeq(scene.sequence.axis(0), scene.sequence.axis(1), scene.sequence.axis(2),
+                                         EulerFrame::Intrinsic).name();
+    ImGui::SetNextItemWidth(76.0f * s);
+    if (ImGui::BeginCombo("##sequence", letters.c_str())) {
+        // The 12 intrinsic entries of all() give the letters; the radio
+        // buttons give the frame, so all 24 conventions are reachable.
+        for (int i = 0; i < 12; ++i) {
+            const EulerSeq& seq = EulerSeq::all()[static_cast<std::size_t>(i)];
+            if (i == 6) ImGui::Separator();
+            const bool selected = seq.name() == letters;
+            if (ImGui::Selectable(seq.name().c_str(), selected) && !selected) {
+                setSequence(scene, EulerSeq(seq.axis(0), seq.axis(1), seq.axis(2), frame));
+                actions.sceneEdited = actions.historyRestart = true;
+            }
+            if (selected) ImGui::SetItemDefaultFocus();
+        }
+        ImGui::EndCombo();
+    }
+    for (const EulerFrame option : {EulerFrame::Intrinsic, EulerFrame::Extrinsic}) {
+        ImGui::SameLine();
+        const char* label = option == EulerFrame::Intrinsic ? "intrinsic" : "extrinsic";
+        if (ImGui::RadioButton(label, frame == option) && frame != option) {
+            setSequence(scene, EulerSeq(scene.sequence.axis(0), scene.sequence.axis(1), scene.sequence.axis(2), option));
+            actions.sceneEdited = actions.historyRestart = true;
+        }
+    }
+}
+
+void quaternionRows(Scene& scene, float labelWidth, PanelActions& actions) {
+    rowLabel("q turns", labelWidth);
+    if (ImGui::RadioButton("about world axes", scene.sliderAxes == SliderAxes::World)) {
+        actions.sceneEdited |= scene.sliderAxes != SliderAxes::World;
+        scene.sliderAxes = SliderAxes::World;
+    }
+    ImGui::SameLine();
+    if (ImGui::RadioButton("body axes", scene.sliderAxes == SliderAxes::Body)) {
+        actions.sceneEdited |= scene.sliderAxes != SliderAxes::Body;
+        scene.sliderAxes = SliderAxes::Body;
+    }
+    ImGui::SetCursorPosX(labelWidth);
+    if (ImGui::Button("q ← Euler")) {
+        syncQuatToEuler(scene);
+        actions.sceneEdited = actions.historyRestart = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Reset both")) {
+        resetOrientation(scene);
+        actions.sceneEdited = actions.historyRestart = true;
+    }
+}
+
+void presetRow(const PanelState& state, float labelWidth, PanelActions& actions) {
+    rowLabel("Preset", labelWidth);
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    const bool known = state.presetIndex >= 0 && state.presetIndex < static_cast<int>(state.presetNames.size());
+    const std::string current = known ? state.presetNames[static_cast<std::size_t>(state.presetIndex)] : "choose…";
+    if (ImGui::BeginCombo("##preset", current.c_str(), ImGuiComboFlags_HeightLargest)) {
+        for (std::size_t i = 0; i < state.presetNames.size(); ++i) {
+            char label[256];
+            if (i < 9)
+                std::snprintf(label, sizeof label, "%zu  %s", i + 1, state.presetNames[i].c_str());
+            else
+                std::snprintf(label, sizeof label, "    %s", state.presetNames[i].c_str());
+            if (ImGui::Selectable(label, static_cast<int>(i) == state.presetIndex)) actions.preset = static_cast<int>(i);
+        }
+        ImGui::EndCombo();
+    }
+}
+
+void fileRow(PanelState& state, float labelWidth, PanelActions& actions) {
+    rowLabel("File", labelWidth);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float buttons = ImGui::CalcTextSize("Open").x + ImGui::CalcTextSize("Save").x +
+                          4.0f * style.FramePadding.x + 2.0f * style.ItemSpacing.x;
+    ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - buttons));
+    const bool entered = ImGui::InputTextWithHint("##file", "scene.json", &state.filePath,
+                                                  ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if ((ImGui::Button("Open") || entered) && !state.filePath.empty()) actions.openPath = state.filePath;
+    ImGui::SameLine();
+    if (ImGui::Button("Save") && !state.filePath.empty()) actions.savePath = state.filePath;
+}
+
+void pathRow(Scene& scene, float labelWidth, PanelActions& actions) {
+    PathState& path = scene.path;
+    if (!path.enabled && path.keyADeg == path.keyBDeg) return;
+    rowLabel("Path", labelWidth);
+    if (ImGui::Checkbox("follow", &path.enabled)) actions.sceneEdited = true;
+    ImGui::SameLine();
+    if (ImGui::Button(path.playing ? "Pause" : "Play")) {
+        path.playing = !path.playing;
+        if (path.playing) path.enabled = true;
+        actions.sceneEdited = true;
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    if (ImGui::SliderScalar("##t", ImGuiDataType_Double, &path.t, &kPathMin, &kPathMax, "t = %.3f",
+                            ImGuiSliderFlags_AlwaysClamp)) {
+        path.enabled = true;
+        actions.sceneEdited = true;
+    }
+}
+
+void controls(Scene& scene, PanelState& state, float s, PanelActions& actions) {
+    const float labelWidth = 84.0f * s;
+    sliders(scene, s, actions);
+    sequenceRow(scene, s, labelWidth, actions);
+    quaternionRows(scene, labelWidth, actions);
+    presetRow(state, labelWidth, actions);
+    fileRow(state, labelWidth, actions);
+    pathRow(scene, labelWidth, actions);
+}
+
+// What the readouts of the quaternion view should stress.
+struct ReadoutMarks {
+    bool jump = false;
+    double jumpStepDeg = 0.0;
+    double jumpTurnDeg = 0.0;
+};
+
+// One view's rotation in every form the lecture uses.
+struct RotationForms {
+    glm::dmat3 matrix{1.0};
+    bool isRotation = true;
+    Quat q{1, 0, 0, 0};
+    AxisAngle axisAngle;
+    glm::dvec3 rotationVector{0.0};
+    EulerAngles euler;
+};
+
+RotationForms formsOf(const EulerSeq& sequence, const glm::dmat3& rotation) {
+    RotationForms forms;
+    forms.matrix = rotation;
+    const auto exact = asRotation(rotation, 1e-6);
+    forms.isRotation = exact.ok();
+    if (!exact.ok()) return forms;
+    forms.q = canonical(matrixToQuat(exact.value()));
+    forms.axisAngle = toAxisAngle(forms.q);
+    forms.rotationVector = toRotationVector(forms.q);
+    forms.euler = matrixToEuler(sequence, exact.value());
+    return forms;
+}
+
+// The width of one view's column of values: its widest line in the mono font.
+float readoutValueWidth(const UiFonts& fonts) {
+    ImGui::PushFont(fonts.mono);
+    const float width = ImGui::CalcTextSize("(-0.000, -0.000, -0.000, -0.000)").x;
+    ImGui::PopFont();
+    return width;
+}
+
+float readoutLabelWidth(const UiFonts& fonts) {
+    ImGui::PushFont(fonts.mono);
+    const float width = ImGui::CalcTextSize("axis θ").x;
+    ImGui::PopFont();
+    return width;
+}
+
+// A filled box behind the next line of text, so a jump is seen from the back row.
+void highlightNextLine(const char* text) {
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const float pad = 2.0f * ImGui::GetStyle().FramePadding.y;
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(at.x - pad, at.y - 0.5f * pad),
+                                              ImVec2(at.x + size.x + pad, at.y + size.y + 0.5f * pad),
+                                              IM_COL32(175, 38, 28, 255), 3.0f);
+}
+
+// Both views' rotations side by side: matrix, quaternion, axis-angle,
+// rotation vector and the Euler angles extracted in the scene's sequence.
+void readouts(const Scene& scene, const FrameDescription& frame, const UiFonts& fonts, const ReadoutMarks& marks) {
+    const RotationForms views[2] = {formsOf(scene.sequence, frame.euler.bodyRotation),
+                                    formsOf(scene.sequence, frame.quat.bodyRotation)};
+    const float valueWidth = readoutValueWidth(fonts);
+    if (!ImGui::BeginTable("##readouts", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_NoPadOuterX)) return;
+    ImGui::TableSetupColumn("##what", ImGuiTableColumnFlags_WidthFixed, readoutLabelWidth(fonts));
+    ImGui::TableSetupColumn("##left", ImGuiTableColumnFlags_WidthFixed, valueWidth);
+    ImGui::TableSetupColumn("##right", ImGuiTableColumnFlags_WidthFixed, valueWidth);
+
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(1);
+    heading(fonts, "Euler (left)", ImVec4(0.93f, 0.94f, 0.96f, 1.0f));
+    ImGui::TableSetColumnIndex(2);
+    heading(fonts, "Quaternion (right)", ImVec4(0.93f, 0.94f, 0.96f, 1.0f));
+
+    ImGui::PushFont(fonts.mono);
+    const auto row = [](const char* label) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextColored(kDimText, "%s", label);
+    };
+    row("R");
+    for (int v = 0; v < 2; ++v) {
+        ImGui::TableSetColumnIndex(v + 1);
+        const glm::dmat3& m = views[v].matrix;
+        for (int r = 0; r < 3; ++r)
+            ImGui::Text("|%8.4f%8.4f%8.4f |", clean(m[0][r]), clean(m[1][r]), clean(m[2][r]));
+    }
+    char line[160];
+    row("q");
+    for (int v = 0; v < 2; ++v) {
+        ImGui::TableSetColumnIndex(v + 1);
+        const Quat& q = views[v].q;
+        if (views[v].isRotation)
+            ImGui::Text("(%.3f, %.3f, %.3f, %.3f)", clean(q.w), clean(q.x), clean(q.y), clean(q.z));
+        else
+            ImGui::TextColored(kLockText, "not a rotation: ‖RᵀR−I‖ %.3f", orthogonalityError(views[v].matrix));
+    }
+    row("axis θ");
+    for (int v = 0; v < 2; ++v) {
+        if (!views[v].isRotation) continue;
+        ImGui::TableSetColumnIndex(v + 1);
+        const AxisAngle& aa = views[v].axisAngle;
+        ImGui::Text("(%.3f, %.3f, %.3f) %.2f°", clean(aa.axis.x), clean(aa.axis.y), clean(aa.axis.z),
+                    clean(radToDeg(aa.angleRad)));
+    }
+    row("r rad");
+    for (int v = 0; v < 2; ++v) {
+        if (!views[v].isRotation) continue;
+        ImGui::TableSetColumnIndex(v + 1);
+        const glm::dvec3& rv = views[v].rotationVector;
+        ImGui::Text("(%.4f, %.4f, %.4f)", clean(rv.x), clean(rv.y), clean(rv.z));
+    }
+    row(scene.sequence.name().c_str());
+    for (int v = 0; v < 2; ++v) {
+        if (!views[v].isRotation) continue;
+        ImGui::TableSetColumnIndex(v + 1);
+        const EulerAngles& e = views[v].euler;
+        std::snprintf(line, sizeof line, "(%.1f°, %.1f°, %.1f°)", clean(radToDeg(e.anglesRad.x)),
+                      clean(radToDeg(e.anglesRad.y)), clean(radToDeg(e.anglesRad.z)));
+        const bool jump = v == 1 && marks.jump;
+        if (jump) {
+            highlightNextLine(line);
+            ImGui::TextColored(ImVec4(1, 1, 1, 1), "%s", line);
+        } else {
+            ImGui::TextUnformatted(line);
+        }
+        if (e.gimbalLock) {
+            ImGui::SameLine();
+            ImGui::TextColored(kLockText, "lock");
+        }
+    }
+    ImGui::PopFont();
+    if (marks.jump) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(2);
+        ImGui::TextColored(kJumpText, "↯ jumped %.0f°, turned %.1f°", marks.jumpStepDeg, marks.jumpTurnDeg);
+    }
+    ImGui::EndTable();
+}
+
+// The three extracted angles of the quaternion side, oldest on the left.
+void historyPlot(const Scene& scene, const AngleHistory& history, const UiFonts& fonts, float s) {
+    char title[96];
+    std::snprintf(title, sizeof title, "Right sword in %s", scene.sequence.name().c_str());
+    heading(fonts, title, ImVec4(0.93f, 0.94f, 0.96f, 1.0f));
+    for (int i = 0; i < 3; ++i) {
+        if (i > 0) ImGui::SameLine();
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kPlotColors[i]), "— %s", kAngleNames[i]);
+    }
+    ImGui::SameLine();
+    ImGui::TextColored(kJumpText, "  | jump");
+
+    const ImVec2 topLeft = ImGui::GetCursorScreenPos();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+    // Fill the cell, leaving one line for the scale, but never below a size
+    // at which the lines still read.
+    const ImVec2 size(std::max(avail.x, 120.0f * s),
+                      std::max(avail.y - lineHeight - 2.0f * ImGui::GetStyle().ItemSpacing.y, 70.0f * s));
+    ImGui::Dummy(size);
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    const ImVec2 bottomRight(topLeft.x + size.x, topLeft.y + size.y);
+    list->AddRectFilled(topLeft, bottomRight, IM_COL32(255, 255, 255, 16), 3.0f * s);
+    // Angles span (−180°, 180°]; grid lines at −90°, 0°, 90°.
+    const auto yOf = [&](double deg) {
+        return topLeft.y + static_cast<float>((180.0 - deg) / 360.0) * size.y;
+    };
+    for (double grid : {-90.0, 0.0, 90.0})
+        list->AddLine(ImVec2(topLeft.x, yOf(grid)), ImVec2(bottomRight.x, yOf(grid)),
+                      grid == 0.0 ? IM_COL32(255, 255, 255, 60) : IM_COL32(255, 255, 255, 28), 1.0f);
+    ImGui::PushFont(fonts.mono);
+    ImGui::TextColored(kDimText, "±180° · %zu %s", history.size(), history.size() == 1 ? "movement" : "movements");
+    ImGui::PopFont();
+
+    const std::size_t n = history.size();
+    if (n == 0) return;
+    // A few movements spread over the box; a long history fills it.
+    const float dx = size.x / static_cast<float>(std::max<std::size_t>(n, kPlotMinSlots) - 1);
+    // The newest sample sits at the right edge.
+    const auto xOf = [&](std::size_t index) {
+        return bottomRight.x - static_cast<float>(n - 1 - index) * dx;
+    };
+    for (std::size_t k = 1; k < n; ++k) {
+        if (history.at(k).jump)
+            list->AddLine(ImVec2(xOf(k), topLeft.y), ImVec2(xOf(k), bottomRight.y), IM_COL32(255, 219, 77, 200),
+                          2.0f * s);
+    }
+    for (int i = 0; i < 3; ++i) {
+        for (std::size_t k = 1; k < n; ++k) {
+            const double a = history.at(k - 1).anglesDeg[i];
+            const double b = history.at(k).anglesDeg[i];
+            // A step across ±180° is the wrap of the range, not a movement.
+            if (std::abs(b - a) > 180.0) continue;
+            list->AddLine(ImVec2(xOf(k - 1), yOf(a)), ImVec2(xOf(k), yOf(b)), kPlotColors[i], 2.0f * s);
+        }
+        if (n == 1) list->AddCircleFilled(ImVec2(xOf(0), yOf(history.at(0).anglesDeg[i])), 2.5f * s, kPlotColors[i]);
+    }
+}
+
+ImGuiWindowFlags fixedWindowFlags() {
+    return ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+           ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+}
+
+void panel(Scene& scene, PanelState& state, const PanelInputs& in, PanelActions& actions, PanelDrawn& drawn) {
+    const FrameDescription& frame = *in.frame;
+    const UiFonts& fonts = *in.fonts;
+    const float s = in.uiScale;
+    if (frame.panel.z <= 0 || frame.panel.w <= 0) return;
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(frame.panel.x), static_cast<float>(frame.panel.y)));
+    ImGui::SetNextWindowSize(ImVec2(static_cast<float>(frame.panel.z), static_cast<float>(frame.panel.w)));
+    ImGui::Begin("##control panel", nullptr, fixedWindowFlags() | ImGuiWindowFlags_NoBringToFrontOnFocus);
+
+    ReadoutMarks marks;
+    if (state.jumpHighlightSeconds > 0.0 && in.history != nullptr) {
+        for (std::size_t k = in.history->size(); k-- > 0;) {
+            const AngleSample& sample = in.history->at(k);
+            if (!sample.jump) continue;
+            marks.jump = true;
+            marks.jumpStepDeg = sample.angleStepDeg;
+            marks.jumpTurnDeg = sample.turnDeg;
+            break;
+        }
+    }
+    drawn.jumpHighlight = marks.jump;
+
+    // Controls, readouts and plot side by side when they fit; otherwise the
+    // plot, then the readouts, wrap into further rows and the panel scrolls.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float controlsMin = kControlsMinWidth * s;
+    const float readoutsWidth = readoutLabelWidth(fonts) + 2.0f * readoutValueWidth(fonts) + 6.0f * style.CellPadding.x;
+    const float plotMin = kPlotMinWidth * s;
+    const float width = ImGui::GetContentRegionAvail().x;
+    const int columns = width >= controlsMin + readoutsWidth + plotMin ? 3 : width >= controlsMin + readoutsWidth ? 2 : 1;
+    if (ImGui::BeginTable("##cells", columns, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {
+        ImGui::TableSetupColumn("##controls", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+        if (columns >= 2) ImGui::TableSetupColumn("##readouts", ImGuiTableColumnFlags_WidthFixed, readoutsWidth);
+        if (columns >= 3) ImGui::TableSetupColumn("##plot", ImGuiTableColumnFlags_WidthStretch, 0.6f);
+
+        ImGui::TableNextColumn();
+        controls(scene, state, s, actions);
+        ImGui::TableNextColumn();
+        readouts(scene, frame, fonts, marks);
+        ImGui::TableNextColumn();
+        if (in.history != nullptr) historyPlot(scene, *in.history, fonts, s);
+        ImGui::EndTable();
+    }
+    ImGui::End();
+}
+
+void messageBanner(PanelState& state, const PanelInputs& in, PanelActions& actions, PanelDrawn& drawn) {
+    if (state.message.empty()) return;
+    const FrameDescription& frame = *in.frame;
+    const float s = in.uiScale;
+    const bool error = state.messageKind == MessageKind::Error;
+    // As wide as the text, up to a width that still reads as one block.
+    const float maxWidth = std::min(static_cast<float>(frame.width) - 40.0f * s, 900.0f * s);
+    ImGui::SetNextWindowPos(ImVec2(0.5f * static_cast<float>(frame.width), 56.0f * s), ImGuiCond_Always,
+                            ImVec2(0.5f, 0.0f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(maxWidth, FLT_MAX));
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, error ? ImVec4(0.45f, 0.08f, 0.07f, 0.97f) : ImVec4(0.10f, 0.26f, 0.20f, 0.95f));
+    // A banner that took focus when it appears would close an open combo and
+    // end typing in the file field.
+    ImGui::Begin("##message", nullptr,
+                 fixedWindowFlags() | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
+                     ImGuiWindowFlags_NoNav);
+    ImGui::PushFont(in.fonts->heading);
+    ImGui::TextUnformatted(error ? "Error: nothing was changed" : "Note");
+    ImGui::PopFont();
+    const float padding = 2.0f * ImGui::GetStyle().WindowPadding.x;
+    const float textWidth = std::min(ImGui::CalcTextSize(state.message.c_str()).x, maxWidth - padding);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + textWidth);
+    ImGui::TextUnformatted(state.message.c_str());
+    ImGui::PopTextWrapPos();
+    if (error && ImGui::Button("Dismiss (Esc)")) actions.dismissMessage = true;
+    ImGui::End();
+    ImGui::PopStyleColor();
+    drawn.messageBanner = true;
+    drawn.errorBanner = error;
+}
+
+void helpOverlay(PanelState& state, const PanelInputs& in, PanelDrawn& drawn) {
+    if (!state.showHelp) return;
+    const FrameDescription& frame = *in.frame;
+    ImGui::SetNextWindowPos(ImVec2(0.5f * static_cast<float>(frame.width), 0.5f * static_cast<float>(frame.height)),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.96f);
+    ImGui::Begin("##help", nullptr,
+                 fixedWindowFlags() | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
+                     ImGuiWindowFlags_NoNav);
+    ImGui::PushFont(in.fonts->heading);
+    ImGui::TextUnformatted("Keys and mouse");
+    ImGui::PopFont();
+    ImGui::SameLine();
+    ImGui::TextColored(kDimText, "   F1, ? or Esc closes this");
+    ImGui::Separator();
+    if (ImGui::BeginTable("##shortcuts", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+        for (const Shortcut& shortcut : shortcuts()) {
+            ImGui::TableNextColumn();
+            ImGui::TextColored(kJumpText, "%s", shortcut.keys);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(shortcut.action);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::End();
+    drawn.help = true;
+}
+
+}  // namespace
+
+const std::vector<Shortcut>& shortcuts() {
+    static const std::vector<Shortcut> list = {
+        {"drag in a view", "orbit the camera (both views)"},
+        {"wheel in a view", "zoom"},
+        {"C or Home", "reset the camera"},
+        {"Q / A", "α + 5° / − 5° (with Shift: 1°)"},
+        {"W / S", "β + 5° / − 5°"},
+        {"E / D", "γ + 5° / − 5°"},
+        {"ctrl+click a slider", "type a value"},
+        {"Space", "quaternion side ← Euler side"},
+        {"Backspace", "reset both sides to the identity"},
+        {"B", "quaternion side turns about world / body axes"},
+        {"I", "intrinsic / extrinsic"},
+        {"1 … 9", "presets 1 to 9"},
+        {"PageDown / PageUp", "next / previous preset"},
+        {"Tab", "show / hide the panel"},
+        {"H", "show / hide the scene's title and caption"},
+        {"Ctrl+O / Ctrl+S", "open / save the file named in the panel"},
+        {"drop a file", ".json scene, .glb or .gltf model"},
+        {"F12 or P", "screenshot: gimbal-lab-<time>.png in the current folder"},
+        {"F11", "fullscreen on / off"},
+        {"Ctrl+= / Ctrl+−", "larger / smaller text and panel"},
+        {"F1 or ?", "this help"},
+        {"Esc", "close help, dismiss an error, leave fullscreen"},
+        {"Ctrl+Q", "quit"},
+    };
+    return list;
+}
+
+PanelDrawn drawControlPanel(Scene& scene, PanelState& state, const PanelInputs& inputs, PanelActions& actions) {
+    PanelDrawn drawn;
+    panel(scene, state, inputs, actions, drawn);
+    messageBanner(state, inputs, actions, drawn);
+    helpOverlay(state, inputs, drawn);
+    return drawn;
+}
+
+void showMessage(PanelState& state, MessageKind kind, std::string text) {
+    state.message = std::move(text);
+    state.messageKind = kind;
+    state.messageSeconds = kind == MessageKind::Note ? kNoteSeconds : 0.0;
+}
+
+bool advancePanelTimers(PanelState& state, double seconds) {
+    bool running = false;
+    if (state.jumpHighlightSeconds > 0.0) {
+        state.jumpHighlightSeconds = std::max(0.0, state.jumpHighlightSeconds - seconds);
+        running = true;
+    }
+    if (!state.message.empty() && state.messageKind == MessageKind::Note) {
+        state.messageSeconds -= seconds;
+        if (state.messageSeconds <= 0.0) state.message.clear();
+        running = true;
+    }
+    return running;
+}
+
+}  // namespace gimbal

@@ -1,0 +1,102 @@
+// control_panel.h — the interactive panel of gimbal-lab: everything the
+// lecturer touches and reads under the two views.
+//
+// Features:
+// - sliders α, β, γ in degrees (drag, or ctrl+click to type a value), each
+//   labelled with its axis letter in the axis colour;
+// - the sequence (12 sequences × intrinsic/extrinsic = all 24), the axes the
+//   quaternion side turns about (world or body), "quaternion ← Euler" and
+//   "reset both";
+// - presets, and a file field with Open and Save;
+// - a minimal path section (follow the path, t, play) for scenes that have one;
+// - live readouts for both views: matrix, quaternion (w, x, y, z), axis-angle,
+//   rotation vector, and the Euler angles re-extracted in the chosen sequence
+//   with the lock flag;
+// - the quaternion side's extracted angles over its last movements as a
+//   plot, with jumps (see AngleHistory in scene/scene_edit.h) marked there and
+//   highlighted in the readout;
+// - a message banner (errors stay until dismissed, notes fade), and the help
+//   overlay listing every shortcut (the app's key handling follows shortcuts()).
+//
+// Slider movements go through moveSlider() and friends, so the panel edits
+// the Scene exactly as scripted input and the tests do. Files, presets and
+// screenshots need the renderer or the disk: the panel only asks for them in
+// PanelActions and the app carries them out. Everything is sized by the UI
+// scale. Call between ImGui::NewFrame() and ImGui::Render(); no GL here.
+#pragma once
+
+#include "scene/frame.h"
+#include "scene/scene_edit.h"
+#include "ui/ui_context.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gimbal {
+
+struct Shortcut {
+    const char* keys;
+    const char* action;
+};
+// Every keyboard and mouse shortcut of the window, in the order the help
+// overlay lists them (and docs/window.md repeats them).
+const std::vector<Shortcut>& shortcuts();
+
+// How long the jump highlight stays after the last jump, and how long a note
+// (not an error) stays on screen.
+inline constexpr double kJumpHighlightSeconds = 2.5;
+inline constexpr double kNoteSeconds = 4.0;
+
+enum class MessageKind { Note, Error };
+
+// What the panel keeps between frames; owned by the app.
+struct PanelState {
+    std::string filePath;          // the Open/Save field
+    std::vector<std::string> presetNames;
+    int presetIndex = -1;          // the preset last loaded, −1 for none
+    bool showHelp = false;
+    double jumpHighlightSeconds = 0.0;  // > 0 while the jump highlight shows
+    std::string message;           // shown in the banner while not empty
+    MessageKind messageKind = MessageKind::Note;
+    double messageSeconds = 0.0;   // notes: time left; errors stay until dismissed
+};
+
+// What the user asked for in this frame, beyond edits of the Scene.
+struct PanelActions {
+    bool sceneEdited = false;      // any change of the Scene through the panel
+    bool historyRestart = false;   // sync, reset, sequence change: a fresh plot
+    std::optional<int> preset;     // index into PanelState::presetNames
+    std::optional<std::string> openPath;
+    std::optional<std::string> savePath;
+    bool dismissMessage = false;
+};
+
+// What was drawn, for the scripted tests: they cannot see pixels, but they can
+// check that the error banner and the jump highlight were on screen.
+struct PanelDrawn {
+    bool messageBanner = false;
+    bool errorBanner = false;
+    bool jumpHighlight = false;
+    bool help = false;
+};
+
+struct PanelInputs {
+    const FrameDescription* frame = nullptr;
+    const UiFonts* fonts = nullptr;
+    float uiScale = 1.0f;
+    const AngleHistory* history = nullptr;  // the quaternion side's extracted angles
+};
+
+// Draws the panel (in frame.panel, when it has a size), the message banner
+// and the help overlay; edits `scene` and fills `actions`.
+PanelDrawn drawControlPanel(Scene& scene, PanelState& state, const PanelInputs& inputs, PanelActions& actions);
+
+// Puts a message in the banner: errors stay until dismissed, notes fade.
+void showMessage(PanelState& state, MessageKind kind, std::string text);
+
+// Counts the panel's timers down by `seconds`; true while any of them still
+// needs frames (so the app keeps drawing until they run out).
+bool advancePanelTimers(PanelState& state, double seconds);
+
+}  // namespace gimbal

@@ -1,0 +1,42 @@
+# Tests of gimbal-lab, all labelled `app`.
+#
+# gimbal_app_tests: no window. scene_edit (slider movements on both sides,
+# the lock shown from the numbers, camera, angle history), the command
+# line, scripted input, the key table, presets and the orientation dump.
+#
+# gimbal_app_window_tests: the built gimbal-lab under Xvfb, started by the
+# test itself through xvfb-run: its screenshot against tests/golden/app_*.png
+# (tolerance as for the render goldens: 8 of 255 per channel, at most 0.1% of
+# the pixels over that), the lock behaviour through scripted input and the
+# orientation dump, broken files, atomic saving, and no display. They share
+# one lock so that parallel ctest runs never race for an X display number.
+# Without xvfb-run the tests that need it are reported skipped, not passed.
+# Update the golden with: GIMBAL_UPDATE_GOLDENS=1 ctest -L app -R Golden
+add_executable(gimbal_app_tests test_scene_edit.cpp test_app_parts.cpp)
+target_link_libraries(gimbal_app_tests PRIVATE gimbal_app_lib gimbal_ui nlohmann_json::nlohmann_json GTest::gtest_main)
+gimbal_warnings(gimbal_app_tests)
+gtest_discover_tests(gimbal_app_tests TEST_PREFIX "app." DISCOVERY_TIMEOUT 30 PROPERTIES LABELS app)
+
+find_program(GIMBAL_XVFB_RUN xvfb-run)
+if(NOT GIMBAL_XVFB_RUN)
+  message(STATUS "xvfb-run not found: the gimbal-lab window tests will be reported skipped")
+  set(GIMBAL_XVFB_RUN_PATH "")
+else()
+  set(GIMBAL_XVFB_RUN_PATH "${GIMBAL_XVFB_RUN}")
+endif()
+
+add_executable(gimbal_app_window_tests test_app_window.cpp)
+target_link_libraries(gimbal_app_window_tests PRIVATE gimbal_render gimbal_scene nlohmann_json::nlohmann_json
+                                                      GTest::gtest_main)
+# Test data and tools by absolute path, never through the working directory.
+target_compile_definitions(gimbal_app_window_tests PRIVATE
+  GIMBAL_LAB="$<TARGET_FILE:gimbal-lab>"
+  GIMBAL_XVFB_RUN="${GIMBAL_XVFB_RUN_PATH}"
+  GIMBAL_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
+  GIMBAL_SWORD_GLB="${PROJECT_SOURCE_DIR}/assets/sword.glb"
+  GIMBAL_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  GIMBAL_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+add_dependencies(gimbal_app_window_tests gimbal-lab)
+gimbal_warnings(gimbal_app_window_tests)
+gtest_discover_tests(gimbal_app_window_tests TEST_PREFIX "app.window." DISCOVERY_TIMEOUT 30
+  PROPERTIES LABELS app RESOURCE_LOCK xvfb TIMEOUT 120 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

@@ -1,0 +1,305 @@
+// gimbal-lab's parts that need no window: the command line, scripted input,
+// the key table, the presets and the orientation dump.
+
+#include "app/command_line.h"
+#include "app/keys.h"
+#include "app/orientation_dump.h"
+#include "app/presets.h"
+#include "app/script.h"
+#include "scene/scene_edit.h"
+#include "ui/control_panel.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace gimbal {
+namespace {
+
+namespace fs = std::filesystem;
+
+Result<AppOptions> parse(std::vector<std::string> args) { return parseCommandLine(args); }
+
+TEST(CommandLine, Defaults) {
+    const auto options = parse({});
+    ASSERT_TRUE(options.ok()) << options.error();
+    EXPECT_TRUE(options.value().scenePath.empty());
+    EXPECT_EQ(options.value().uiScale, 1.0f);
+    EXPECT_FALSE(options.value().automated());
+}
+
+TEST(CommandLine, EveryFlag) {
+    const auto options = parse({"lock.json", "--model", "m.glb", "--fullscreen", "--ui-scale", "1.5", "--window-size",
+                                "1920x1080", "--frames", "3", "--screenshot", "x.png", "--script", "s.txt",
+                                "--dump-orientations", "d.json"});
+    ASSERT_TRUE(options.ok()) << options.error();
+    const AppOptions& o = options.value();
+    EXPECT_EQ(o.scenePath, "lock.json");
+    EXPECT_EQ(o.modelPath, "m.glb");
+    EXPECT_TRUE(o.fullscreen);
+    EXPECT_EQ(o.uiScale, 1.5f);
+    EXPECT_EQ(o.windowWidth, 1920);
+    EXPECT_EQ(o.windowHeight, 1080);
+    EXPECT_EQ(o.frames, 3);
+    EXPECT_EQ(o.screenshotPath, "x.png");
+    EXPECT_EQ(o.scriptPath, "s.txt");
+    EXPECT_EQ(o.dumpPath, "d.json");
+    EXPECT_TRUE(o.automated());
+}
+
+TEST(CommandLine, ScreenshotAloneDrawsTwoFrames) {
+    const auto options = parse({"--screenshot", "x.png"});
+    ASSERT_TRUE(options.ok());
+    EXPECT_EQ(options.value().frames, kDefaultScreenshotFrames);
+}
+
+TEST(CommandLine, Errors) {
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--ui-scale", "9"}, "--ui-scale: expected a number from 0.25 to 4, got \"9\""},
+        {{"--ui-scale", "nan"}, "--ui-scale: expected a number from 0.25 to 4, got \"nan\""},
+        {{"--ui-scale"}, "--ui-scale: missing value"},
+        {{"--window-size", "100x100"}, "--window-size: expected WxH from 200x200 to 16384x16384, got \"100x100\""},
+        {{"--frames", "0"}, "--frames: expected a whole number from 1 to 1000000, got \"0\""},
+        {{"--bench-frames", "x"}, "--bench-frames: expected a whole number from 1 to 1000000, got \"x\""},
+        {{"--bench-frames", "10", "--frames", "2"},
+         "--bench-frames only measures: drop --frames, --screenshot and --dump-orientations"},
+        {{"--wobble"}, "unknown option --wobble"},
+        {{"a.json", "b.json"}, "more than one scene given: a.json and b.json"},
+    };
+    for (const auto& [args, message] : cases) {
+        const auto options = parse(args);
+        ASSERT_FALSE(options.ok()) << args[0];
+        EXPECT_EQ(options.error(), message);
+    }
+}
+
+TEST(Script, EveryCommand) {
+    const auto parsed = parseScript(R"(# the lock, then the two sides part
+set beta 90
+move α -10.5   # a comment after a command
+sequence zxz
+axes body
+sync
+reset
+preset 2
+preset lock_zxz
+open "my scene.json"
+drop a.glb /abs/b.gltf
+save out.json
+camera 10 20 5
+orbit 30 -4
+zoom -2
+reset-camera
+key Shift+Q
+screenshot s.png
+wait 3
+quit
+)",
+                                    "moves.txt", "/scripts");
+    ASSERT_TRUE(parsed.ok()) << parsed.error();
+    const std::vector<Command>& c = parsed.value();
+    ASSERT_EQ(c.size(), 19u);
+    EXPECT_EQ(c[0].kind, CommandKind::SetSlider);
+    EXPECT_EQ(c[0].slider, 1);
+    EXPECT_EQ(c[0].value, 90.0);
+    EXPECT_EQ(c[0].source, "set beta 90");
+    EXPECT_EQ(c[1].kind, CommandKind::NudgeSlider);
+    EXPECT_EQ(c[1].slider, 0);
+    EXPECT_EQ(c[1].value, -10.5);
+    EXPECT_TRUE(c[1].beyondRange);
+    EXPECT_EQ(c[1].source, "move α -10.5");
+    EXPECT_EQ(c[2].text, "zxz");
+    EXPECT_EQ(c[3].text, "body");
+    EXPECT_EQ(c[4].kind, CommandKind::SyncQuatToEuler);
+    EXPECT_EQ(c[5].kind, CommandKind::ResetOrientation);
+    EXPECT_EQ(c[6].count, 1);
+    EXPECT_EQ(c[7].count, -1);
+    EXPECT_EQ(c[7].text, "lock_zxz");
+    EXPECT_EQ(c[8].paths, std::vector<std::string>{"/scripts/my scene.json"});
+    EXPECT_EQ(c[9].paths, (std::vector<std::string>{"/scripts/a.glb", "/abs/b.gltf"}));
+    EXPECT_EQ(c[10].kind, CommandKind::Save);
+    EXPECT_EQ(c[11].x, 10.0);
+    EXPECT_EQ(c[11].y, 20.0);
+    EXPECT_EQ(c[11].value, 5.0);
+    EXPECT_EQ(c[12].kind, CommandKind::Orbit);
+    EXPECT_EQ(c[13].value, -2.0);
+    EXPECT_EQ(c[14].kind, CommandKind::ResetCamera);
+    EXPECT_EQ(c[15].text, "Shift+Q");
+    EXPECT_EQ(c[16].paths, std::vector<std::string>{"/scripts/s.png"});
+    EXPECT_EQ(c[17].count, 3);
+    EXPECT_EQ(c[18].kind, CommandKind::Quit);
+}
+
+TEST(Script, ErrorsNameTheLine) {
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"set beta 90\nfly away\n", "m.txt:2: unknown command \"fly\""},
+        {"set delta 3\n", "m.txt:1: expected alpha, beta or gamma, got \"delta\""},
+        {"set beta\n", "m.txt:1: set takes 2 values, got 1"},
+        {"set beta 1e999\n", "m.txt:1: expected a number within ±1e6, got \"1e999\""},
+        {"move gamma nan\n", "m.txt:1: expected a number within ±1e6, got \"nan\""},
+        {"sequence XXY\n", "m.txt:1: expected one of the 24 sequences (XYZ, zxz, ...), got \"XXY\""},
+        {"axes sideways\n", "m.txt:1: expected world or body, got \"sideways\""},
+        {"open \"unclosed\n", "m.txt:1: a quoted name has no closing \""},
+        {"camera 0 95 8\n", "m.txt:1: camera pitch must lie in [-89, 89], got 95"},
+        {"wait 0\n", "m.txt:1: expected a whole number of frames from 1 to 100000, got \"0\""},
+        {"preset 0\n", "m.txt:1: expected a preset number from 1, got \"0\""},
+        {"drop\n", "m.txt:1: drop takes one or more files"},
+        {"sync now\n", "m.txt:1: sync takes 0 values, got 1"},
+    };
+    for (const auto& [text, message] : cases) {
+        const auto parsed = parseScript(text, "m.txt", "");
+        ASSERT_FALSE(parsed.ok()) << text;
+        EXPECT_EQ(parsed.error(), message);
+    }
+}
+
+TEST(Script, MissingFile) {
+    const auto parsed = readScriptFile("/nonexistent/moves.txt");
+    ASSERT_FALSE(parsed.ok());
+    EXPECT_EQ(parsed.error(), "/nonexistent/moves.txt: cannot open: No such file or directory");
+}
+
+TEST(Keys, Names) {
+    EXPECT_EQ(keyFromName("F1")->key, GLFW_KEY_F1);
+    EXPECT_EQ(keyFromName("q")->key, GLFW_KEY_Q);
+    EXPECT_EQ(keyFromName("Shift+Q")->mods, GLFW_MOD_SHIFT);
+    EXPECT_EQ(keyFromName("Ctrl+S")->mods, GLFW_MOD_CONTROL);
+    EXPECT_EQ(keyFromName("7")->key, GLFW_KEY_7);
+    EXPECT_EQ(keyFromName("?")->codepoint, static_cast<unsigned>('?'));
+    EXPECT_FALSE(keyFromName("Hyper+Q"));
+    EXPECT_FALSE(keyFromName("F13"));
+}
+
+TEST(Keys, Shortcuts) {
+    auto kind = [](int key, int mods, bool taken) {
+        const auto c = commandForKey(key, mods, taken);
+        return c ? c->kind : CommandKind::Wait;
+    };
+    EXPECT_EQ(kind(GLFW_KEY_F1, 0, false), CommandKind::ToggleHelp);
+    EXPECT_EQ(kind(GLFW_KEY_F11, 0, false), CommandKind::ToggleFullscreen);
+    EXPECT_EQ(kind(GLFW_KEY_F12, 0, false), CommandKind::Screenshot);
+    EXPECT_EQ(kind(GLFW_KEY_P, 0, false), CommandKind::Screenshot);
+    EXPECT_EQ(kind(GLFW_KEY_C, 0, false), CommandKind::ResetCamera);
+    EXPECT_EQ(kind(GLFW_KEY_HOME, 0, false), CommandKind::ResetCamera);
+    EXPECT_EQ(kind(GLFW_KEY_SPACE, 0, false), CommandKind::SyncQuatToEuler);
+    EXPECT_EQ(kind(GLFW_KEY_BACKSPACE, 0, false), CommandKind::ResetOrientation);
+    EXPECT_EQ(kind(GLFW_KEY_PAGE_DOWN, 0, false), CommandKind::NextPreset);
+    EXPECT_EQ(kind(GLFW_KEY_S, GLFW_MOD_CONTROL, false), CommandKind::Save);
+    EXPECT_EQ(kind(GLFW_KEY_Q, GLFW_MOD_CONTROL, true), CommandKind::Quit);
+    // Typing in a field: letters are text, function keys still act.
+    EXPECT_EQ(kind(GLFW_KEY_Q, 0, true), CommandKind::Wait);
+    EXPECT_EQ(kind(GLFW_KEY_SPACE, 0, true), CommandKind::Wait);
+    EXPECT_EQ(kind(GLFW_KEY_F1, 0, true), CommandKind::ToggleHelp);
+    EXPECT_FALSE(commandForChar('?', true));
+    EXPECT_EQ(commandForChar('?', false)->kind, CommandKind::ToggleHelp);
+
+    const auto beta = commandForKey(GLFW_KEY_S, GLFW_MOD_SHIFT, false);
+    ASSERT_TRUE(beta);
+    EXPECT_EQ(beta->slider, 1);
+    EXPECT_EQ(beta->value, -kFineNudgeDeg);
+    const auto preset = commandForKey(GLFW_KEY_3, 0, false);
+    ASSERT_TRUE(preset);
+    EXPECT_EQ(preset->count, 2);
+}
+
+TEST(Keys, TheHelpListsEveryKeyThatActs) {
+    std::string help;
+    for (const Shortcut& s : shortcuts()) help += std::string(s.keys) + "\n";
+    for (const char* key : {"F1", "F11", "F12", "Esc", "Space", "Backspace", "Tab", "Home", "PageDown", "Ctrl+Q",
+                            "Ctrl+S", "Q / A", "W / S", "E / D", "B", "I", "1 … 9", "P"})
+        EXPECT_NE(help.find(key), std::string::npos) << key;
+}
+
+TEST(Presets, AllLoadInLectureOrder) {
+    ASSERT_GE(presets().size(), 5u);
+    const std::vector<std::string> first = {"identity.json", "lock_xyz.json", "sword_example.json", "lock_zxz.json"};
+    for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(presets()[i].fileName, first[i]);
+    for (std::size_t i = 0; i < presets().size(); ++i) {
+        const auto scene = loadPreset(i);
+        ASSERT_TRUE(scene.ok()) << scene.error();
+        EXPECT_EQ(presets()[i].label, scene.value().title);
+    }
+    EXPECT_EQ(loadPreset(1).value().eulerDeg, glm::dvec3(20, 90, 30));
+    EXPECT_TRUE(loadPreset(3).value().sequence.isProper());
+    EXPECT_FALSE(loadPreset(presets().size()).ok());
+}
+
+TEST(Presets, FoundByFileName) {
+    EXPECT_EQ(findPreset("lock_xyz"), std::optional<std::size_t>(1));
+    EXPECT_EQ(findPreset("lock_xyz.json"), std::optional<std::size_t>(1));
+    EXPECT_FALSE(findPreset("nope"));
+}
+
+DumpStep stepOf(const std::string& command, const Scene& scene) {
+    DumpStep step;
+    step.command = command;
+    step.scene = scene;
+    return step;
+}
+
+TEST(OrientationDump, StepsWithTurnsBetweenThem) {
+    OrientationDump dump;
+    Scene scene;
+    dump.add(stepOf("(start)", scene));
+    moveSlider(scene, 1, 90.0);
+    DumpStep step = stepOf("set beta 90", scene);
+    step.message = "hello";
+    step.messageKind = "note";
+    dump.add(step);
+    const auto json = nlohmann::json::parse(dump.toJson());
+    EXPECT_EQ(json["gimbal_lab_orientations"], 1);
+    ASSERT_EQ(json["steps"].size(), 2u);
+    const auto& s = json["steps"][1];
+    EXPECT_EQ(s["command"], "set beta 90");
+    EXPECT_EQ(s["sequence"], "XYZ");
+    EXPECT_EQ(s["euler_deg"][1], 90.0);
+    EXPECT_NEAR(s["euler"]["turn"]["deg"].get<double>(), 90.0, 1e-9);
+    EXPECT_NEAR(s["quat"]["turn"]["axis"][1].get<double>(), 1.0, 1e-12);
+    EXPECT_EQ(s["euler"]["gimbal_lock"], true);
+    EXPECT_NEAR(s["euler"]["matrix"][0][2].get<double>(), 1.0, 1e-12);  // rows: Ry(90°) maps z to x
+    EXPECT_EQ(s["message"], "hello");
+    EXPECT_FALSE(json["steps"][0]["euler"].contains("turn"));
+}
+
+TEST(OrientationDump, WritesAtomically) {
+    const fs::path folder = fs::temp_directory_path() / ("gimbal-dump-" + std::to_string(::getpid()));
+    fs::create_directories(folder);
+    const fs::path file = folder / "out.json";
+    OrientationDump dump;
+    dump.add(stepOf("(start)", Scene{}));
+    ASSERT_TRUE(dump.write(file.string()).ok());
+    std::size_t entries = 0;
+    for ([[maybe_unused]] const auto& entry : fs::directory_iterator(folder)) ++entries;
+    EXPECT_EQ(entries, 1u);
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_TRUE(nlohmann::json::accept(text));
+    const auto failed = dump.write((folder / "missing" / "out.json").string());
+    EXPECT_FALSE(failed.ok());
+    fs::remove_all(folder);
+}
+
+TEST(PanelTimers, NotesFadeErrorsStay) {
+    PanelState state;
+    showMessage(state, MessageKind::Note, "saved");
+    EXPECT_TRUE(advancePanelTimers(state, kNoteSeconds - 0.5));
+    EXPECT_EQ(state.message, "saved");
+    advancePanelTimers(state, 1.0);
+    EXPECT_TRUE(state.message.empty());
+    showMessage(state, MessageKind::Error, "broken");
+    EXPECT_FALSE(advancePanelTimers(state, 1000.0));
+    EXPECT_EQ(state.message, "broken");
+    state.jumpHighlightSeconds = kJumpHighlightSeconds;
+    EXPECT_TRUE(advancePanelTimers(state, kJumpHighlightSeconds));
+    EXPECT_FALSE(advancePanelTimers(state, 0.1));
+}
+
+}  // namespace
+}  // namespace gimbal

@@ -1,0 +1,400 @@
+// gimbal-lab end to end: the built binary, under Xvfb started here with
+// xvfb-run, driven by scripted input (--script) and read back through its
+// screenshot and its orientation dump (--dump-orientations).
+//
+// - the window starts and its screenshot matches tests/golden/app_*.png;
+// - at the lock α and γ turn the left sword about one world axis while the
+//   right sword turns about the axes the sliders name;
+// - broken files, dropped or opened, leave the scene and the model as they
+//   were, the program running, and an error banner on screen;
+// - saving over an existing scene replaces it atomically, and a save that
+//   fails half-way (a file size limit) leaves the old file and no temporary;
+// - without a display it says so in one line and exits 1.
+// When xvfb-run was not found at configure time, the tests that need it are
+// reported as skipped, never as passed.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/angles.h"
+#include "render/image.h"
+#include "scene/scene_json.h"
+
+namespace gimbal {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// The golden comparison of tests/render (see its CMakeLists.txt for the
+// reasoning): a channel may differ by 8 of 255, and at most 0.1% of the
+// pixels may exceed that.
+constexpr int kChannelTolerance = 8;
+constexpr double kMaxFraction = 0.001;
+// Large enough for every window the tests open, and the same on every run.
+constexpr const char* kXvfbScreen = "-screen 0 1600x1000x24";
+constexpr const char* kWindowSize = "1280x720";
+
+struct RunResult {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+struct RunOptions {
+    bool underXvfb = true;
+    bool noDisplay = false;        // DISPLAY and WAYLAND_DISPLAY unset
+    long fileSizeLimit = 0;        // RLIMIT_FSIZE in bytes, 0 for none
+    std::string workingDirectory;  // "" for the test's own
+};
+
+std::string readWhole(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void writeWhole(const fs::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+}
+
+RunOptions noDisplay() {
+    RunOptions options;
+    options.underXvfb = false;
+    options.noDisplay = true;
+    return options;
+}
+
+RunOptions sizeLimited(long bytes) {
+    RunOptions options;
+    options.fileSizeLimit = bytes;
+    return options;
+}
+
+class AppWindow : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        folder_ = fs::path(GIMBAL_TEST_OUT_DIR) / info->name();
+        fs::remove_all(folder_);
+        fs::create_directories(folder_);
+    }
+
+    static bool haveXvfb() { return std::string(GIMBAL_XVFB_RUN).size() > 0; }
+
+    RunResult run(std::vector<std::string> args, const RunOptions& options = {}) {
+        std::vector<std::string> argv;
+        if (options.underXvfb) argv = {GIMBAL_XVFB_RUN, "-a", "-s", kXvfbScreen};
+        argv.push_back(GIMBAL_LAB);
+        argv.insert(argv.end(), args.begin(), args.end());
+        const fs::path outFile = folder_ / "stdout.txt";
+        const fs::path errFile = folder_ / "stderr.txt";
+        const pid_t pid = ::fork();
+        if (pid == 0) {
+            const int out = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            const int err = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            ::dup2(out, 1);
+            ::dup2(err, 2);
+            if (!options.workingDirectory.empty() && ::chdir(options.workingDirectory.c_str()) != 0) ::_exit(126);
+            if (options.noDisplay) {
+                ::unsetenv("DISPLAY");
+                ::unsetenv("WAYLAND_DISPLAY");
+            }
+            if (options.fileSizeLimit > 0) {
+                // An ignored SIGXFSZ survives exec, so writes past the limit
+                // fail with EFBIG instead of killing the program.
+                std::signal(SIGXFSZ, SIG_IGN);
+                rlimit limit{static_cast<rlim_t>(options.fileSizeLimit), static_cast<rlim_t>(options.fileSizeLimit)};
+                ::setrlimit(RLIMIT_FSIZE, &limit);
+            }
+            std::vector<char*> raw;
+            for (std::string& a : argv) raw.push_back(a.data());
+            raw.push_back(nullptr);
+            ::execv(raw[0], raw.data());
+            ::_exit(127);
+        }
+        RunResult result;
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        result.out = readWhole(outFile);
+        result.err = readWhole(errFile);
+        return result;
+    }
+
+    // Runs a script from a scene and returns the dump's steps.
+    json runScript(const std::string& scene, const std::string& script, RunResult* result = nullptr,
+                   const RunOptions& options = {}) {
+        const fs::path scriptFile = folder_ / "moves.txt";
+        const fs::path dumpFile = folder_ / "orientations.json";
+        writeWhole(scriptFile, script);
+        std::vector<std::string> args;
+        if (!scene.empty()) args.push_back(scene);
+        for (const char* a : {"--window-size", kWindowSize, "--frames", "1"}) args.emplace_back(a);
+        args.insert(args.end(), {"--script", scriptFile.string(), "--dump-orientations", dumpFile.string()});
+        const RunResult r = run(args, options);
+        if (result != nullptr) *result = r;
+        EXPECT_EQ(r.status, 0) << r.err;
+        if (!fs::exists(dumpFile)) {
+            ADD_FAILURE() << "no orientation dump written; stderr: " << r.err;
+            return json::array();
+        }
+        return json::parse(readWhole(dumpFile))["steps"];
+    }
+
+    static glm::dvec3 axisOf(const json& side) {
+        const json& a = side.at("turn").at("axis");
+        return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
+    }
+
+    static std::string scenePath(const char* name) { return std::string(GIMBAL_SCENES_DIR) + "/" + name; }
+
+    fs::path folder_;
+};
+
+#define REQUIRE_XVFB()                                                                     \
+    do {                                                                                   \
+        if (!haveXvfb()) GTEST_SKIP() << "xvfb-run was not found at configure time";       \
+    } while (0)
+
+TEST_F(AppWindow, WithoutADisplayItSaysSoInOneLine) {
+    const RunResult r = run({scenePath("lock_xyz.json")}, noDisplay());
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err,
+              "gimbal-lab: no display (DISPLAY is not set or cannot be opened); use gimbal-render for headless "
+              "images\n");
+}
+
+TEST_F(AppWindow, ABadCommandLineOrScriptIsRefusedBeforeAnyWindow) {
+    RunResult r = run({"--ui-scale", "12"}, noDisplay());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "gimbal-lab: --ui-scale: expected a number from 0.25 to 4, got \"12\" (see gimbal-lab --help)\n");
+    writeWhole(folder_ / "bad.txt", "set beta 90\nspin twice\n");
+    r = run({"--script", (folder_ / "bad.txt").string()}, noDisplay());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, "gimbal-lab: " + (folder_ / "bad.txt").string() + ":2: unknown command \"spin\"\n");
+}
+
+TEST_F(AppWindow, StartsAndItsScreenshotMatchesTheGolden) {
+    REQUIRE_XVFB();
+    const fs::path actual = folder_ / "app_lock_xyz.png";
+    // Started from the scenes' folder with a relative name, so the panel's
+    // file field shows the same text wherever the sources are.
+    RunOptions options;
+    options.workingDirectory = GIMBAL_SCENES_DIR;
+    const RunResult r = run({"lock_xyz.json", "--window-size", kWindowSize, "--frames", "3", "--screenshot",
+                             actual.string()},
+                            options);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const fs::path golden = fs::path(GIMBAL_GOLDEN_DIR) / "app_lock_xyz.png";
+    if (std::getenv("GIMBAL_UPDATE_GOLDENS") != nullptr) {
+        fs::copy_file(actual, golden, fs::copy_options::overwrite_existing);
+        GTEST_SKIP() << "updated " << golden;
+    }
+    const auto expected = readPng(golden.string());
+    ASSERT_TRUE(expected.ok()) << "golden missing: " << golden
+                               << " (GIMBAL_UPDATE_GOLDENS=1 ctest -L app -R Golden makes it)";
+    const auto shot = readPng(actual.string());
+    ASSERT_TRUE(shot.ok()) << shot.error();
+    EXPECT_EQ(shot.value().width, 1280);
+    EXPECT_EQ(shot.value().height, 720);
+    const auto comparison = compareImages(shot.value(), expected.value(), kChannelTolerance);
+    ASSERT_TRUE(comparison.ok()) << comparison.error();
+    if (comparison.value().fractionOverTolerance > kMaxFraction) {
+        const fs::path diff = folder_ / "app_lock_xyz.diff.png";
+        (void)writePngAtomic(comparison.value().diff, diff.string());
+        FAIL() << comparison.value().pixelsOverTolerance << " pixels differ by more than " << kChannelTolerance
+               << "\n  actual: " << actual << "\n  golden: " << golden << "\n  diff:   " << diff;
+    }
+}
+
+TEST_F(AppWindow, AtTheLockAlphaAndGammaTurnTheLeftSwordAboutOneAxisButNotTheRightOne) {
+    REQUIRE_XVFB();
+    // From rest: β to the lock, then α and γ each by +10°.
+    const json steps = runScript(scenePath("identity.json"), "set beta 90\nmove alpha 10\nmove gamma 10\n");
+    ASSERT_EQ(steps.size(), 4u);
+    EXPECT_EQ(steps[1]["euler"]["gimbal_lock"], true);
+    const json& alpha = steps[2];
+    const json& gamma = steps[3];
+    EXPECT_EQ(alpha["command"], "move alpha 10");
+    EXPECT_NEAR(alpha["euler"]["turn"]["deg"].get<double>(), 10.0, 1e-9);
+    EXPECT_NEAR(gamma["euler"]["turn"]["deg"].get<double>(), 10.0, 1e-9);
+    // Left: one and the same world axis (x) for both sliders.
+    const glm::dvec3 leftAlpha = axisOf(alpha["euler"]);
+    const glm::dvec3 leftGamma = axisOf(gamma["euler"]);
+    EXPECT_NEAR(glm::dot(leftAlpha, leftGamma), 1.0, 1e-9);
+    EXPECT_NEAR(leftAlpha.x, 1.0, 1e-9);
+    // Right: x for α, z for γ: perpendicular.
+    const glm::dvec3 rightAlpha = axisOf(alpha["quat"]);
+    const glm::dvec3 rightGamma = axisOf(gamma["quat"]);
+    EXPECT_NEAR(rightAlpha.x, 1.0, 1e-9);
+    EXPECT_NEAR(rightGamma.z, 1.0, 1e-9);
+    EXPECT_NEAR(glm::dot(rightAlpha, rightGamma), 0.0, 1e-9);
+    // The right side's extracted angles jumped (0, 90, 80) → (−90, 80, 90)
+    // after a 10° turn, and the panel showed it.
+    EXPECT_EQ(gamma["history_jump"], true);
+    EXPECT_EQ(gamma["jump_highlight_drawn"], true);
+    EXPECT_EQ(alpha["history_jump"], false);
+}
+
+TEST_F(AppWindow, BodyAxesTurnTheRightSwordAboutItsOwnAxes) {
+    REQUIRE_XVFB();
+    const json steps = runScript(scenePath("identity.json"), "set beta 90\naxes body\nmove gamma 10\nmove alpha 10\n");
+    ASSERT_EQ(steps.size(), 5u);
+    EXPECT_EQ(steps[3]["slider_axes"], "body");
+    // After Ry(90°) the body's z lies along world x.
+    const glm::dvec3 gamma = axisOf(steps[3]["quat"]);
+    EXPECT_NEAR(gamma.x, 1.0, 1e-9);
+    // Then α turns about the body's x as it lies now: the first column of
+    // the right sword's matrix before the move.
+    const json& rows = steps[3]["quat"]["matrix"];
+    const glm::dvec3 bodyX(rows[0][0].get<double>(), rows[1][0].get<double>(), rows[2][0].get<double>());
+    const glm::dvec3 alphaAxis = axisOf(steps[4]["quat"]);
+    EXPECT_NEAR(glm::dot(alphaAxis, bodyX), 1.0, 1e-9);
+    EXPECT_NEAR(bodyX.z, -std::cos(degToRad(10.0)), 1e-9);
+}
+
+TEST_F(AppWindow, BrokenFilesKeepTheSceneAndTheModelAndShowAnError) {
+    REQUIRE_XVFB();
+    writeWhole(folder_ / "broken.json", R"({"gimbal_lab_scene": 1, "euler": {"deg": [0, "x", 0]}})");
+    writeWhole(folder_ / "truncated.json", R"({"gimbal_lab_scene": 1, "euler": )");
+    writeWhole(folder_ / "broken.glb", std::string("glTF\x02\x00\x00\x00\x40\x00\x00\x00garbage", 19));
+    writeWhole(folder_ / "notes.txt", "not a scene");
+    writeWhole(folder_ / "bad_model.json",
+               R"({"gimbal_lab_scene": 1, "euler": {"deg": [1, 2, 3]}, "model": "broken.glb"})");
+    const std::string script = "drop " + std::string(GIMBAL_SWORD_GLB) +
+                               "\n"
+                               "drop broken.json\n"
+                               "drop broken.glb\n"
+                               "open truncated.json\n"
+                               "open missing.json\n"
+                               "drop notes.txt\n"
+                               "open bad_model.json\n"
+                               "key Escape\n"
+                               "move alpha 5\n";
+    const json steps = runScript(scenePath("lock_xyz.json"), script);
+    ASSERT_EQ(steps.size(), 10u);
+    const json& start = steps[1];  // the good model is shown
+    EXPECT_EQ(start["model"], fs::absolute(GIMBAL_SWORD_GLB).string());
+    EXPECT_EQ(start["message_kind"], "note");
+    for (std::size_t i = 2; i <= 7; ++i) {
+        const json& step = steps[i];
+        SCOPED_TRACE(step["command"].get<std::string>());
+        EXPECT_EQ(step["message_kind"], "error");
+        EXPECT_EQ(step["error_banner_drawn"], true);
+        EXPECT_EQ(step["euler_deg"], start["euler_deg"]);
+        EXPECT_EQ(step["quat_state"], start["quat_state"]);
+        EXPECT_EQ(step["title"], "Gimbal lock in XYZ");
+        EXPECT_EQ(step["model"], start["model"]);
+    }
+    EXPECT_NE(steps[2]["message"].get<std::string>().find("broken.json: euler.deg[1]"), std::string::npos);
+    EXPECT_NE(steps[3]["message"].get<std::string>().find("broken.glb"), std::string::npos);
+    EXPECT_NE(steps[5]["message"].get<std::string>().find("missing.json"), std::string::npos);
+    EXPECT_NE(steps[6]["message"].get<std::string>().find("not a scene (.json) or a model"), std::string::npos);
+    EXPECT_NE(steps[7]["message"].get<std::string>().find("bad_model.json: model: "), std::string::npos);
+    // Escape dismisses the banner; the program still answers the sliders.
+    EXPECT_EQ(steps[8]["message_kind"], "none");
+    EXPECT_EQ(steps[8]["error_banner_drawn"], false);
+    EXPECT_EQ(steps[9]["euler_deg"][0], 25.0);
+}
+
+TEST_F(AppWindow, ABrokenSceneOnTheCommandLineFailsWithOneLine) {
+    REQUIRE_XVFB();
+    writeWhole(folder_ / "broken.json", R"({"gimbal_lab_scene": 7})");
+    const RunResult r = run({(folder_ / "broken.json").string(), "--frames", "1"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("gimbal-lab: " + (folder_ / "broken.json").string() + ": "), std::string::npos) << r.err;
+}
+
+TEST_F(AppWindow, SavingOverAnExistingSceneReplacesItAtomically) {
+    REQUIRE_XVFB();
+    const fs::path saves = folder_ / "saves";
+    fs::create_directories(saves);
+    const fs::path target = saves / "lecture.json";
+    fs::copy_file(scenePath("lock_xyz.json"), target);
+    const json steps = runScript(target.string(), "set alpha 33\nsequence zxz\nsave " + target.string() + "\n");
+    ASSERT_EQ(steps.size(), 4u);
+    EXPECT_EQ(steps[3]["message_kind"], "note");
+    const auto saved = readSceneFile(target.string());
+    ASSERT_TRUE(saved.ok()) << saved.error();
+    EXPECT_EQ(saved.value().scene.eulerDeg.x, 33.0);
+    EXPECT_EQ(saved.value().scene.sequence.name(), "zxz");
+    EXPECT_EQ(saved.value().scene.title, "Gimbal lock in XYZ");
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(saves)) names.push_back(entry.path().filename().string());
+    EXPECT_EQ(names, std::vector<std::string>{"lecture.json"}) << "a temporary file was left behind";
+}
+
+TEST_F(AppWindow, ASaveThatFailsLeavesTheOldFileAndNoTemporary) {
+    REQUIRE_XVFB();
+    const fs::path saves = folder_ / "saves";
+    fs::create_directories(saves);
+    const fs::path target = saves / "lecture.json";
+    fs::copy_file(scenePath("lock_xyz.json"), target);
+    const std::string before = readWhole(target);
+    // A scene whose caption makes its JSON larger than the file size limit
+    // the program runs under: the write of the temporary file fails midway.
+    writeWhole(folder_ / "long.json",
+               R"({"gimbal_lab_scene": 1, "caption": ")" + std::string(200000, 'a') + R"(", "euler": {"deg": [5, 6, 7]}})");
+    RunResult r;
+    const json steps = runScript(target.string(), "open " + (folder_ / "long.json").string() + "\nsave " +
+                                                      target.string() + "\nset gamma 9\n",
+                                 &r, sizeLimited(100000));
+    ASSERT_EQ(steps.size(), 4u);
+    EXPECT_EQ(steps[2]["message_kind"], "error");
+    EXPECT_EQ(steps[2]["error_banner_drawn"], true);
+    EXPECT_NE(steps[2]["message"].get<std::string>().find("lecture.json"), std::string::npos);
+    EXPECT_EQ(steps[3]["euler_deg"][2], 9.0);  // still running
+    EXPECT_EQ(readWhole(target), before);
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(saves)) names.push_back(entry.path().filename().string());
+    EXPECT_EQ(names, std::vector<std::string>{"lecture.json"}) << "a temporary file was left behind";
+}
+
+TEST_F(AppWindow, KeysPresetsAndCamera) {
+    REQUIRE_XVFB();
+    const json steps = runScript("",
+                                 "key 2\n"          // preset 2: the lock
+                                 "key PageDown\n"   // preset 3: the sword
+                                 "key Backspace\n"  // both to the identity
+                                 "key W\nkey W\n"   // β + 10°
+                                 "key Space\n"      // q ← Euler
+                                 "key B\n"          // body axes
+                                 "key I\n"          // extrinsic
+                                 "key Tab\n"        // panel hidden
+                                 "orbit 100 0\nzoom 2\nkey C\n"
+                                 "key F1\n"
+                                 "key H\n");        // caption hidden
+    ASSERT_EQ(steps.size(), 15u);
+    EXPECT_EQ(steps[1]["title"], "Gimbal lock in XYZ");
+    EXPECT_EQ(steps[2]["title"], "The lecture's sword");
+    EXPECT_EQ(steps[3]["euler_deg"], json::array({0.0, 0.0, 0.0}));
+    EXPECT_EQ(steps[5]["euler_deg"], json::array({0.0, 10.0, 0.0}));
+    EXPECT_EQ(steps[6]["quat"]["quaternion"], steps[6]["euler"]["quaternion"]);
+    EXPECT_EQ(steps[7]["slider_axes"], "body");
+    EXPECT_EQ(steps[8]["sequence"], "xyz");
+    EXPECT_EQ(steps[9]["panel_shown"], false);
+    EXPECT_NEAR(steps[10]["camera"]["yaw_deg"].get<double>(), 35.0 - 35.0, 1e-9);
+    EXPECT_NEAR(steps[11]["camera"]["distance"].get<double>(), 8.0 * 0.81, 1e-9);
+    EXPECT_EQ(steps[12]["camera"], steps[1]["camera"]);
+    EXPECT_EQ(steps[13]["help_drawn"], true);
+    EXPECT_EQ(steps[13]["caption_shown"], true);
+    EXPECT_EQ(steps[14]["caption_shown"], false);
+}
+
+}  // namespace
+}  // namespace gimbal
