@@ -166,6 +166,7 @@ private:
     static void onChar(GLFWwindow* window, unsigned int codepoint);
     static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
     static void onCursorPos(GLFWwindow* window, double x, double y);
+    bool pointerMayChangeUi(double x, double y) const;
     static void onScroll(GLFWwindow* window, double dx, double dy);
     static void onDrop(GLFWwindow* window, int count, const char** paths);
     static void onFocus(GLFWwindow* window, int focused);
@@ -211,6 +212,7 @@ private:
     glm::dvec2 dragFrom_{0.0};
     int exitStatus_ = 0;
     double lastPanelMs_ = 0.0;  // building the panel's ImGui windows, for --bench-frames
+    glm::ivec4 lastPanel_{0};   // the panel's rectangle in the last frame, framebuffer pixels
 };
 
 LectureWindow::~LectureWindow() {
@@ -400,7 +402,8 @@ void LectureWindow::waitForWork() {
         glfwWaitEventsTimeout(std::max(timeout, 0.001));
     else
         glfwWaitEvents();
-    framesToDraw_ = std::max(framesToDraw_, 1);
+    // No frame is forced here: the callbacks ask for the frames their events
+    // need, and the loop draws one when a timer runs out.
 }
 
 void LectureWindow::stepScript() {
@@ -461,6 +464,17 @@ int LectureWindow::loop() {
         const float scale = wantedUiScale();
         if (scale != ui_->uiScale()) rebuildUi(scale);
 
+        // A note that fades or a jump highlight that ends changes the picture.
+        const bool hadNote = !panel_.message.empty();
+        const bool hadHighlight = panel_.jumpHighlightSeconds > 0.0;
+        advancePanelTimers(panel_, seconds);
+        const bool timerEnded = (hadNote && panel_.message.empty()) || (hadHighlight && panel_.jumpHighlightSeconds <= 0.0);
+        // Nothing to show (a pointer moving over the views, an event that
+        // changes nothing): no frame, back to sleep.
+        if (!options_.automated() && framesToDraw_ == 0 && !timerEnded && !scene_.path.playing &&
+            !screenshotRequested_ && nextScript_ == scriptBefore && startRecorded)
+            continue;
+
         const bool lastFrame = options_.frames > 0 && scriptFinished() && nextScript_ == scriptBefore &&
                                framesAfterScript + 1 >= options_.frames;
         std::string capture;
@@ -469,7 +483,6 @@ int LectureWindow::loop() {
         const bool requested = screenshotRequested_;
         screenshotRequested_ = false;
         screenshotRequest_.clear();
-        advancePanelTimers(panel_, seconds);
         // A note ("Screenshot saved: ...") would end up in the next
         // screenshot; it is left out of captured frames. Errors stay visible.
         std::string hiddenNote;
@@ -559,6 +572,7 @@ bool LectureWindow::drawFrame(double seconds) {
     PanelDrawn drawn;
     picture.drawUi = [&](const FrameDescription& frame) {
         const Clock::time_point panelStart = Clock::now();
+        lastPanel_ = frame.panel;
         PanelInputs inputs;
         inputs.frame = &frame;
         inputs.fonts = &ui_->fonts();
@@ -970,10 +984,28 @@ void LectureWindow::onMouseButton(GLFWwindow* window, int button, int action, in
 
 void LectureWindow::onCursorPos(GLFWwindow* window, double x, double y) {
     LectureWindow& app = self(window);
-    app.framesToDraw_ = std::max(app.framesToDraw_, kFramesAfterEvent);
-    if (!app.dragging_) return;
-    orbitCamera(app.scene_.camera, x - app.dragFrom_.x, y - app.dragFrom_.y);
-    app.dragFrom_ = {x, y};
+    if (app.dragging_) {
+        orbitCamera(app.scene_.camera, x - app.dragFrom_.x, y - app.dragFrom_.y);
+        app.dragFrom_ = {x, y};
+        app.framesToDraw_ = std::max(app.framesToDraw_, kFramesAfterEvent);
+        return;
+    }
+    // A pointer moving over the views changes nothing on screen: a lecturer
+    // pointing at the sword should not keep the window drawing. Over the
+    // panel, or while ImGui has the pointer or floats a window over the
+    // views, hover highlights follow it.
+    if (app.pointerMayChangeUi(x, y)) app.framesToDraw_ = std::max(app.framesToDraw_, kFramesAfterEvent);
+}
+
+bool LectureWindow::pointerMayChangeUi(double x, double y) const {
+    if (ImGui::GetIO().WantCaptureMouse || panel_.showHelp || !panel_.message.empty()) return true;
+    const glm::ivec2 size = window_->windowSize();
+    const glm::ivec2 fb = window_->framebufferSize();
+    if (size.x <= 0 || size.y <= 0) return false;
+    const double px = x * fb.x / size.x;
+    const double py = y * fb.y / size.y;
+    const glm::ivec4& p = lastPanel_;
+    return px >= p.x && py >= p.y && px < p.x + p.z && py < p.y + p.w;
 }
 
 void LectureWindow::onScroll(GLFWwindow* window, double dx, double dy) {
