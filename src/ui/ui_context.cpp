@@ -45,6 +45,10 @@ UiContext::UiContext(float uiScale) : uiScale_(uiScale) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini next to wherever the program runs
     io.LogFilename = nullptr;
+    // Our renderer honours ImDrawCmd::VtxOffset (glDrawElementsBaseVertex), so
+    // ImGui may split lists past 65,536 vertices instead of overflowing its
+    // 16-bit indices (a 40 kB caption used to abort).
+    io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
 
     fonts_.body = addFont("DejaVuSans.ttf", 17.0f * uiScale);
     fonts_.heading = addFont("DejaVuSans-Bold.ttf", 21.0f * uiScale);
