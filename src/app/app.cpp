@@ -212,6 +212,7 @@ private:
     glm::dvec2 dragFrom_{0.0};
     int exitStatus_ = 0;
     double lastPanelMs_ = 0.0;  // building the panel's ImGui windows, for --bench-frames
+    bool benchmarking_ = false;  // --bench-frames sets the renderer's interactive mode itself
     glm::ivec4 lastPanel_{0};   // the panel's rectangle in the last frame, framebuffer pixels
 };
 
@@ -591,6 +592,12 @@ bool LectureWindow::drawFrame(double seconds) {
         shownScene.title = showCaption_ ? shortened(scene_.title, kMaxShownTextBytes) : "";
         shown = &shownScene;
     }
+    // Frames while something moves skip the software anti-aliasing; the last
+    // frame after an event (framesToDraw_ counts down to it) is a still one,
+    // drawn in full. Automated runs always draw in full (their screenshots are
+    // compared with goldens); --bench-frames decides for itself.
+    if (!benchmarking_)
+        renderer_->setInteractive(!options_.automated() && (framesToDraw_ > 1 || scene_.path.playing));
     auto result = drawPicture(*renderer_, *ui_, *shown, picture);
     if (!result) {
         std::fprintf(stderr, "gimbal-lab: %s\n", result.error().c_str());
@@ -661,6 +668,10 @@ int LectureWindow::bench() {
     const int frames = options_.benchFrames;
     std::vector<double> total, events, panel, picture, finish, swap;
     const double yaw = scene_.camera.yawDeg;
+    // The timed frames are interactive ones, as while the lecturer drags a
+    // slider; still frames (anti-aliased on software GL) are timed after them.
+    benchmarking_ = true;
+    renderer_->setInteractive(true);
     for (int i = 0; i < frames; ++i) {
         const Clock::time_point start = Clock::now();
         glfwPollEvents();
@@ -687,6 +698,16 @@ int LectureWindow::bench() {
         finish.push_back(tFinish);
         swap.push_back(tSwap);
     }
+    std::vector<double> still;
+    renderer_->setInteractive(false);
+    for (int i = 0; i < std::min(frames, 30); ++i) {
+        const Clock::time_point start = Clock::now();
+        scene_.camera.yawDeg = yaw + 360.0 * i / frames;
+        if (!drawFrame(kAutomatedFrameSeconds)) return exitStatus_;
+        glFinish();
+        glfwSwapBuffers(window_->handle());
+        still.push_back(millisecondsSince(start));
+    }
     const glm::ivec2 fb = window_->framebufferSize();
     // What the UI hands the renderer each frame: llvmpipe's cost grows with
     // the number of triangles as much as with the pixels they cover.
@@ -700,14 +721,16 @@ int LectureWindow::bench() {
         "{\"frames\": %zu, \"width\": %d, \"height\": %d, \"ui_scale\": %.3f, \"ms_median\": %.3f, \"ms_p95\": %.3f, "
         "\"fps\": %.1f, \"fps_mean\": %.1f, \"stages_ms_median\": {\"events\": %.3f, \"panel_ui\": %.3f, "
         "\"picture_submit\": %.3f, \"gl_finish\": %.3f, \"swap\": %.3f}, \"ui_vertices\": %d, \"ui_triangles\": %d, "
-        "\"antialiasing\": \"%s\", \"gl_renderer\": \"%s\"}\n",
+        "\"still_frames\": %zu, \"still_ms_median\": %.3f, "
+        "\"antialiasing\": \"%s\", \"interactive_antialiasing\": \"%s\", \"gl_renderer\": \"%s\"}\n",
         total.size(), fb.x, fb.y, static_cast<double>(ui_->uiScale()), median, percentile(total, 0.95),
         median > 0.0 ? 1000.0 / median : 0.0, sum > 0.0 ? 1000.0 * static_cast<double>(total.size()) / sum : 0.0,
         percentile(events, 0.5), percentile(panel, 0.5), percentile(picture, 0.5), percentile(finish, 0.5),
-        percentile(swap, 0.5), uiVertices, uiTriangles,
+        percentile(swap, 0.5), uiVertices, uiTriangles, still.size(), still.empty() ? 0.0 : percentile(still, 0.5),
         renderer_->antiAliasing() == AntiAliasing::Msaa4 ? "msaa4"
         : renderer_->antiAliasing() == AntiAliasing::Fxaa ? "fxaa"
                                                           : "none",
+        renderer_->antiAliasing() == AntiAliasing::Msaa4 ? "msaa4" : "none",
         jsonEscape(renderer_->info().renderer).c_str());
     std::fflush(stdout);
     return 0;

@@ -292,7 +292,9 @@ glm::ivec4 Renderer::coveredRect(const ViewDescription& view, int frameHeight) c
 Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLuint targetFramebuffer) {
     // Without anti-aliasing the meshes go straight into the target; otherwise
     // into an off-screen target first.
-    const bool offscreen = antiAliasing_ != AntiAliasing::None;
+    const AntiAliasing mode =
+        interactive_ && antiAliasing_ == AntiAliasing::Fxaa ? AntiAliasing::None : antiAliasing_;
+    const bool offscreen = mode != AntiAliasing::None;
     if (offscreen) {
         auto targets = ensureTargets(frame.width, frame.height);
         if (!targets) return targets;
@@ -311,12 +313,12 @@ Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLu
     drawView(frame.quat, frame.height);
     glDisable(GL_DEPTH_TEST);
 
-    if (antiAliasing_ == AntiAliasing::Msaa4) {
+    if (mode == AntiAliasing::Msaa4) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, sceneFbo_.id());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, targetFramebuffer);
         glBlitFramebuffer(0, 0, frame.width, frame.height, 0, 0, frame.width, frame.height, GL_COLOR_BUFFER_BIT,
                           GL_NEAREST);
-    } else if (antiAliasing_ == AntiAliasing::Fxaa) {
+    } else if (mode == AntiAliasing::Fxaa) {
         // Outside the meshes' rectangles the picture is plain background: a
         // clear gives it for free, and the filter, which on software GL costs
         // about as much per pixel as the lit meshes, runs only where edges can be.

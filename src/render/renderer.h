@@ -42,6 +42,13 @@ public:
     // sits inside the inner ring (for user models; the sword is made to fit).
     void setBody(const Model& model, bool fit);
 
+    // While something moves (a drag, a playing path), a window may ask for
+    // interactive frames: on software GL they skip FXAA, which costs about
+    // as much as the meshes, and the still frame drawn when the motion stops
+    // is filtered again. Multisampling (hardware GL) is kept either way.
+    void setInteractive(bool interactive) { interactive_ = interactive; }
+    bool interactive() const { return interactive_; }
+
     // Uploads ImGui's font atlas (RGBA8) for drawing UI draw data.
     void setUiFontAtlas(const unsigned char* rgba, int width, int height);
 
@@ -71,6 +78,7 @@ private:
     GlInfo info_;
     Uniforms uniforms_;
     AntiAliasing antiAliasing_ = AntiAliasing::Fxaa;
+    bool interactive_ = false;
     GlObject meshProgram_;
     GlObject fxaaProgram_;
     GlObject emptyVao_;  // the full-screen triangle needs a bound VAO in core GL
