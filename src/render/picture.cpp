@@ -16,6 +16,7 @@ Result<FrameDescription> drawPicture(Renderer& renderer, UiContext& ui, const Sc
     frameOptions.width = options.width;
     frameOptions.height = options.height;
     frameOptions.showPanel = options.showPanel;
+    frameOptions.panelHeight = options.panelHeight;
     frameOptions.uiScale = ui.uiScale();
     const FrameDescription frame = describeFrame(scene, frameOptions);
 

@@ -17,6 +17,9 @@ struct PictureOptions {
     int width = 1280;
     int height = 720;
     bool showPanel = false;
+    // The panel strip's height in pixels; 0 lets the frame choose (see
+    // FrameOptions::panelHeight).
+    int panelHeight = 0;
     float deltaSeconds = 1.0f / 60.0f;
     // Extra ImGui windows (the interactive panel), drawn after the overlay.
     std::function<void(const FrameDescription&)> drawUi;

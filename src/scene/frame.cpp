@@ -1,6 +1,7 @@
 #include "scene/frame.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 
@@ -47,16 +48,28 @@ glm::vec4 mix(const glm::vec4& a, const glm::vec4& b, float w) { return a + (b -
 std::string axisName(Axis axis) { return std::string(1, axisLetter(axis)); }
 
 // Splits the image into the two views and, optionally, the panel strip.
+// The views sit side by side unless the area above the panel is taller than
+// wide; then they are stacked, so each stays near the shape of a screen.
 void layOut(const FrameOptions& options, FrameDescription& frame) {
-    const int panelHeight = options.showPanel
-                                ? std::clamp(static_cast<int>(0.36f * static_cast<float>(options.height)),
-                                             std::min(options.height / 2, static_cast<int>(150 * options.uiScale)),
-                                             options.height / 2)
-                                : 0;
+    assert(options.panelHeight >= 0);
+    int panelHeight = 0;
+    if (options.showPanel && options.panelHeight > 0) {
+        panelHeight = std::min(options.panelHeight, options.height);
+    } else if (options.showPanel) {
+        panelHeight = std::clamp(static_cast<int>(0.36f * static_cast<float>(options.height)),
+                                 std::min(options.height / 2, static_cast<int>(150 * options.uiScale)),
+                                 options.height / 2);
+    }
     const int viewHeight = options.height - panelHeight;
-    const int leftWidth = options.width / 2;
-    frame.euler.viewport = {0, 0, leftWidth, viewHeight};
-    frame.quat.viewport = {leftWidth, 0, options.width - leftWidth, viewHeight};
+    if (viewHeight > options.width) {
+        const int topHeight = viewHeight / 2;
+        frame.euler.viewport = {0, 0, options.width, topHeight};
+        frame.quat.viewport = {0, topHeight, options.width, viewHeight - topHeight};
+    } else {
+        const int leftWidth = options.width / 2;
+        frame.euler.viewport = {0, 0, leftWidth, viewHeight};
+        frame.quat.viewport = {leftWidth, 0, options.width - leftWidth, viewHeight};
+    }
     frame.panel = {0, viewHeight, options.width, panelHeight};
 }
 

@@ -2,10 +2,11 @@
 // maths and nothing else (no GL): the middle step of
 // Scene → frame description → renderer → pixels.
 //
-// A frame has two views side by side: Euler on the left (the body inside its
-// three gimbal rings) and quaternion on the right (the same body, turned by
-// the quaternion state, with its rotation axis). Optionally a panel strip
-// lies below them. Each view is a flat list of meshes with transforms and
+// A frame has two views: Euler (the body inside its three gimbal rings) and
+// quaternion (the same body, turned by the quaternion state, with its
+// rotation axis). They sit side by side, Euler on the left; when the area
+// above the panel is taller than wide (a portrait window) they are stacked,
+// Euler on top. Optionally a panel strip lies below them. Each view is a flat list of meshes with transforms and
 // colours, plus labels and text for the overlay, so the renderer and the
 // overlay need no knowledge of rotations.
 // World conventions: right-handed, z up on screen; the body's pivot is the
@@ -66,6 +67,10 @@ struct FrameOptions {
     int width = 1280;
     int height = 720;
     bool showPanel = false;   // leave a strip at the bottom for the panel
+    // The panel strip's height in pixels when showPanel (at most the whole
+    // height); 0 picks 36% of the height, at least 150 px × uiScale and at
+    // most half the height.
+    int panelHeight = 0;
     float uiScale = 1.0f;
 };
 

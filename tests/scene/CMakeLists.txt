@@ -1,7 +1,9 @@
 # Unit tests of gimbal_scene's JSON form: exact round trips, every error
 # message, warnings, hostile input (duplicates, deep nesting, size), atomic
-# saving, and every scene shipped in assets/scenes.
+# saving, and every scene shipped in assets/scenes; and of the frame
+# description (layout of views and panel, lock marks).
 add_executable(gimbal_scene_tests
+  test_frame.cpp
   test_scene_assets.cpp
   test_scene_errors.cpp
   test_scene_files.cpp

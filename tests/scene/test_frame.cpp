@@ -1,0 +1,262 @@
+// Unit tests of describeFrame: how the picture is split into the two views
+// and the panel strip (side by side, stacked in portrait, the panel's
+// height), and what the Euler view shows at and away from gimbal lock (the
+// lock flag and sentence, the rings' colours, the lost-direction arrow).
+
+#include "scene/frame.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace glm {
+// So that failed viewport comparisons print their numbers.
+inline std::ostream& operator<<(std::ostream& out, const ivec4& v) {
+    return out << "{" << v.x << ", " << v.y << ", " << v.z << ", " << v.w << "}";
+}
+inline std::ostream& operator<<(std::ostream& out, const vec4& v) {
+    return out << "(" << v.x << ", " << v.y << ", " << v.z << ", " << v.w << ")";
+}
+}  // namespace glm
+
+namespace gimbal {
+namespace {
+
+FrameOptions options(int width, int height, bool showPanel = false, int panelHeight = 0) {
+    FrameOptions o;
+    o.width = width;
+    o.height = height;
+    o.showPanel = showPanel;
+    o.panelHeight = panelHeight;
+    return o;
+}
+
+int bottomOf(const glm::ivec4& r) { return r.y + r.w; }
+int rightOf(const glm::ivec4& r) { return r.x + r.z; }
+
+bool overlap(const glm::ivec4& a, const glm::ivec4& b) {
+    return a.x < rightOf(b) && b.x < rightOf(a) && a.y < bottomOf(b) && b.y < bottomOf(a);
+}
+
+// The colours of the items of one mesh kind, in the order they were added.
+std::vector<glm::vec4> colorsOf(const ViewDescription& view, MeshKind mesh) {
+    std::vector<glm::vec4> colors;
+    for (const DrawItem& item : view.items)
+        if (item.mesh == mesh) colors.push_back(item.color);
+    return colors;
+}
+
+int countOf(const ViewDescription& view, MeshKind mesh) {
+    return static_cast<int>(std::count_if(view.items.begin(), view.items.end(),
+                                          [mesh](const DrawItem& item) { return item.mesh == mesh; }));
+}
+
+// The one item of `mesh`'s colour; fails the test when there is not exactly one.
+glm::vec4 onlyColorOf(const ViewDescription& view, MeshKind mesh) {
+    const std::vector<glm::vec4> colors = colorsOf(view, mesh);
+    EXPECT_EQ(colors.size(), 1u) << "items of mesh kind " << static_cast<int>(mesh);
+    return colors.empty() ? glm::vec4(-1.0f) : colors.front();
+}
+
+// Colours are worked out in float from mixes; a thousandth is far below any
+// visible difference and far above round-off.
+::testing::AssertionResult sameColor(const glm::vec4& actual, const glm::vec4& expected) {
+    if (glm::length(actual - expected) < 1e-3f) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "colour " << actual << ", expected " << expected;
+}
+
+Scene sceneAt(const char* sequence, double alphaDeg, double betaDeg, double gammaDeg) {
+    Scene scene;
+    const auto seq = EulerSeq::parse(sequence);
+    EXPECT_TRUE(seq.has_value()) << sequence;
+    if (seq) scene.sequence = *seq;
+    scene.eulerDeg = {alphaDeg, betaDeg, gammaDeg};
+    return scene;
+}
+
+bool hasLabel(const ViewDescription& view, const std::string& text) {
+    return std::any_of(view.labels.begin(), view.labels.end(),
+                       [&](const Label& label) { return label.text == text; });
+}
+
+// --- Layout ---------------------------------------------------------------
+
+TEST(FrameLayout, LandscapePutsTheViewsSideBySideAcrossTheWidth) {
+    const FrameDescription frame = describeFrame(Scene{}, options(1280, 720));
+    EXPECT_EQ(frame.euler.viewport, glm::ivec4(0, 0, 640, 720));
+    EXPECT_EQ(frame.quat.viewport, glm::ivec4(640, 0, 640, 720));
+    EXPECT_EQ(frame.panel.w, 0) << "no panel strip unless showPanel";
+}
+
+TEST(FrameLayout, PortraitStacksEulerAboveQuaternion) {
+    const FrameDescription frame = describeFrame(Scene{}, options(720, 1280));
+    EXPECT_EQ(frame.euler.viewport, glm::ivec4(0, 0, 720, 640));
+    EXPECT_EQ(frame.quat.viewport, glm::ivec4(0, 640, 720, 640));
+}
+
+TEST(FrameLayout, PortraitWithThePanelStacksTheViewsOverTheHeightAboveIt) {
+    const FrameDescription frame = describeFrame(Scene{}, options(720, 1280, true));
+    const int viewHeight = frame.panel.y;
+    ASSERT_GT(viewHeight, 720) << "the area above the panel should still be taller than wide";
+    EXPECT_EQ(frame.euler.viewport, glm::ivec4(0, 0, 720, viewHeight / 2));
+    EXPECT_EQ(frame.quat.viewport, glm::ivec4(0, viewHeight / 2, 720, viewHeight - viewHeight / 2));
+    EXPECT_EQ(bottomOf(frame.quat.viewport), frame.panel.y);
+}
+
+TEST(FrameLayout, AnAreaAsTallAsWideStaysSideBySide) {
+    // Only an area taller than wide is stacked.
+    const FrameDescription frame = describeFrame(Scene{}, options(720, 720));
+    EXPECT_EQ(frame.euler.viewport, glm::ivec4(0, 0, 360, 720));
+    EXPECT_EQ(frame.quat.viewport, glm::ivec4(360, 0, 360, 720));
+}
+
+TEST(FrameLayout, TheLayoutFollowsTheAreaAboveThePanelNotTheWholeImage) {
+    // 1000×1100 is taller than wide, but a 500 px panel leaves 1000×600.
+    const FrameDescription frame = describeFrame(Scene{}, options(1000, 1100, true, 500));
+    EXPECT_EQ(frame.euler.viewport, glm::ivec4(0, 0, 500, 600));
+    EXPECT_EQ(frame.quat.viewport, glm::ivec4(500, 0, 500, 600));
+}
+
+TEST(FrameLayout, ThePanelStripIsAtTheBottomWithTheRequestedHeight) {
+    const FrameDescription frame = describeFrame(Scene{}, options(1280, 720, true, 300));
+    EXPECT_EQ(frame.panel, glm::ivec4(0, 420, 1280, 300));
+    EXPECT_EQ(frame.euler.viewport, glm::ivec4(0, 0, 640, 420));
+    EXPECT_EQ(frame.quat.viewport, glm::ivec4(640, 0, 640, 420));
+}
+
+TEST(FrameLayout, PanelHeightZeroKeepsTheDefaultRule) {
+    // 36% of 720 px, inside [150 px × uiScale, half the height].
+    EXPECT_EQ(describeFrame(Scene{}, options(1280, 720, true)).panel, glm::ivec4(0, 461, 1280, 259));
+    // At a large UI scale the lower bound wins, but never more than half.
+    FrameOptions big = options(1280, 720, true);
+    big.uiScale = 2.0f;
+    EXPECT_EQ(describeFrame(Scene{}, big).panel.w, 300);
+    big.uiScale = 4.0f;
+    EXPECT_EQ(describeFrame(Scene{}, big).panel.w, 360);
+}
+
+TEST(FrameLayout, APanelHeightIsIgnoredWithoutThePanelAndCappedAtTheImage) {
+    EXPECT_EQ(describeFrame(Scene{}, options(1280, 720, false, 300)).panel.w, 0);
+    const FrameDescription all = describeFrame(Scene{}, options(1280, 720, true, 5000));
+    EXPECT_EQ(all.panel, glm::ivec4(0, 0, 1280, 720));
+}
+
+TEST(FrameLayout, ViewsTileTheAreaAboveThePanelWithoutOverlap) {
+    struct Case {
+        int width, height;
+        bool showPanel;
+        int panelHeight;
+    };
+    const Case cases[] = {{1280, 720, false, 0}, {1280, 720, true, 0},  {1281, 721, true, 0},
+                          {720, 1280, false, 0}, {720, 1280, true, 0},  {721, 1281, true, 333},
+                          {480, 270, true, 0},   {16, 16, true, 0},     {640, 2000, true, 200},
+                          {3840, 2160, true, 700}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(std::to_string(c.width) + "x" + std::to_string(c.height) + (c.showPanel ? " panel " : " ") +
+                     std::to_string(c.panelHeight));
+        const FrameDescription f = describeFrame(Scene{}, options(c.width, c.height, c.showPanel, c.panelHeight));
+        const glm::ivec4 e = f.euler.viewport;
+        const glm::ivec4 q = f.quat.viewport;
+        EXPECT_FALSE(overlap(e, q)) << e << " and " << q;
+        EXPECT_FALSE(overlap(e, f.panel)) << e << " and panel " << f.panel;
+        EXPECT_FALSE(overlap(q, f.panel)) << q << " and panel " << f.panel;
+        // The panel strip spans the width at the bottom.
+        EXPECT_EQ(f.panel.x, 0);
+        EXPECT_EQ(f.panel.z, c.width);
+        EXPECT_EQ(bottomOf(f.panel), c.height);
+        if (c.showPanel && c.panelHeight > 0) {
+            EXPECT_EQ(f.panel.w, c.panelHeight);
+        }
+        // Together the views cover the area above it exactly.
+        EXPECT_EQ(e.z * e.w + q.z * q.w, c.width * f.panel.y);
+        EXPECT_EQ(std::max(rightOf(e), rightOf(q)), c.width);
+        EXPECT_EQ(std::max(bottomOf(e), bottomOf(q)), f.panel.y);
+        EXPECT_EQ(e.x, 0);
+        EXPECT_EQ(e.y, 0);
+    }
+}
+
+// --- What the Euler view shows --------------------------------------------
+
+TEST(FrameEulerView, AtTheXyzLockTheFrameSaysSoAndNamesAlphaAndGamma) {
+    const FrameDescription frame = describeFrame(sceneAt("XYZ", 20.0, 90.0, 30.0), FrameOptions{});
+    EXPECT_TRUE(frame.euler.atLock);
+    EXPECT_TRUE(frame.euler.showLockMeter);
+    EXPECT_NEAR(frame.euler.lockDistanceDeg, 0.0, 1e-6);
+    const std::string& sentence = frame.euler.lockSentence;
+    ASSERT_FALSE(sentence.empty());
+    EXPECT_NE(sentence.find("α"), std::string::npos) << sentence;
+    EXPECT_NE(sentence.find("γ"), std::string::npos) << sentence;
+    EXPECT_NE(sentence.find("β = 90.0°"), std::string::npos) << sentence;
+}
+
+TEST(FrameEulerView, AtTheLockTheOuterAndMiddleRingsTakeTheWarningColour) {
+    const FrameDescription frame = describeFrame(sceneAt("XYZ", 20.0, 90.0, 30.0), FrameOptions{});
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), warningColor()));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), warningColor()));
+    // The inner ring keeps its axis colour (z for XYZ).
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), axisColor(Axis::Z)));
+}
+
+TEST(FrameEulerView, NearTheLockTheTintIsPartial) {
+    // 10° from the lock: tinted, but not yet the full warning colour.
+    const FrameDescription frame = describeFrame(sceneAt("XYZ", 0.0, 80.0, 0.0), FrameOptions{});
+    EXPECT_FALSE(frame.euler.atLock);
+    const glm::vec4 outer = onlyColorOf(frame.euler, MeshKind::RingOuter);
+    EXPECT_FALSE(sameColor(outer, axisColor(Axis::X)));
+    EXPECT_FALSE(sameColor(outer, warningColor()));
+    EXPECT_FALSE(frame.euler.lockSentence.empty()) << "15° or closer should be explained";
+}
+
+TEST(FrameEulerView, AtTheLockTheLostDirectionIsShownAsTwoArrows) {
+    const FrameDescription frame = describeFrame(sceneAt("XYZ", 20.0, 90.0, 30.0), FrameOptions{});
+    EXPECT_EQ(countOf(frame.euler, MeshKind::Arrow), 2) << "one arrow each way along the lost direction";
+    EXPECT_TRUE(hasLabel(frame.euler, "cannot turn about this axis"));
+}
+
+TEST(FrameEulerView, AtIdentityThereIsNoArrowNoTintAndNoSentence) {
+    const FrameDescription frame = describeFrame(sceneAt("XYZ", 0.0, 0.0, 0.0), FrameOptions{});
+    EXPECT_FALSE(frame.euler.atLock);
+    EXPECT_TRUE(frame.euler.lockSentence.empty()) << frame.euler.lockSentence;
+    EXPECT_EQ(countOf(frame.euler, MeshKind::Arrow), 0);
+    EXPECT_FALSE(hasLabel(frame.euler, "cannot turn about this axis"));
+    EXPECT_EQ(countOf(frame.quat, MeshKind::Arrow), 0) << "no rotation axis for a zero angle";
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), axisColor(Axis::X)));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), axisColor(Axis::Y)));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), axisColor(Axis::Z)));
+}
+
+TEST(FrameEulerView, WithoutTheLockMeterTheRingsAreNotTinted) {
+    Scene scene = sceneAt("XYZ", 20.0, 90.0, 30.0);
+    scene.view.showLockMeter = false;
+    const FrameDescription frame = describeFrame(scene, FrameOptions{});
+    EXPECT_FALSE(frame.euler.showLockMeter);
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), axisColor(Axis::X)));
+}
+
+TEST(FrameEulerView, ForAnExtrinsicSequenceTheOuterRingIsTheLastAxis) {
+    // Extrinsic xyz is Rz·Ry·Rx: z turns everything, so it is the outer ring.
+    const FrameDescription frame = describeFrame(sceneAt("xyz", 0.0, 0.0, 0.0), FrameOptions{});
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), axisColor(Axis::Z)));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), axisColor(Axis::Y)));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), axisColor(Axis::X)));
+    // And the outer ring's axis label names it.
+    EXPECT_TRUE(hasLabel(frame.euler, "Z"));
+}
+
+TEST(FrameEulerView, AtTheExtrinsicLockGammaDrivesTheOuterRing) {
+    const FrameDescription frame = describeFrame(sceneAt("xyz", 20.0, 90.0, 30.0), FrameOptions{});
+    EXPECT_TRUE(frame.euler.atLock);
+    const std::string& sentence = frame.euler.lockSentence;
+    // "... γ and α now turn the sword about the same axis."
+    const auto gamma = sentence.find("γ and α");
+    EXPECT_NE(gamma, std::string::npos) << sentence;
+}
+
+}  // namespace
+}  // namespace gimbal
