@@ -341,6 +341,14 @@ Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLu
         glDisable(GL_SCISSOR_TEST);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, targetFramebuffer);
+    if (frame.panel.z > 0 && frame.panel.w > 0) {
+        glViewport(0, 0, frame.width, frame.height);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(frame.panel.x, frame.height - frame.panel.y - frame.panel.w, frame.panel.z, frame.panel.w);
+        glClearColor(frame.panelBackground.r, frame.panelBackground.g, frame.panelBackground.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+    }
     ui_.render(ui, frame.width, frame.height);
     glBindVertexArray(0);
 

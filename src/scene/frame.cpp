@@ -235,6 +235,8 @@ glm::vec4 axisColor(Axis axis) {
     return glm::vec4(1.0f);
 }
 
+glm::vec4 panelColor() { return {0.075f, 0.085f, 0.11f, 1.0f}; }
+
 glm::vec4 warningColor() { return {1.0f, 0.62f, 0.10f, 1.0f}; }
 
 float lockWarningWeight(double lockDistanceDeg) {
@@ -277,6 +279,7 @@ FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) 
     frame.title = scene.title;
     frame.caption = scene.caption;
     frame.background = {0.105f, 0.122f, 0.160f, 1.0f};
+    frame.panelBackground = panelColor();
     layOut(options, frame);
     setCamera(scene.camera, frame.euler);
     setCamera(scene.camera, frame.quat);

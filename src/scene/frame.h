@@ -83,11 +83,16 @@ struct FrameDescription {
     std::string title;
     std::string caption;
     glm::vec4 background{0.0f};
+    glm::vec4 panelBackground{0.0f};  // the renderer clears frame.panel to this
 };
 
 // Colours used in the picture and the panel, chosen to read on a projector.
 glm::vec4 axisColor(Axis axis);
 glm::vec4 warningColor();
+// The panel strip's background: the renderer clears the strip to it (a clear
+// costs far less than ImGui blending a window-sized rectangle on software
+// GL), so the panel windows are drawn without a background of their own.
+glm::vec4 panelColor();
 
 // How strongly a ring is tinted with the warning colour, 0..1, from the angle
 // between the outer and inner ring axes (0° at the lock): none beyond 30°,

@@ -402,7 +402,9 @@ void panel(Scene& scene, PanelState& state, const PanelInputs& in, PanelActions&
     if (frame.panel.z <= 0 || frame.panel.w <= 0) return;
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(frame.panel.x), static_cast<float>(frame.panel.y)));
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(frame.panel.z), static_cast<float>(frame.panel.w)));
-    ImGui::Begin("##control panel", nullptr, fixedWindowFlags() | ImGuiWindowFlags_NoBringToFrontOnFocus);
+    // No background: the renderer clears the panel strip (frame.h, panelColor).
+    ImGui::Begin("##control panel", nullptr,
+                 fixedWindowFlags() | ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground);
 
     ReadoutMarks marks;
     if (state.jumpHighlightSeconds > 0.0 && in.history != nullptr) {

@@ -52,7 +52,8 @@ void drawStatePanel(const Scene& scene, const FrameDescription& frame, const UiF
     if (frame.panel.z <= 0 || frame.panel.w <= 0) return;
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(frame.panel.x), static_cast<float>(frame.panel.y)));
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(frame.panel.z), static_cast<float>(frame.panel.w)));
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
+    // No background: the renderer clears the panel strip (frame.h, panelColor).
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
                                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::Begin("State", nullptr, flags);

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "scene/frame.h"
+
 #include <cassert>
 #include <string_view>
 
@@ -63,7 +65,8 @@ UiContext::UiContext(float uiScale) : uiScale_(uiScale) {
     style.WindowRounding = 6.0f;
     style.FrameRounding = 4.0f;
     style.WindowBorderSize = 0.0f;
-    style.Colors[ImGuiCol_WindowBg] = ImVec4(0.075f, 0.085f, 0.11f, 0.96f);
+    const glm::vec4 panel = panelColor();
+    style.Colors[ImGuiCol_WindowBg] = ImVec4(panel.r, panel.g, panel.b, 0.96f);
     style.ScaleAllSizes(uiScale);
 }
 
