@@ -28,6 +28,7 @@
 #include "core/matrix.h"
 #include "render/image.h"
 #include "render/picture.h"
+#include "render/timing.h"
 #include "scene/scene_json.h"
 #include "ui/control_panel.h"
 
@@ -76,24 +77,6 @@ std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
-}
-
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const double position = p * static_cast<double>(values.size() - 1);
-    const auto lower = static_cast<std::size_t>(std::floor(position));
-    const std::size_t upper = std::min(lower + 1, values.size() - 1);
-    return values[lower] + (values[upper] - values[lower]) * (position - static_cast<double>(lower));
-}
-
-std::string jsonEscape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) >= 0x20) out += c;
-    }
-    return out;
 }
 
 double millisecondsSince(Clock::time_point start) {

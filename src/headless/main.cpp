@@ -23,6 +23,7 @@
 #include "headless/osmesa_context.h"
 #include "render/image.h"
 #include "render/picture.h"
+#include "render/timing.h"
 #include "scene/scene_json.h"
 
 namespace gimbal {
@@ -190,23 +191,6 @@ Model loadBody(const Options& options, const Scene& scene, bool& fit) {
     auto model = path.empty() ? loadBuiltinSword() : loadModel(path);
     if (!model) fail(1, model.error());
     return model.value();
-}
-
-double percentile(std::vector<double> values, double p) {
-    std::sort(values.begin(), values.end());
-    const double position = p * static_cast<double>(values.size() - 1);
-    const auto lower = static_cast<std::size_t>(std::floor(position));
-    const std::size_t upper = std::min(lower + 1, values.size() - 1);
-    return values[lower] + (values[upper] - values[lower]) * (position - static_cast<double>(lower));
-}
-
-std::string jsonEscape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) >= 0x20) out += c;
-    }
-    return out;
 }
 
 Image readBack(const OsMesaContext& context) {

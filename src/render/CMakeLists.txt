@@ -19,7 +19,8 @@ add_library(gimbal_render STATIC
   image.cpp
   imgui_renderer.cpp
   picture.cpp
-  renderer.cpp)
+  renderer.cpp
+  timing.cpp)
 target_include_directories(gimbal_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gimbal_render PUBLIC gimbal_glad gimbal_ui gimbal_assets gimbal_scene PNG::PNG)
 gimbal_warnings(gimbal_render)
