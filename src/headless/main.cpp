@@ -284,8 +284,11 @@ int run(int argc, char** argv) {
     if (!created) fail(1, created.error());
     std::unique_ptr<Renderer> renderer = created.take();
     renderer->setBody(body, fit);
-    // Text scales with the image, so every size shows the same layout.
-    UiContext ui(static_cast<float>(std::clamp(std::min(options.width / 1280.0, options.height / 720.0), 0.25, 8.0)));
+    // Text scales with the image, so every size shows the same layout; a
+    // portrait image is measured as the landscape one turned on its side.
+    const double longSide = std::max(options.width, options.height);
+    const double shortSide = std::min(options.width, options.height);
+    UiContext ui(static_cast<float>(std::clamp(std::min(longSide / 1280.0, shortSide / 720.0), 0.25, 8.0)));
     uploadFonts(*renderer, ui);
 
     if (options.bench > 0) {
