@@ -90,15 +90,13 @@ private:
     std::vector<GpuMesh> shapeMeshes_;  // indexed by MeshKind (Body unused)
     ImGuiRenderer ui_;
 
-    // Off-screen targets: the scene is drawn here, then resolved (MSAA blit)
+    // Off-screen target: the scene is drawn here, then resolved (MSAA blit)
     // or filtered (FXAA) into the caller's framebuffer.
     int targetWidth_ = 0;
     int targetHeight_ = 0;
     GlObject sceneFbo_;
     GlObject sceneColor_;   // texture (FXAA/None) or multisample renderbuffer (MSAA)
     GlObject sceneDepth_;
-    GlObject resolveFbo_;   // MSAA only: single-sample copy
-    GlObject resolveColor_;
 };
 
 }  // namespace gimbal
