@@ -92,31 +92,22 @@ void GlObject::reset() {
     id_ = 0;
 }
 
-GlObject GlObject::buffer() {
+namespace {
+
+// One name from a glGen* function (glad's loaded pointers share this type).
+GlObject generated(GlObject::Kind kind, void (*generate)(GLsizei, GLuint*)) {
     GLuint id = 0;
-    glGenBuffers(1, &id);
-    return {Kind::Buffer, id};
+    generate(1, &id);
+    return {kind, id};
 }
-GlObject GlObject::vertexArray() {
-    GLuint id = 0;
-    glGenVertexArrays(1, &id);
-    return {Kind::VertexArray, id};
-}
-GlObject GlObject::texture() {
-    GLuint id = 0;
-    glGenTextures(1, &id);
-    return {Kind::Texture, id};
-}
-GlObject GlObject::framebuffer() {
-    GLuint id = 0;
-    glGenFramebuffers(1, &id);
-    return {Kind::Framebuffer, id};
-}
-GlObject GlObject::renderbuffer() {
-    GLuint id = 0;
-    glGenRenderbuffers(1, &id);
-    return {Kind::Renderbuffer, id};
-}
+
+}  // namespace
+
+GlObject GlObject::buffer() { return generated(Kind::Buffer, glGenBuffers); }
+GlObject GlObject::vertexArray() { return generated(Kind::VertexArray, glGenVertexArrays); }
+GlObject GlObject::texture() { return generated(Kind::Texture, glGenTextures); }
+GlObject GlObject::framebuffer() { return generated(Kind::Framebuffer, glGenFramebuffers); }
+GlObject GlObject::renderbuffer() { return generated(Kind::Renderbuffer, glGenRenderbuffers); }
 
 Result<GlObject> buildProgram(const char* vertexFile, const char* fragmentFile) {
     auto vertex = compileShader(GL_VERTEX_SHADER, vertexFile);
