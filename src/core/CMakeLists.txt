@@ -7,6 +7,7 @@ add_library(gimbal_core STATIC
   interpolation.cpp
   lock.cpp
   matrix.cpp
+  optimiser.cpp
   quaternion.cpp)
 target_include_directories(gimbal_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gimbal_core PUBLIC glm::glm)
