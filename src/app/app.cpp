@@ -710,10 +710,9 @@ int LectureWindow::bench() {
         median > 0.0 ? 1000.0 / median : 0.0, sum > 0.0 ? 1000.0 * static_cast<double>(total.size()) / sum : 0.0,
         percentile(events, 0.5), percentile(panel, 0.5), percentile(picture, 0.5), percentile(finish, 0.5),
         percentile(swap, 0.5), uiVertices, uiTriangles, still.size(), still.empty() ? 0.0 : percentile(still, 0.5),
-        renderer_->antiAliasing() == AntiAliasing::Msaa4 ? "msaa4"
-        : renderer_->antiAliasing() == AntiAliasing::Fxaa ? "fxaa"
-                                                          : "none",
-        renderer_->antiAliasing() == AntiAliasing::Msaa4 ? "msaa4" : "none",
+        antiAliasingName(renderer_->antiAliasing()),
+        antiAliasingName(renderer_->antiAliasing() == AntiAliasing::Fxaa ? AntiAliasing::None
+                                                                          : renderer_->antiAliasing()),
         jsonEscape(renderer_->info().renderer).c_str());
     std::fflush(stdout);
     return 0;

@@ -80,7 +80,7 @@ Result<std::unique_ptr<Window>> Window::create(int width, int height, const std:
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    // The renderer anti-aliases itself (MSAA into its own target or FXAA);
+    // The renderer anti-aliases itself (MSAA into its own target, or edge strips);
     // a multisampled window would only cost time.
     glfwWindowHint(GLFW_SAMPLES, 0);
     glfwWindowHint(GLFW_DEPTH_BITS, 24);

@@ -48,7 +48,7 @@ struct Options {
 
 const char* kUsage =
     "usage: gimbal-render [SCENE.json] -o OUT.png [--size WxH] [--t T] [--ui] [--model FILE]\n"
-    "                     [--frames N] [--bench N] [--aa auto|none|fxaa|msaa]\n"
+    "                     [--frames N] [--bench N] [--aa auto|none|edges|fxaa|msaa]\n"
     "  -o OUT.png     output file; with --frames, a pattern with one %d (e.g. out_%03d.png)\n"
     "  --size WxH     image size, 16x16 to 8192x8192 (default 1280x720)\n"
     "  --t T          position on the scene's path, in [0, 1]\n"
@@ -56,7 +56,7 @@ const char* kUsage =
     "  --model FILE   a .glb or .gltf to show instead of the sword\n"
     "  --frames N     render N frames over t = 0..1 of the scene's path\n"
     "  --bench N      render N frames without writing files; print timings as JSON\n"
-    "  --aa MODE      anti-aliasing (auto: FXAA on software GL, 4x MSAA on hardware)\n"
+    "  --aa MODE      anti-aliasing (auto: edge strips on software GL, 4x MSAA on hardware)\n"
     "  --gl-info      print the OpenGL vendor, renderer and version, then exit\n";
 
 [[noreturn]] void fail(int status, const std::string& message) {
@@ -147,9 +147,10 @@ Options parseArguments(int argc, char** argv) {
             const std::string mode = value(i, arg);
             if (mode == "auto") options.antiAliasing = AntiAliasing::Auto;
             else if (mode == "none") options.antiAliasing = AntiAliasing::None;
+            else if (mode == "edges") options.antiAliasing = AntiAliasing::Edges;
             else if (mode == "fxaa") options.antiAliasing = AntiAliasing::Fxaa;
             else if (mode == "msaa") options.antiAliasing = AntiAliasing::Msaa4;
-            else usageError("--aa: expected auto, none, fxaa or msaa, got \"" + mode + "\"");
+            else usageError("--aa: expected auto, none, edges, fxaa or msaa, got \"" + mode + "\"");
         } else if (!arg.empty() && arg[0] == '-') {
             usageError("unknown option " + arg);
         } else if (options.scenePath.empty()) {
@@ -210,23 +211,48 @@ std::string framePath(const std::string& pattern, int index) {
     return buffer.data();
 }
 
+// The resident set size in KiB (VmRSS of /proc/self/status), or -1 where
+// there is none.
+long residentKib() {
+    std::FILE* status = std::fopen("/proc/self/status", "r");
+    if (status == nullptr) return -1;
+    long kib = -1;
+    char line[256];
+    while (std::fgets(line, sizeof line, status) != nullptr) {
+        if (std::sscanf(line, "VmRSS: %ld kB", &kib) == 1) break;
+    }
+    std::fclose(status);
+    return kib;
+}
+
 void runBench(const Options& options, Renderer& renderer, UiContext& ui, const Scene& scene) {
     using Clock = std::chrono::steady_clock;
     PictureOptions picture;
     picture.width = options.width;
     picture.height = options.height;
     picture.showPanel = options.ui;
+    // Reserved up front, so that the timings themselves do not show up as
+    // growth of the resident set.
     std::vector<double> frameMs;
     std::vector<double> baselineMs;
+    frameMs.reserve(static_cast<std::size_t>(options.bench));
+    baselineMs.reserve(static_cast<std::size_t>(options.bench));
+    long rssStartKib = -1;
     for (int i = 0; i < options.bench; ++i) {
         Scene animated = scene;
         animated.camera.yawDeg += 360.0 * i / options.bench;  // a changing picture, not a cached one
+        // A scene with a path travels along it, as the window does in play.
+        if (scene.path.enabled) animated.path.t = options.bench == 1 ? 0.0 : static_cast<double>(i) / (options.bench - 1);
         const auto start = Clock::now();
         auto drawn = drawPicture(renderer, ui, animated, picture);
         if (!drawn) fail(1, drawn.error());
         glFinish();
         frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+        // After the first frame: what it allocates once (shaders, fonts,
+        // buffers) is not growth.
+        if (i == 0) rssStartKib = residentKib();
     }
+    const long rssEndKib = residentKib();
     // The floor: clearing the same buffer and reading it back, nothing drawn.
     std::vector<std::uint8_t> pixels(static_cast<std::size_t>(options.width) * options.height * 4);
     for (int i = 0; i < options.bench; ++i) {
@@ -243,12 +269,11 @@ void runBench(const Options& options, Renderer& renderer, UiContext& ui, const S
     std::printf(
         "{\"frames\": %d, \"width\": %d, \"height\": %d, \"ui\": %s, \"ms_median\": %.3f, \"ms_p95\": %.3f, "
         "\"fps\": %.1f, \"baseline_clear_readback_ms_median\": %.3f, \"ratio_to_baseline\": %.2f, "
+        "\"rss_kib_after_first_frame\": %ld, \"rss_kib_after_last_frame\": %ld, "
         "\"antialiasing\": \"%s\", \"gl_renderer\": \"%s\"}\n",
         options.bench, options.width, options.height, options.ui ? "true" : "false", median,
         percentile(frameMs, 0.95), 1000.0 / median, baseline, median / baseline,
-        renderer.antiAliasing() == AntiAliasing::Msaa4 ? "msaa4"
-        : renderer.antiAliasing() == AntiAliasing::Fxaa ? "fxaa"
-                                                        : "none",
+        rssStartKib, rssEndKib, antiAliasingName(renderer.antiAliasing()),
         jsonEscape(renderer.info().renderer).c_str());
 }
 

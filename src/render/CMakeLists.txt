@@ -20,6 +20,7 @@ add_library(gimbal_render STATIC
   imgui_renderer.cpp
   picture.cpp
   renderer.cpp
+  silhouette.cpp
   timing.cpp)
 target_include_directories(gimbal_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gimbal_render PUBLIC gimbal_glad gimbal_ui gimbal_assets gimbal_scene PNG::PNG)

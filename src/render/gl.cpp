@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <string_view>
+#include <vector>
 
 namespace gimbal {
 
@@ -109,22 +110,27 @@ GlObject GlObject::texture() { return generated(Kind::Texture, glGenTextures); }
 GlObject GlObject::framebuffer() { return generated(Kind::Framebuffer, glGenFramebuffers); }
 GlObject GlObject::renderbuffer() { return generated(Kind::Renderbuffer, glGenRenderbuffers); }
 
-Result<GlObject> buildProgram(const char* vertexFile, const char* fragmentFile) {
+Result<GlObject> buildProgram(const char* vertexFile, std::initializer_list<const char*> fragmentFiles) {
+    std::vector<GlObject> shaders;
+    std::string names = vertexFile;
     auto vertex = compileShader(GL_VERTEX_SHADER, vertexFile);
     if (!vertex) return Result<GlObject>::failure(vertex.error());
-    auto fragment = compileShader(GL_FRAGMENT_SHADER, fragmentFile);
-    if (!fragment) return Result<GlObject>::failure(fragment.error());
+    shaders.push_back(vertex.take());
+    for (const char* file : fragmentFiles) {
+        auto fragment = compileShader(GL_FRAGMENT_SHADER, file);
+        if (!fragment) return Result<GlObject>::failure(fragment.error());
+        shaders.push_back(fragment.take());
+        names += std::string(" + ") + file;
+    }
     GlObject program(GlObject::Kind::Program, glCreateProgram());
-    glAttachShader(program.id(), vertex.value().id());
-    glAttachShader(program.id(), fragment.value().id());
+    for (const GlObject& shader : shaders) glAttachShader(program.id(), shader.id());
     glLinkProgram(program.id());
     GLint ok = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
     if (ok != GL_TRUE) {
         char log[2048] = {};
         glGetProgramInfoLog(program.id(), sizeof log, nullptr, log);
-        return Result<GlObject>::failure(std::string("program ") + vertexFile + " + " + fragmentFile +
-                                         " does not link: " + log);
+        return Result<GlObject>::failure("program " + names + " does not link: " + log);
     }
     return Result<GlObject>::success(std::move(program));
 }

@@ -10,6 +10,7 @@
 
 #include "core/result.h"
 
+#include <initializer_list>
 #include <string>
 #include <utility>
 
@@ -75,8 +76,9 @@ private:
     GLuint id_ = 0;
 };
 
-// Compiles and links a program from two embedded shader files (shaders/);
-// the error carries the shader's info log.
-Result<GlObject> buildProgram(const char* vertexFile, const char* fragmentFile);
+// Compiles and links a program from embedded shader files (shaders/): one
+// vertex shader and one or more fragment shader objects (a main and the
+// functions it shares with other programs). The error carries the info log.
+Result<GlObject> buildProgram(const char* vertexFile, std::initializer_list<const char*> fragmentFiles);
 
 }  // namespace gimbal

@@ -23,7 +23,35 @@ struct Renderer::GpuMesh {
     float metallic = 0.0f;
     float roughness = 0.5f;
     GLuint texture = 0;  // 0: none
+    Primitive source;     // kept for the silhouettes of edge anti-aliasing
+    EdgeList edges;
 };
+
+const char* antiAliasingName(AntiAliasing mode) {
+    switch (mode) {
+        case AntiAliasing::Auto: return "auto";
+        case AntiAliasing::None: return "none";
+        case AntiAliasing::Edges: return "edges";
+        case AntiAliasing::Fxaa: return "fxaa";
+        case AntiAliasing::Msaa4: return "msaa4";
+    }
+    return "none";
+}
+
+void Renderer::SurfaceUniforms::lookUp(GLuint program) {
+    model = glGetUniformLocation(program, "uModel");
+    normalMatrix = glGetUniformLocation(program, "uNormalMatrix");
+    view = glGetUniformLocation(program, "uView");
+    projection = glGetUniformLocation(program, "uProjection");
+    baseColor = glGetUniformLocation(program, "uBaseColor");
+    metallic = glGetUniformLocation(program, "uMetallic");
+    roughness = glGetUniformLocation(program, "uRoughness");
+    hasTexture = glGetUniformLocation(program, "uHasTexture");
+    viewportSize = glGetUniformLocation(program, "uViewportSize");
+    width = glGetUniformLocation(program, "uWidth");
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "uTexture"), 0);
+}
 
 namespace {
 
@@ -34,6 +62,10 @@ struct Vertex {
     glm::vec3 normal;
     glm::vec2 texcoord;
 };
+
+// The outer pixel of a silhouette gets the coverage of the strip one pixel
+// wide; a wider strip would only blur.
+constexpr float kEdgeStripWidth = 1.0f;
 
 void uploadPrimitive(const Primitive& primitive, GLuint vao, GLuint vbo, GLuint ibo) {
     std::vector<Vertex> vertices(primitive.positions.size());
@@ -88,29 +120,42 @@ Result<bool> Renderer::init(GLADloadfunc load, const RendererOptions& options) {
     if (!info) return Result<bool>::failure(info.error());
     info_ = info.value();
     antiAliasing_ = options.antiAliasing;
-    if (antiAliasing_ == AntiAliasing::Auto) antiAliasing_ = info_.software ? AntiAliasing::Fxaa : AntiAliasing::Msaa4;
+    if (antiAliasing_ == AntiAliasing::Auto)
+        antiAliasing_ = info_.software ? AntiAliasing::Edges : AntiAliasing::Msaa4;
 
-    auto mesh = buildProgram("mesh.vert", "mesh.frag");
+    auto mesh = buildProgram("mesh.vert", {"mesh.frag", "shading.frag"});
     if (!mesh) return Result<bool>::failure(mesh.error());
     meshProgram_ = mesh.take();
-    const GLuint id = meshProgram_.id();
-    uniforms_.model = glGetUniformLocation(id, "uModel");
-    uniforms_.normalMatrix = glGetUniformLocation(id, "uNormalMatrix");
-    uniforms_.view = glGetUniformLocation(id, "uView");
-    uniforms_.projection = glGetUniformLocation(id, "uProjection");
-    uniforms_.baseColor = glGetUniformLocation(id, "uBaseColor");
-    uniforms_.metallic = glGetUniformLocation(id, "uMetallic");
-    uniforms_.roughness = glGetUniformLocation(id, "uRoughness");
-    uniforms_.hasTexture = glGetUniformLocation(id, "uHasTexture");
-    glUseProgram(id);
-    glUniform1i(glGetUniformLocation(id, "uTexture"), 0);
+    meshUniforms_.lookUp(meshProgram_.id());
 
-    auto fxaa = buildProgram("fullscreen.vert", "fxaa.frag");
+    auto edge = buildProgram("edge.vert", {"edge.frag", "shading.frag"});
+    if (!edge) return Result<bool>::failure(edge.error());
+    edgeProgram_ = edge.take();
+    edgeUniforms_.lookUp(edgeProgram_.id());
+    stripVao_ = GlObject::vertexArray();
+    stripBuffer_ = GlObject::buffer();
+    glBindVertexArray(stripVao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, stripBuffer_.id());
+    const auto stride = static_cast<GLsizei>(sizeof(StripVertex));
+    const auto attribute = [stride](GLuint location, GLint size, std::size_t offset) {
+        glEnableVertexAttribArray(location);
+        glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+    };
+    attribute(0, 3, offsetof(StripVertex, position));
+    attribute(1, 3, offsetof(StripVertex, other));
+    attribute(2, 3, offsetof(StripVertex, inside));
+    attribute(3, 3, offsetof(StripVertex, normal));
+    attribute(4, 3, offsetof(StripVertex, insideNormal));
+    attribute(5, 2, offsetof(StripVertex, texcoord));
+    attribute(6, 1, offsetof(StripVertex, outward));
+    glBindVertexArray(0);
+
+    auto fxaa = buildProgram("fullscreen.vert", {"fxaa.frag"});
     if (!fxaa) return Result<bool>::failure(fxaa.error());
     fxaaProgram_ = fxaa.take();
     glUseProgram(fxaaProgram_.id());
     glUniform1i(glGetUniformLocation(fxaaProgram_.id(), "uColor"), 0);
-    uniforms_.fxaaTexel = glGetUniformLocation(fxaaProgram_.id(), "uTexel");
+    fxaaTexel_ = glGetUniformLocation(fxaaProgram_.id(), "uTexel");
     emptyVao_ = GlObject::vertexArray();
 
     shapeMeshes_.resize(kMeshKinds);
@@ -131,6 +176,8 @@ Result<bool> Renderer::init(GLADloadfunc load, const RendererOptions& options) {
         gpu.boundsMax = bounds.boundsMax;
         gpu.metallic = 0.35f;
         gpu.roughness = 0.35f;
+        gpu.edges = buildEdgeList(shape);
+        gpu.source = shape;
     }
 
     auto ui = ui_.init();
@@ -161,6 +208,8 @@ void Renderer::setBody(const Model& model, bool fit) {
         gpu.indices = GlObject::buffer();
         uploadPrimitive(primitive, gpu.vao.id(), gpu.vertices.id(), gpu.indices.id());
         gpu.indexCount = static_cast<GLsizei>(primitive.indices.size());
+        gpu.edges = buildEdgeList(primitive);
+        gpu.source = primitive;
         if (primitive.material >= 0 && static_cast<std::size_t>(primitive.material) < model.materials.size()) {
             const Material& material = model.materials[static_cast<std::size_t>(primitive.material)];
             gpu.baseColor = material.baseColorFactor;
@@ -191,7 +240,7 @@ Result<bool> Renderer::ensureTargets(int width, int height) {
     sceneFbo_ = GlObject::framebuffer();
     sceneDepth_ = GlObject::renderbuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, sceneFbo_.id());
-    const bool msaa = antiAliasing_ == AntiAliasing::Msaa4;
+    const bool msaa = antiAliasing_ == AntiAliasing::Msaa4;  // otherwise FXAA's texture
     if (msaa) {
         sceneColor_ = GlObject::renderbuffer();
         glBindRenderbuffer(GL_RENDERBUFFER, sceneColor_.id());
@@ -222,29 +271,103 @@ Result<bool> Renderer::ensureTargets(int width, int height) {
     return Result<bool>::success(true);
 }
 
-void Renderer::drawMesh(const GpuMesh& mesh, const glm::mat4& transform, const glm::vec4& tint) {
+void Renderer::setSurface(const SurfaceUniforms& uniforms, const GpuMesh& mesh, const glm::mat4& transform,
+                          const glm::vec4& tint) {
     const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(transform));
-    glUniformMatrix4fv(uniforms_.model, 1, GL_FALSE, glm::value_ptr(transform));
-    glUniformMatrix3fv(uniforms_.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+    glUniformMatrix4fv(uniforms.model, 1, GL_FALSE, glm::value_ptr(transform));
+    glUniformMatrix3fv(uniforms.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
     const glm::vec4 color = mesh.baseColor * tint;
-    glUniform4fv(uniforms_.baseColor, 1, glm::value_ptr(color));
-    glUniform1f(uniforms_.metallic, mesh.metallic);
-    glUniform1f(uniforms_.roughness, mesh.roughness);
-    glUniform1i(uniforms_.hasTexture, mesh.texture != 0 ? 1 : 0);
+    glUniform4fv(uniforms.baseColor, 1, glm::value_ptr(color));
+    glUniform1f(uniforms.metallic, mesh.metallic);
+    glUniform1f(uniforms.roughness, mesh.roughness);
+    glUniform1i(uniforms.hasTexture, mesh.texture != 0 ? 1 : 0);
     if (mesh.texture != 0) {
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, mesh.texture);
     }
+}
+
+void Renderer::drawMesh(const GpuMesh& mesh, const glm::mat4& transform, const glm::vec4& tint) {
+    setSurface(meshUniforms_, mesh, transform, tint);
     glBindVertexArray(mesh.vao.id());
     glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::drawEdgeStrips(const FrameDescription& frame) {
+    // First every strip of the frame into one buffer, then one draw per mesh.
+    struct Draw {
+        const ViewDescription* view;
+        const GpuMesh* mesh;
+        glm::mat4 transform;
+        glm::vec4 tint;
+        GLint first;
+        GLsizei count;
+    };
+    std::vector<Draw> draws;
+    strips_.clear();
+    const auto collect = [&](const ViewDescription& view, const GpuMesh& mesh, const glm::mat4& transform,
+                             const glm::vec4& tint) {
+        // The eye in the mesh's own frame, where the faces are.
+        const glm::vec4 eye = glm::inverse(view.view * transform) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        const auto first = static_cast<GLint>(strips_.size());
+        appendSilhouetteStrips(mesh.edges, mesh.source, glm::vec3(eye) / eye.w, strips_);
+        const auto count = static_cast<GLsizei>(strips_.size()) - first;
+        if (count > 0) draws.push_back({&view, &mesh, transform, tint, first, count});
+    };
+    for (const ViewDescription* view : {&frame.euler, &frame.quat}) {
+        if (view->viewport.z <= 0 || view->viewport.w <= 0) continue;
+        for (const DrawItem& item : view->items) {
+            if (item.mesh == MeshKind::Body) {
+                for (const GpuMesh& mesh : bodyMeshes_) collect(*view, mesh, item.transform * bodyTransform_, item.color);
+            } else {
+                collect(*view, shapeMeshes_[static_cast<std::size_t>(item.mesh)], item.transform, item.color);
+            }
+        }
+    }
+    if (draws.empty()) return;
+
+    glBindVertexArray(stripVao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, stripBuffer_.id());
+    // The buffer only grows: a new store every frame costs llvmpipe fresh
+    // pages to fault in.
+    const std::size_t bytes = strips_.size() * sizeof(StripVertex);
+    if (bytes > stripBufferBytes_) {
+        stripBufferBytes_ = bytes + bytes / 2;
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(stripBufferBytes_), nullptr, GL_STREAM_DRAW);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), strips_.data());
+    glUseProgram(edgeProgram_.id());
+    glUniform1f(edgeUniforms_.width, kEdgeStripWidth);
+    // Over what lies behind the edge, never over what is in front of it;
+    // the target's alpha stays opaque.
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    const ViewDescription* current = nullptr;
+    for (const Draw& draw : draws) {
+        if (draw.view != current) {
+            current = draw.view;
+            const glm::ivec4& vp = current->viewport;
+            glViewport(vp.x, frame.height - vp.y - vp.w, vp.z, vp.w);
+            glUniformMatrix4fv(edgeUniforms_.view, 1, GL_FALSE, glm::value_ptr(current->view));
+            glUniformMatrix4fv(edgeUniforms_.projection, 1, GL_FALSE, glm::value_ptr(current->projection));
+            glUniform2f(edgeUniforms_.viewportSize, static_cast<float>(vp.z), static_cast<float>(vp.w));
+        }
+        setSurface(edgeUniforms_, *draw.mesh, draw.transform, draw.tint);
+        glDrawArrays(GL_TRIANGLES, draw.first, draw.count);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
 }
 
 void Renderer::drawView(const ViewDescription& view, int frameHeight) {
     const glm::ivec4& vp = view.viewport;
     if (vp.z <= 0 || vp.w <= 0) return;
     glViewport(vp.x, frameHeight - vp.y - vp.w, vp.z, vp.w);
-    glUniformMatrix4fv(uniforms_.view, 1, GL_FALSE, glm::value_ptr(view.view));
-    glUniformMatrix4fv(uniforms_.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
+    glUniformMatrix4fv(meshUniforms_.view, 1, GL_FALSE, glm::value_ptr(view.view));
+    glUniformMatrix4fv(meshUniforms_.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
     for (const DrawItem& item : view.items) {
         if (item.mesh == MeshKind::Body) {
             const glm::mat4 transform = item.transform * bodyTransform_;
@@ -290,11 +413,11 @@ glm::ivec4 Renderer::coveredRect(const ViewDescription& view, int frameHeight) c
 }
 
 Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLuint targetFramebuffer) {
-    // Without anti-aliasing the meshes go straight into the target; otherwise
-    // into an off-screen target first.
+    // Without anti-aliasing, and with edge strips, the meshes go straight
+    // into the target; for FXAA and MSAA into an off-screen target first.
     const AntiAliasing mode =
         interactive_ && antiAliasing_ == AntiAliasing::Fxaa ? AntiAliasing::None : antiAliasing_;
-    const bool offscreen = mode != AntiAliasing::None;
+    const bool offscreen = mode == AntiAliasing::Fxaa || mode == AntiAliasing::Msaa4;
     if (offscreen) {
         auto targets = ensureTargets(frame.width, frame.height);
         if (!targets) return targets;
@@ -311,6 +434,7 @@ Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLu
     glUseProgram(meshProgram_.id());
     drawView(frame.euler, frame.height);
     drawView(frame.quat, frame.height);
+    if (mode == AntiAliasing::Edges) drawEdgeStrips(frame);
     glDisable(GL_DEPTH_TEST);
 
     if (mode == AntiAliasing::Msaa4) {
@@ -326,7 +450,7 @@ Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLu
         glViewport(0, 0, frame.width, frame.height);
         glClear(GL_COLOR_BUFFER_BIT);
         glUseProgram(fxaaProgram_.id());
-        glUniform2f(uniforms_.fxaaTexel, 1.0f / static_cast<float>(frame.width),
+        glUniform2f(fxaaTexel_, 1.0f / static_cast<float>(frame.width),
                     1.0f / static_cast<float>(frame.height));
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, sceneColor_.id());

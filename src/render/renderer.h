@@ -4,8 +4,10 @@
 // Features: two viewports (Euler left, quaternion right) with lit meshes (a
 // key and a fill light, hemisphere ambient, Blinn–Phong specular, a rim),
 // glTF materials and base colour textures, anti-aliasing (4× multisampling on
-// hardware GL; FXAA, a post-process pass, on software GL where multisampling
-// costs several times the whole frame), and Dear ImGui draw data on top.
+// hardware GL; on software GL, where multisampling costs several times the
+// whole frame and any full-screen filter as much as the frame again, edge
+// anti-aliasing: blended strips along the silhouettes, silhouette.h), and
+// Dear ImGui draw data on top.
 // The renderer never creates a context: a shell makes one current and passes
 // its loader (glfwGetProcAddress or OSMesaGetProcAddress) to create().
 #pragma once
@@ -13,6 +15,7 @@
 #include "assets/model.h"
 #include "render/gl.h"
 #include "render/imgui_renderer.h"
+#include "render/silhouette.h"
 #include "scene/frame.h"
 
 #include <memory>
@@ -22,11 +25,16 @@ struct ImDrawData;
 
 namespace gimbal {
 
-enum class AntiAliasing { Auto, None, Fxaa, Msaa4 };
+// Edges: silhouette strips (silhouette.h); Fxaa: the post-process filter,
+// kept for comparison; Msaa4: 4× multisampling.
+enum class AntiAliasing { Auto, None, Edges, Fxaa, Msaa4 };
 
 struct RendererOptions {
-    AntiAliasing antiAliasing = AntiAliasing::Auto;  // Auto: MSAA on hardware, FXAA on software
+    AntiAliasing antiAliasing = AntiAliasing::Auto;  // Auto: MSAA on hardware, edges on software
 };
+
+// "none", "edges", "fxaa", "msaa4" ("auto" before a renderer resolves it).
+const char* antiAliasingName(AntiAliasing mode);
 
 class Renderer {
 public:
@@ -43,9 +51,9 @@ public:
     void setBody(const Model& model, bool fit);
 
     // While something moves (a drag, a playing path), a window may ask for
-    // interactive frames: on software GL they skip FXAA, which costs about
+    // interactive frames: they skip FXAA, which on software GL costs about
     // as much as the meshes, and the still frame drawn when the motion stops
-    // is filtered again. Multisampling (hardware GL) is kept either way.
+    // is filtered again. Edge anti-aliasing and multisampling are kept.
     void setInteractive(bool interactive) { interactive_ = interactive; }
     bool interactive() const { return interactive_; }
 
@@ -66,21 +74,31 @@ private:
     // The pixels (x, y from the bottom, width, height) that the view's meshes
     // can cover, so FXAA can skip the empty background.
     glm::ivec4 coveredRect(const ViewDescription& view, int frameHeight) const;
-    void drawMesh(const GpuMesh& mesh, const glm::mat4& transform, const glm::vec4& tint);
-
-    // Uniform locations, looked up once.
-    struct Uniforms {
+    // Uniform locations of a program drawing lit surfaces, looked up once.
+    struct SurfaceUniforms {
         GLint model = -1, normalMatrix = -1, view = -1, projection = -1;
         GLint baseColor = -1, metallic = -1, roughness = -1, hasTexture = -1;
-        GLint fxaaTexel = -1;
+        GLint viewportSize = -1, width = -1;  // edge strips only
+        void lookUp(GLuint program);
     };
+    void setSurface(const SurfaceUniforms& uniforms, const GpuMesh& mesh, const glm::mat4& transform,
+                    const glm::vec4& tint);
+    void drawMesh(const GpuMesh& mesh, const glm::mat4& transform, const glm::vec4& tint);
+    void drawEdgeStrips(const FrameDescription& frame);
 
     GlInfo info_;
-    Uniforms uniforms_;
+    SurfaceUniforms meshUniforms_;
+    SurfaceUniforms edgeUniforms_;
+    GLint fxaaTexel_ = -1;
     AntiAliasing antiAliasing_ = AntiAliasing::Fxaa;
     bool interactive_ = false;
     GlObject meshProgram_;
     GlObject fxaaProgram_;
+    GlObject edgeProgram_;
+    GlObject stripVao_;
+    GlObject stripBuffer_;
+    std::size_t stripBufferBytes_ = 0;
+    std::vector<StripVertex> strips_;  // this frame's, reused to keep its memory
     GlObject emptyVao_;  // the full-screen triangle needs a bound VAO in core GL
     std::vector<GpuMesh> bodyMeshes_;
     std::vector<GlObject> bodyTextures_;

@@ -177,7 +177,51 @@ TEST_F(GimbalRender, BenchPrintsOneJsonLine) {
     for (const char* key : {"\"frames\": 3", "\"ms_median\"", "\"ms_p95\"", "\"fps\"", "\"gl_renderer\""})
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+    // OSMesa is software GL, where the default is edge anti-aliasing.
+    EXPECT_NE(r.out.find("\"antialiasing\": \"edges\""), std::string::npos) << r.out;
     expectNoImages();
+}
+
+// Edge anti-aliasing changes only pixels just outside an outline of the
+// plain picture, and changes many of them.
+TEST_F(GimbalRender, EdgeAntiAliasingBlendsOnlyAlongOutlines) {
+    const std::string base = scene("general.json") + " --size 480x270 -o ";
+    ASSERT_EQ(run(base + quote(path("none.png")) + " --aa none").status, 0);
+    ASSERT_EQ(run(base + quote(path("edges.png")) + " --aa edges").status, 0);
+    auto none = gimbal::readPng(path("none.png"));
+    auto edges = gimbal::readPng(path("edges.png"));
+    ASSERT_TRUE(none.ok() && edges.ok());
+    const int w = 480;
+    const int h = 270;
+    const auto& a = none.value().rgba;
+    const auto& b = edges.value().rgba;
+    const auto difference = [](const std::vector<std::uint8_t>& p, std::size_t i, const std::vector<std::uint8_t>& q,
+                               std::size_t j) {
+        return std::abs(p[i] - q[j]) + std::abs(p[i + 1] - q[j + 1]) + std::abs(p[i + 2] - q[j + 2]);
+    };
+    int changed = 0;
+    int awayFromOutlines = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = (static_cast<std::size_t>(y) * w + x) * 4;
+            EXPECT_EQ(b[i + 3], 255) << "alpha at " << x << "," << y;
+            if (difference(a, i, b, i) == 0) continue;
+            ++changed;
+            // In the plain picture, a pixel within two of this one differs
+            // from it: it lies on an outline.
+            bool outline = false;
+            for (int dy = -2; dy <= 2 && !outline; ++dy)
+                for (int dx = -2; dx <= 2 && !outline; ++dx) {
+                    const int nx = std::clamp(x + dx, 0, w - 1);
+                    const int ny = std::clamp(y + dy, 0, h - 1);
+                    outline = difference(a, i, a, (static_cast<std::size_t>(ny) * w + nx) * 4) > 24;
+                }
+            if (!outline) ++awayFromOutlines;
+        }
+    }
+    EXPECT_GT(changed, 500);
+    EXPECT_LT(changed, w * h / 20);
+    EXPECT_EQ(awayFromOutlines, 0);
 }
 
 // A cube 100 units wide, 500 units from the origin: far outside the picture

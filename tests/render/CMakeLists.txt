@@ -51,3 +51,9 @@ add_test(NAME golden.mismatch_writes_a_diff
     -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden/identity.png
     -DDIFF=${out}/mismatch.diff.png
     -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_mismatch_test.cmake)
+
+# Edge anti-aliasing's silhouettes, on the CPU (no GL context needed).
+add_executable(gimbal_render_tests test_silhouette.cpp)
+target_link_libraries(gimbal_render_tests PRIVATE gimbal_render GTest::gtest_main)
+gimbal_warnings(gimbal_render_tests)
+gtest_discover_tests(gimbal_render_tests TEST_PREFIX "render." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
