@@ -6,6 +6,7 @@ add_library(gimbal_convert_lib STATIC
   batch_scan.cpp
   command_line.cpp
   convert.cpp
+  optimise.cpp
   output.cpp)
 target_include_directories(gimbal_convert_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gimbal_convert_lib PUBLIC gimbal_core nlohmann_json::nlohmann_json)

@@ -110,6 +110,100 @@ Problem parseInput(const InputFlag& flag, const std::vector<std::string>& values
     return std::nullopt;
 }
 
+// The one value after an optimise flag such as --method.
+Problem takeValue(const std::vector<std::string>& args, std::size_t& next, const std::string& flag,
+                  const char* expected, std::string& out) {
+    if (next == args.size() || isFlagLike(args[next])) return flag + ": expected " + expected;
+    out = args[next++];
+    return std::nullopt;
+}
+
+Problem parseIterationCount(const std::string& text, int& out) {
+    const std::string problem = "--max-iter: " + quoteForMessage(text) + " is not a whole number from 1 to " +
+                                std::to_string(kMaxOptimiseIterations);
+    if (text.empty() || text.size() > 7) return problem;
+    int value = 0;
+    for (char letter : text) {
+        if (letter < '0' || letter > '9') return problem;
+        value = 10 * value + (letter - '0');
+    }
+    if (value < 1 || value > kMaxOptimiseIterations) return problem;
+    out = value;
+    return std::nullopt;
+}
+
+constexpr InputFlag kFromDegFlag = {"--from-deg", "A1 A2 A3", 3};
+constexpr InputFlag kToQuatFlag = {"--to-quat", "W X Y Z", 4};
+
+// The flags after "optimise" (see optimise.h).
+Result<OptimiseRequest> parseOptimise(const std::vector<std::string>& args, std::size_t next) {
+    using R = Result<OptimiseRequest>;
+    OptimiseRequest request;
+    std::vector<std::string> seen;
+    std::vector<std::string> values;
+    std::string value;
+    while (next < args.size()) {
+        const std::string& arg = args[next++];
+        if (isFlagLike(arg)) {
+            for (const std::string& earlier : seen)
+                if (earlier == arg) return R::failure(arg + " given twice");
+            seen.push_back(arg);
+        }
+        if (arg == "--preset") {
+            if (auto problem = takeValue(args, next, arg, "a preset name (lock or harmless)", value))
+                return R::failure(*problem);
+            if (!findOptimiserPreset(value))
+                return R::failure("--preset: unknown preset " + quoteForMessage(value) + "; expected lock or harmless");
+            request.preset = value;
+        } else if (arg == "--seq") {
+            if (auto problem = takeValue(args, next, arg, "a sequence such as XYZ", value)) return R::failure(*problem);
+            request.seq = value;
+        } else if (arg == kFromDegFlag.name) {
+            if (auto problem = takeValues(args, next, kFromDegFlag, values)) return R::failure(*problem);
+            std::array<double, 3> deg{};
+            if (auto problem = parseNumbers(values, 0, arg, deg)) return R::failure(*problem);
+            request.fromDeg = deg;
+        } else if (arg == kToQuatFlag.name) {
+            if (auto problem = takeValues(args, next, kToQuatFlag, values)) return R::failure(*problem);
+            QuatInput quat;
+            if (auto problem = parseNumbers(values, 0, arg, quat.wxyz)) return R::failure(*problem);
+            request.toQuat = quat;
+        } else if (arg == "--method") {
+            if (auto problem = takeValue(args, next, arg, "gd or gn", value)) return R::failure(*problem);
+            if (value == "gd") {
+                request.settings.method = OptimiserMethod::GradientDescent;
+            } else if (value == "gn") {
+                request.settings.method = OptimiserMethod::GaussNewton;
+            } else {
+                return R::failure("--method: unknown method " + quoteForMessage(value) +
+                                  "; expected gd (gradient descent) or gn (Gauss-Newton)");
+            }
+        } else if (arg == "--max-iter") {
+            if (auto problem = takeValue(args, next, arg, "a number of steps", value)) return R::failure(*problem);
+            if (auto problem = parseIterationCount(value, request.settings.maxIterations)) return R::failure(*problem);
+        } else if (arg == "--tol") {
+            if (auto problem = takeValue(args, next, arg, "a tolerance in radians", value)) return R::failure(*problem);
+            if (auto problem = parseDecimal(value, arg, request.settings.toleranceRad)) return R::failure(*problem);
+            if (!(request.settings.toleranceRad > 0.0))
+                return R::failure("--tol: " + quoteForMessage(value) + " is not a positive angle in radians");
+        } else if (arg == "--trace") {
+            request.trace = true;
+        } else if (isFlagLike(arg) || (arg.size() > 1 && arg[0] == '-')) {
+            return R::failure("optimise: unknown flag " + quoteForMessage(arg));
+        } else {
+            return R::failure("optimise: unexpected argument " + quoteForMessage(arg));
+        }
+    }
+    const bool own = request.seq || request.fromDeg || request.toQuat;
+    if (request.preset && own)
+        return R::failure("optimise: give --preset or your own problem (--seq, --from-deg, --to-quat), not both");
+    if (!request.preset && !own)
+        return R::failure("optimise: no problem given: use --preset lock, --preset harmless, or --from-deg and --to-quat");
+    if (!request.preset && !request.fromDeg) return R::failure("optimise: --to-quat needs --from-deg, the start");
+    if (!request.preset && !request.toQuat) return R::failure("optimise: --from-deg needs --to-quat, the target");
+    return R::success(request);
+}
+
 }  // namespace
 
 Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
@@ -120,6 +214,14 @@ Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
             commandLine.mode = CliMode::Help;
             return R::success(commandLine);
         }
+    }
+
+    if (!args.empty() && args[0] == "optimise") {
+        auto optimise = parseOptimise(args, 1);
+        if (!optimise) return R::failure(optimise.error());
+        commandLine.mode = CliMode::Optimise;
+        commandLine.optimise = optimise.value();
+        return R::success(commandLine);
     }
 
     const InputFlag* inputFlag = nullptr;
@@ -174,6 +276,8 @@ with the gimbal-lock flag.
 Usage:
   gimbal-convert ROTATION [--to-seq SEQ] [--json]
   gimbal-convert --batch  < lines.jsonl > answers.jsonl
+  gimbal-convert optimise (--preset NAME | [--seq SEQ] --from-deg A1 A2 A3 --to-quat W X Y Z)
+                          [--method gd|gn] [--max-iter N] [--tol RAD] [--trace]
   gimbal-convert --help
 
 ROTATION is exactly one of:
@@ -232,8 +336,33 @@ Batch mode (--batch):
                   '{"quat": [0.7071, 0, 0.7071, 0], "to_seq": "ZYX"}' \
         | gimbal-convert --batch
 
+Optimiser lab (optimise):
+  Minimises the angle between a start and a target orientation twice with the
+  same step rule: over the three Euler angles, and on the rotation itself (a
+  step in the tangent space applied to the quaternion). Prints one JSON object
+  with both runs' "iterations", "converged" and "final_error_rad", the
+  smallest singular value of the Euler Jacobian ("sigma_min") at their start
+  and end, and "iteration_ratio" (Euler over quaternion iterations).
+  --preset NAME             lock: XYZ (0°, 89°, 90°), then 20° about world z,
+                            the direction the gimbal has lost near the lock;
+                            harmless: the same turn from XYZ (0°, 10°, 90°).
+  --seq SEQ --from-deg A1 A2 A3 --to-quat W X Y Z
+                            your own problem instead: start as Euler angles in
+                            degrees (SEQ as for --euler, default XYZ), target
+                            as a quaternion (norm within 0.001 of 1).
+  --method gd|gn            gradient descent, step 0.5 (default), or
+                            Gauss-Newton, damping 0.001.
+  --max-iter N              at most N steps per run (default 10000).
+  --tol RAD                 converged when the angle is at most RAD (default 1e-8).
+  --trace                   add each run's "error_rad" and "sigma_min_trace",
+                            one number per step, the start first.
+  Example:
+    gimbal-convert optimise --preset lock
+      the Euler descent takes about 26 times the steps of the quaternion one.
+
 Exit status: 0 on success; 1 if the input is not a rotation (in --batch: if
-any line was bad); 2 if the command line cannot be read.
+any line was bad); 2 if the command line cannot be read. A run that does not
+converge within --max-iter is reported, not an error.
 )";
 }
 

@@ -4,6 +4,8 @@
 //                   | --axis-angle AX AY AZ DEG | --rotvec RX RY RZ)
 //                  [--to-seq SEQ] [--json]
 //   gimbal-convert --batch
+//   gimbal-convert optimise (--preset NAME | [--seq SEQ] --from-deg A1 A2 A3 --to-quat W X Y Z)
+//                           [--method gd|gn] [--max-iter N] [--tol RAD] [--trace]
 //   gimbal-convert --help
 //
 // Parsing only reads the command line: a flag that is unknown, a value that is
@@ -13,6 +15,7 @@
 #pragma once
 
 #include "cli/convert.h"
+#include "cli/optimise.h"
 
 #include <string>
 #include <vector>
@@ -23,12 +26,13 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;  // not a rotation; in --batch, any bad line
 inline constexpr int kExitUsage = 2;     // the command line cannot be read
 
-enum class CliMode { Convert, Batch, Help };
+enum class CliMode { Convert, Batch, Optimise, Help };
 
 struct CommandLine {
     CliMode mode = CliMode::Convert;
     ConversionRequest request;
     bool json = false;  // one JSON object, as --batch writes, instead of text
+    OptimiseRequest optimise;  // for CliMode::Optimise
 };
 
 // args excludes the program name.

@@ -1,4 +1,5 @@
-// main.cpp — gimbal-convert: one rotation from flags, or --batch JSON lines.
+// main.cpp — gimbal-convert: one rotation from flags, --batch JSON lines, or
+// the optimiser lab (optimise).
 // The work is in gimbal_convert_lib; this file only wires it to the streams.
 #include "cli/batch.h"
 #include "cli/command_line.h"
@@ -26,6 +27,15 @@ int main(int argc, char** argv) {
                 return gimbal::kExitBadInput;
             }
             return summary.badLines > 0 ? gimbal::kExitBadInput : gimbal::kExitOk;
+        }
+        case gimbal::CliMode::Optimise: {
+            const auto json = gimbal::runOptimise(commandLine.value().optimise);
+            if (!json) {
+                std::fprintf(stderr, "gimbal-convert: %s\n", json.error().c_str());
+                return gimbal::kExitBadInput;
+            }
+            std::fputs(json.value().c_str(), stdout);
+            return std::fflush(stdout) == 0 ? gimbal::kExitOk : gimbal::kExitBadInput;
         }
         case gimbal::CliMode::Convert: break;
     }
