@@ -3,7 +3,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cassert>
 #include <cmath>
 #include <cstdio>
 
@@ -57,10 +56,10 @@ Result<OptimiserProblem> optimiserProblem(const OptimiseRequest& request) {
     using R = Result<OptimiserProblem>;
     if (request.preset) {
         const OptimiserPreset* preset = findOptimiserPreset(*request.preset);
-        assert(preset);  // the command line accepts known names only
+        if (!preset) return R::failure("--preset: unknown preset " + quoteForMessage(*request.preset));
         return R::success(preset->problem);
     }
-    assert(request.fromDeg && request.toQuat);
+    if (!request.fromDeg || !request.toQuat) return R::failure("optimise: needs --from-deg and --to-quat, or --preset");
     OptimiserProblem problem;
     if (request.seq) {
         const auto seq = parseEulerSeq(*request.seq, "--seq");

@@ -110,6 +110,12 @@ TEST(OptimiseProblem, OwnProblemIsCheckedWithTheFlagNamed) {
     bad({"--from-deg", "1", "2", "3", "--to-quat", "0", "0", "0", "0"}, "--to-quat: (0, 0, 0, 0) has norm 0");
     bad({"--from-deg", "1", "2e9", "3", "--to-quat", "1", "0", "0", "0"}, "--from-deg[1]: 2e+09° is beyond");
 
+    // A request built in code, not by the command line, is checked too.
+    OptimiseRequest unknown;
+    unknown.preset = "sideways";
+    EXPECT_FALSE(optimiserProblem(unknown).ok());
+    EXPECT_FALSE(optimiserProblem(OptimiseRequest{}).ok());
+
     const auto good = problemOf({"--seq", "zxz", "--from-deg", "370", "20", "-30", "--to-quat", "0.7071", "0", "0.7071",
                                  "0"});
     ASSERT_TRUE(good.ok()) << good.error();
