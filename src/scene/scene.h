@@ -11,6 +11,8 @@
 #include "core/euler.h"
 #include "core/quaternion.h"
 
+#include <glm/vec2.hpp>
+
 #include <string>
 
 namespace gimbal {
@@ -48,6 +50,24 @@ struct PathState {
     double speed = 0.25;            // t per second when playing
 };
 
+// Tour steps that show more than the two views (the lecture's first topics).
+enum class LessonKind {
+    None,
+    Rotation2D,  // rotation in R²: a 2D view of a vector, turned by θ, and its 2×2 matrix
+    Drift,       // matrix drift: float matrices composed, ‖RᵀR − I‖ against the step
+};
+
+struct LessonState {
+    LessonKind kind = LessonKind::None;
+    double angleDeg = 30.0;          // Rotation2D: θ
+    glm::dvec2 vector{1.0, 0.0};     // Rotation2D: the vector that is turned
+    int driftSteps = 2000;           // Drift: how many products are composed
+    double driftStepDeg = 1.0;       // Drift: the angle of the one small rotation, about (1, 2, 3)
+    // Drift: extra round-off per product, in float epsilons (0: float's own);
+    // large values make the shear visible on the sword (DriftOptions).
+    double driftRoundoffScale = 0.0;
+};
+
 struct Scene {
     static constexpr int kVersion = 1;
 
@@ -62,6 +82,7 @@ struct Scene {
     Camera camera;
     ViewOptions view;
     PathState path;
+    LessonState lesson;
 
     // A glTF model to show in place of the sword; empty for the built-in sword.
     // Relative paths are relative to the scene file's folder.

@@ -249,6 +249,10 @@ constexpr NumberRule kDistanceRule{0.1, 1000.0, "a number in [0.1, 1000]"};
 constexpr NumberRule kFovRule{1.0, 179.0, "a number in [1, 179]"};
 constexpr NumberRule kUnitIntervalRule{0.0, 1.0, "a number in [0, 1]"};
 constexpr NumberRule kSpeedRule{0.0, DBL_MAX, "a finite number >= 0"};
+constexpr NumberRule kVectorRule{-1e3, 1e3, "a number in [-1000, 1000]"};
+constexpr NumberRule kDriftStepsRule{1.0, 1e6, "a whole number in [1, 1000000]"};
+constexpr NumberRule kDriftStepRule{0.001, 180.0, "a number in [0.001, 180]"};
+constexpr NumberRule kRoundoffRule{0.0, 1e6, "a number in [0, 1e6]"};
 
 struct InterpolationName {
     PathInterpolation value;
@@ -261,12 +265,25 @@ constexpr InterpolationName kInterpolationNames[] = {
     {PathInterpolation::MatrixLerp, "matrix_lerp"},
 };
 
-const char* interpolationName(PathInterpolation value) {
-    for (const auto& entry : kInterpolationNames)
+struct LessonName {
+    LessonKind value;
+    const char* name;
+};
+constexpr LessonName kLessonNames[] = {
+    {LessonKind::None, "none"},
+    {LessonKind::Rotation2D, "rotation_2d"},
+    {LessonKind::Drift, "drift"},
+};
+
+template <typename Table, typename Value>
+const char* nameIn(const Table& table, Value value) {
+    for (const auto& entry : table)
         if (entry.value == value) return entry.name;
-    assert(false && "every PathInterpolation has a name");
-    return "slerp";
+    assert(false && "every value has a name");
+    return table[0].name;
 }
+
+const char* interpolationName(PathInterpolation value) { return nameIn(kInterpolationNames, value); }
 
 const char* sliderAxesName(SliderAxes axes) { return axes == SliderAxes::Body ? "body" : "world"; }
 
@@ -292,11 +309,11 @@ public:
         if (!readVersion(root)) return false;
         warnUnknownKeys(root, "",
                         {kVersionKey, "title", "caption", "euler", "quaternion", "slider_axes", "camera",
-                         "view", "path", "model"});
+                         "view", "path", "lesson", "model"});
         return readString(root, "", "title", scene.title) && readString(root, "", "caption", scene.caption) &&
                readEuler(root, scene) && readQuaternion(root, scene.quatState) &&
                readSliderAxes(root, scene.sliderAxes) && readCamera(root, scene.camera) &&
-               readView(root, scene.view) && readPath(root, scene.path) &&
+               readView(root, scene.view) && readPath(root, scene.path) && readLesson(root, scene.lesson) &&
                readString(root, "", "model", scene.model);
     }
 
@@ -485,22 +502,23 @@ private:
                readBool(*object, "view", "trail", view.showTrail);
     }
 
-    bool readInterpolation(const Json& object, PathInterpolation& out) {
-        const Json* value = member(object, "interpolation");
+    // A string naming one entry of `table` ({value, name} pairs).
+    template <typename Table, typename Value>
+    bool readChoice(const Json& object, const std::string& path, const char* key, const Table& table, Value& out) {
+        const Json* value = member(object, key);
         if (value == nullptr) return true;
         std::string expected = "one of";
-        for (const auto& entry : kInterpolationNames) expected += std::string(" \"") + entry.name + "\",";
+        for (const auto& entry : table) expected += std::string(" \"") + entry.name + "\",";
         expected.pop_back();
-        if (!value->is_string())
-            return fail("path.interpolation", "expected " + expected + ", got " + describe(*value));
-        for (const auto& entry : kInterpolationNames) {
-            if (value->get_ref<const std::string&>() == entry.name) {
+        if (!value->is_string()) return fail(withKey(path, key), "expected " + expected + ", got " + describe(*value));
+        for (const auto& entry : table) {
+            if (value->template get_ref<const std::string&>() == entry.name) {
                 out = entry.value;
                 return true;
             }
         }
-        return fail("path.interpolation",
-                    "unknown value " + quoted(value->get<std::string>()) + " (expected " + expected + ")");
+        return fail(withKey(path, key),
+                    "unknown value " + quoted(value->template get<std::string>()) + " (expected " + expected + ")");
     }
 
     bool readPath(const Json& root, PathState& path) {
@@ -511,10 +529,41 @@ private:
                         {"enabled", "a_deg", "b_deg", "interpolation", "t", "playing", "loop", "speed"});
         return readBool(*object, "path", "enabled", path.enabled) &&
                readAngles(*object, "path", "a_deg", path.keyADeg) &&
-               readAngles(*object, "path", "b_deg", path.keyBDeg) && readInterpolation(*object, path.interpolation) &&
+               readAngles(*object, "path", "b_deg", path.keyBDeg) && readChoice(*object, "path", "interpolation", kInterpolationNames, path.interpolation) &&
                readNumber(*object, "path", "t", kUnitIntervalRule, path.t) &&
                readBool(*object, "path", "playing", path.playing) && readBool(*object, "path", "loop", path.loop) &&
                readNumber(*object, "path", "speed", kSpeedRule, path.speed);
+    }
+
+    bool readLesson(const Json& root, LessonState& lesson) {
+        const Json* object = nullptr;
+        if (!readObject(root, "", "lesson", object)) return false;
+        if (object == nullptr) return true;
+        warnUnknownKeys(*object, "lesson",
+                        {"kind", "angle_deg", "vector", "drift_steps", "drift_step_deg", "drift_roundoff_scale"});
+        double steps = lesson.driftSteps;
+        const bool ok = readChoice(*object, "lesson", "kind", kLessonNames, lesson.kind) &&
+                        readNumber(*object, "lesson", "angle_deg", kAngleRule, lesson.angleDeg) &&
+                        readVector2(*object, "lesson", "vector", lesson.vector) &&
+                        readNumber(*object, "lesson", "drift_steps", kDriftStepsRule, steps) &&
+                        readNumber(*object, "lesson", "drift_step_deg", kDriftStepRule, lesson.driftStepDeg) &&
+                        readNumber(*object, "lesson", "drift_roundoff_scale", kRoundoffRule, lesson.driftRoundoffScale);
+        if (!ok) return false;
+        if (steps != std::floor(steps))
+            return fail("lesson.drift_steps", std::string("expected ") + kDriftStepsRule.expected + ", got " +
+                                                  member(*object, "drift_steps")->dump());
+        lesson.driftSteps = static_cast<int>(steps);
+        return true;
+    }
+
+    bool readVector2(const Json& object, const std::string& path, const char* key, glm::dvec2& out) {
+        const Json* value = member(object, key);
+        if (value == nullptr) return true;
+        double xy[2] = {out.x, out.y};
+        if (!readNumbers(*value, withKey(path, key), 2, "an array of 2 numbers", kVectorRule, xy)) return false;
+        if (xy[0] == 0.0 && xy[1] == 0.0) return fail(withKey(path, key), "expected a non-zero vector, got [0, 0]");
+        out = {xy[0], xy[1]};
+        return true;
     }
 
     std::string errorPath_;
@@ -715,6 +764,17 @@ std::string sceneToJson(const Scene& scene) {
     path["loop"] = scene.path.loop;
     path["speed"] = scene.path.speed;
     doc["path"] = std::move(path);
+
+    if (scene.lesson.kind != LessonKind::None) {
+        OrderedJson lesson = OrderedJson::object();
+        lesson["kind"] = nameIn(kLessonNames, scene.lesson.kind);
+        lesson["angle_deg"] = scene.lesson.angleDeg;
+        lesson["vector"] = OrderedJson::array({scene.lesson.vector.x, scene.lesson.vector.y});
+        lesson["drift_steps"] = scene.lesson.driftSteps;
+        lesson["drift_step_deg"] = scene.lesson.driftStepDeg;
+        lesson["drift_roundoff_scale"] = scene.lesson.driftRoundoffScale;
+        doc["lesson"] = std::move(lesson);
+    }
 
     doc["model"] = scene.model;
 

@@ -64,6 +64,13 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.path.playing, b.path.playing);
     EXPECT_EQ(a.path.loop, b.path.loop);
     expectSameDouble("path.speed", a.path.speed, b.path.speed);
+    EXPECT_EQ(a.lesson.kind, b.lesson.kind);
+    expectSameDouble("lesson.angleDeg", a.lesson.angleDeg, b.lesson.angleDeg);
+    expectSameDouble("lesson.vector.x", a.lesson.vector.x, b.lesson.vector.x);
+    expectSameDouble("lesson.vector.y", a.lesson.vector.y, b.lesson.vector.y);
+    EXPECT_EQ(a.lesson.driftSteps, b.lesson.driftSteps);
+    expectSameDouble("lesson.driftStepDeg", a.lesson.driftStepDeg, b.lesson.driftStepDeg);
+    expectSameDouble("lesson.driftRoundoffScale", a.lesson.driftRoundoffScale, b.lesson.driftRoundoffScale);
     EXPECT_EQ(a.model, b.model);
 }
 
@@ -94,6 +101,12 @@ inline Scene nonDefaultScene() {
     s.path.playing = true;
     s.path.loop = false;
     s.path.speed = 1e300;
+    s.lesson.kind = LessonKind::Drift;
+    s.lesson.angleDeg = -0.1;
+    s.lesson.vector = {0.3, -1e-3};
+    s.lesson.driftSteps = 123456;
+    s.lesson.driftStepDeg = 0.001;
+    s.lesson.driftRoundoffScale = 1e6;
     s.model = "models/my sword (v2).glb";
     return s;
 }

@@ -166,6 +166,24 @@ TEST(SceneErrors, Path) {
               "s.json: path.playing: expected true or false, got null");
 }
 
+TEST(SceneErrors, Lesson) {
+    EXPECT_EQ(errorOf(scene(R"("lesson": [])")), "s.json: lesson: expected an object, got an array of 0 elements");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"kind": "quiz"})")),
+              "s.json: lesson.kind: unknown value \"quiz\" (expected one of \"none\", \"rotation_2d\", \"drift\")");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"kind": 2})")),
+              "s.json: lesson.kind: expected one of \"none\", \"rotation_2d\", \"drift\", got 2");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [0, 0]})")),
+              "s.json: lesson.vector: expected a non-zero vector, got [0, 0]");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [1, 2, 3]})")),
+              "s.json: lesson.vector: expected an array of 2 numbers, got an array of 3 elements");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"drift_steps": 2.5})")),
+              "s.json: lesson.drift_steps: expected a whole number in [1, 1000000], got 2.5");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"drift_steps": 0})")),
+              "s.json: lesson.drift_steps: 0 is out of range: expected a whole number in [1, 1000000]");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"drift_roundoff_scale": -1})")),
+              "s.json: lesson.drift_roundoff_scale: -1 is out of range: expected a number in [0, 1e6]");
+}
+
 TEST(SceneErrors, StringsAndEnums) {
     EXPECT_EQ(errorOf(scene(R"("title": 5)")), "s.json: title: expected a string, got 5");
     EXPECT_EQ(errorOf(scene(R"("model": ["a.glb"])")),

@@ -56,6 +56,13 @@ TEST(SceneRoundTrip, NonDefaultSceneReallyDiffersFromDefaultEverywhere) {
     EXPECT_NE(a.path.playing, d.path.playing);
     EXPECT_NE(a.path.loop, d.path.loop);
     EXPECT_NE(a.path.speed, d.path.speed);
+    EXPECT_NE(a.lesson.kind, d.lesson.kind);
+    EXPECT_NE(a.lesson.angleDeg, d.lesson.angleDeg);
+    EXPECT_NE(a.lesson.vector.x, d.lesson.vector.x);
+    EXPECT_NE(a.lesson.vector.y, d.lesson.vector.y);
+    EXPECT_NE(a.lesson.driftSteps, d.lesson.driftSteps);
+    EXPECT_NE(a.lesson.driftStepDeg, d.lesson.driftStepDeg);
+    EXPECT_NE(a.lesson.driftRoundoffScale, d.lesson.driftRoundoffScale);
     EXPECT_NE(a.model, d.model);
 }
 
@@ -125,12 +132,18 @@ TEST(SceneRoundTrip, KeysAreWrittenInTheDocumentedOrder) {
     std::vector<std::string> keys;
     for (const auto& item : doc.items()) keys.push_back(item.key());
     EXPECT_EQ(keys, (std::vector<std::string>{"gimbal_lab_scene", "title", "caption", "euler", "quaternion",
-                                              "slider_axes", "camera", "view", "path", "model"}));
+                                              "slider_axes", "camera", "view", "path", "lesson", "model"}));
     std::vector<std::string> pathKeys;
     for (const auto& item : doc["path"].items()) pathKeys.push_back(item.key());
     EXPECT_EQ(pathKeys, (std::vector<std::string>{"enabled", "a_deg", "b_deg", "interpolation", "t", "playing",
                                                   "loop", "speed"}));
     EXPECT_EQ(doc["gimbal_lab_scene"], 1);
+}
+
+TEST(SceneRoundTrip, SceneWithoutALessonWritesNone) {
+    // Most scenes have no lesson; their files stay as they were.
+    const auto doc = nlohmann::ordered_json::parse(sceneToJson(Scene{}));
+    EXPECT_FALSE(doc.contains("lesson"));
 }
 
 TEST(SceneRoundTrip, WrittenFormIsPrettyAndCompactForArrays) {
