@@ -15,6 +15,22 @@ endif()
 
 option(GIMBAL_BUILD_TESTS "Build the tests" ON)
 option(GIMBAL_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# ASan + UBSan on everything built here (scripts/test --sanitize).
+option(GIMBAL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets in tests/fuzz (clang; scripts/fuzz), sanitizers included.
+option(GIMBAL_FUZZ "Build the libFuzzer targets in tests/fuzz" OFF)
+
+if(GIMBAL_SANITIZE OR GIMBAL_FUZZ)
+  # Every error stops the program, so a test cannot pass over a report.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GIMBAL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GIMBAL_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GimbalWarnings)
@@ -39,6 +55,10 @@ if(GIMBAL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(GIMBAL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(GIMBAL_BUILD_BENCH)

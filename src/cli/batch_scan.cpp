@@ -2,6 +2,7 @@
 #include "cli/batch_scan.h"
 
 #include <charconv>
+#include <cstring>
 
 namespace gimbal {
 
@@ -196,6 +197,33 @@ bool scanBatchRequest(std::string_view line, ConversionRequest& request) {
         }
     } while (s.consume(','));
     return s.consume('}') && s.atEnd() && haveInput;
+}
+
+namespace {
+
+template <std::size_t N>
+bool sameBits(const std::array<double, N>& a, const std::array<double, N>& b) {
+    return std::memcmp(a.data(), b.data(), sizeof(double) * N) == 0;
+}
+
+}  // namespace
+
+bool sameRequestBits(const ConversionRequest& a, const ConversionRequest& b) {
+    if (a.toSeq != b.toSeq || a.input.index() != b.input.index()) return false;
+    if (const auto* e = std::get_if<EulerInput>(&a.input)) {
+        const auto& f = std::get<EulerInput>(b.input);
+        return e->seq == f.seq && sameBits(e->deg, f.deg);
+    }
+    if (const auto* q = std::get_if<QuatInput>(&a.input)) return sameBits(q->wxyz, std::get<QuatInput>(b.input).wxyz);
+    if (const auto* m = std::get_if<MatrixInput>(&a.input)) {
+        const auto& n = std::get<MatrixInput>(b.input);
+        return sameBits(m->rows[0], n.rows[0]) && sameBits(m->rows[1], n.rows[1]) && sameBits(m->rows[2], n.rows[2]);
+    }
+    if (const auto* x = std::get_if<AxisAngleInput>(&a.input)) {
+        const auto& y = std::get<AxisAngleInput>(b.input);
+        return sameBits(x->axis, y.axis) && std::memcmp(&x->deg, &y.deg, sizeof(double)) == 0;
+    }
+    return sameBits(std::get<RotvecInput>(a.input).rad, std::get<RotvecInput>(b.input).rad);
 }
 
 }  // namespace gimbal

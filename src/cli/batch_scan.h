@@ -23,4 +23,9 @@ namespace gimbal {
 // form; false means "ask the full parser", not "invalid".
 bool scanBatchRequest(std::string_view line, ConversionRequest& request);
 
+// True if the two requests are the same: the same input form, every number
+// bit for bit (so -0 differs from 0), the same sequences. The check of the
+// rule above, for the tests and the fuzzer.
+bool sameRequestBits(const ConversionRequest& a, const ConversionRequest& b);
+
 }  // namespace gimbal
