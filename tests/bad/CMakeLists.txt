@@ -1,0 +1,37 @@
+# The bad-input corpus, end to end through the binaries: make_bad.py writes
+# the files (a test fixture, so nothing big is committed or built), and each
+# case of expected.txt is one test, run by run_bad.py with a time and a
+# memory limit.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+set(GIMBAL_BAD_CORPUS "${CMAKE_CURRENT_BINARY_DIR}/corpus")
+add_test(NAME bad.generate
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/make_bad.py ${GIMBAL_BAD_CORPUS})
+set_tests_properties(bad.generate PROPERTIES FIXTURES_SETUP gimbal_bad_corpus LABELS bad)
+
+set(GIMBAL_BAD_RUN_OPTIONS)
+if(GIMBAL_SANITIZE)
+  # Slower, and its shadow memory needs another kind of memory limit.
+  list(APPEND GIMBAL_BAD_RUN_OPTIONS --sanitized --seconds 20)
+endif()
+
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt cases REGEX "^[a-z]+\t")
+foreach(case IN LISTS cases)
+  # A message with a ';' splits into more list items; only the item that
+  # starts with KIND<TAB>FILE<TAB> matters here.
+  if(NOT case MATCHES "^([a-z]+)\t([^\t]+)\t")
+    continue()
+  endif()
+  set(name "bad.${CMAKE_MATCH_1}.${CMAKE_MATCH_2}")
+  add_test(NAME ${name}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_bad.py
+      --manifest ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt
+      --corpus ${GIMBAL_BAD_CORPUS}
+      --render $<TARGET_FILE:gimbal-render>
+      --convert $<TARGET_FILE:gimbal-convert>
+      --scene ${PROJECT_SOURCE_DIR}/assets/scenes/identity.json
+      --name ${CMAKE_MATCH_2}
+      ${GIMBAL_BAD_RUN_OPTIONS})
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED gimbal_bad_corpus LABELS bad TIMEOUT 60)
+endforeach()

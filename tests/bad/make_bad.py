@@ -1,0 +1,209 @@
+#!/usr/bin/env python3
+"""make_bad.py OUTDIR — writes the bad-input corpus of tests/bad into OUTDIR.
+
+Nothing here is committed as data: the big and binary files (a 10 MB string,
+100,000-deep nesting, GLB containers) are made on the fly from one small valid
+triangle, each with one defect. Python 3 standard library only; the output is
+deterministic. expected.txt, next to this script, lists every file with the
+message it must give; run_bad.py runs one case.
+
+  OUTDIR/models/   for gimbal-render SCENE --model FILE
+  OUTDIR/secret.bin  a file just outside the models' folder, which the URI
+                   cases try to reach
+  OUTDIR/scenes/   for gimbal-render FILE
+  OUTDIR/convert/  *.jsonl for gimbal-convert --batch (stdin), *.args for
+                   gimbal-convert (one argument per line)
+"""
+import json
+import os
+import random
+import struct
+import sys
+
+sys.dont_write_bytecode = True  # nothing written into the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "models"))
+from make_fixtures import floats, pad4  # noqa: E402  (the good fixtures' helpers)
+
+
+# The triangle of tests/assets/gltf_builder.cpp: positions (bytes 0-35),
+# normals (36-71), three uint16 indices (72-77), padded to 80 bytes.
+def triangle():
+    binary = floats([0, 0, 0, 1, 0, 0, 0, 1, 0]) + floats([0, 0, 1] * 3) + struct.pack("<4H", 0, 1, 2, 0)
+    doc = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+            {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+            {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"},
+        ],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": 36},
+            {"buffer": 0, "byteOffset": 36, "byteLength": 36},
+            {"buffer": 0, "byteOffset": 72, "byteLength": 6},
+        ],
+        "buffers": [{"byteLength": 80}],
+    }
+    return doc, bytearray(binary)
+
+
+def glb(json_text, binary):
+    if isinstance(json_text, dict):
+        json_text = json.dumps(json_text)
+    j = pad4(json_text.encode(), b" ")
+    out = struct.pack("<II", len(j), 0x4E4F534A) + j
+    if binary is not None:
+        b = pad4(bytes(binary))
+        out += struct.pack("<II", len(b), 0x004E4942) + b
+    return struct.pack("<III", 0x46546C67, 2, 12 + len(out)) + out
+
+
+def external(uri):
+    """A .gltf whose only buffer is the file at `uri`."""
+    doc, _ = triangle()
+    doc["buffers"][0]["uri"] = uri
+    return json.dumps(doc)
+
+
+def models(out):
+    files = {}
+    rng = random.Random(7)
+    doc, binary = triangle()
+    good = glb(doc, binary)
+
+    files["empty.glb"] = b""
+    files["random.glb"] = bytes([0x80]) + bytes(rng.randrange(256) for _ in range(4095))
+    files["random.gltf"] = files["random.glb"]
+    files["truncated.glb"] = good[: len(good) // 2]
+    files["wrong_magic.glb"] = b"glTX" + good[4:]
+    chunk = bytearray(good)
+    struct.pack_into("<I", chunk, 12, 5000)
+    files["json_chunk_past_end.glb"] = bytes(chunk)
+
+    def edited(change, binary_change=None):
+        d, b = triangle()
+        change(d)
+        if binary_change:
+            binary_change(b)
+        return glb(d, b)
+
+    files["accessor_count_past_buffer.glb"] = edited(lambda d: d["accessors"][0].update(count=3000))
+    files["buffer_view_past_buffer.glb"] = edited(lambda d: d["bufferViews"][1].update(byteLength=3600))
+    files["accessor_index_out_of_range.glb"] = edited(
+        lambda d: d["meshes"][0]["primitives"][0]["attributes"].update(POSITION=7))
+    files["indices_past_vertex_count.glb"] = edited(lambda d: None, lambda b: b.__setitem__(76, 3))
+
+    def image_past_buffer(d):
+        d["images"] = [{"bufferView": 3, "mimeType": "image/png"}]
+        d["textures"] = [{"source": 0}]
+        d["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+        d["meshes"][0]["primitives"][0]["material"] = 0
+        d["bufferViews"].append({"buffer": 0, "byteOffset": 1000000000, "byteLength": 100})
+    files["image_buffer_view_past_buffer.glb"] = edited(image_past_buffer)
+    files["bogus_component_type.glb"] = edited(lambda d: d["accessors"][0].update(componentType=5124))
+    files["two_gigabyte_buffer.glb"] = edited(lambda d: d["buffers"][0].update(byteLength=2000000000))
+    files["zero_quaternion.glb"] = edited(lambda d: d["nodes"][0].update(rotation=[0, 0, 0, 0]))
+
+    files["dotdot_uri.gltf"] = external("../secret.bin")
+    files["absolute_uri.gltf"] = external(os.path.join(os.path.abspath(out), "secret.bin"))
+    files["percent_encoded_uri.gltf"] = external("%2e%2e/secret.bin")
+    files["shell_command_uri.gltf"] = external("$(touch pwned).bin")
+
+    deep = '{"asset": {"version": "2.0"}, "extras": ' + "[" * 100000 + "]" * 100000 + "}"
+    files["deep_extras.gltf"] = deep
+    files["deep_extras.glb"] = glb(deep, None)
+    overflow = json.dumps(triangle()[0]).replace('{"mesh": 0}', '{"mesh": 0, "translation": [1e400, 0, 0]}')
+    files["overflowing_transform.glb"] = glb(overflow, binary)
+    return files
+
+
+SCENE = {"gimbal_lab_scene": 1, "euler": {"seq": "XYZ", "deg": [10, 20, 30]}}
+
+
+def scene_with(**fields):
+    s = dict(SCENE)
+    s.update(fields)
+    return json.dumps(s)
+
+
+def scenes():
+    rng = random.Random(11)
+    files = {}
+    files["empty.json"] = b""
+    files["random.json"] = bytes(rng.randrange(256) for _ in range(4096))
+    files["nan.json"] = '{"gimbal_lab_scene": 1, "euler": {"seq": "XYZ", "deg": [NaN, 0, 0]}}'
+    files["infinity.json"] = '{"gimbal_lab_scene": 1, "euler": {"seq": "XYZ", "deg": [Infinity, 0, 0]}}'
+    files["overflowing_number.json"] = '{"gimbal_lab_scene": 1, "euler": {"seq": "XYZ", "deg": [1e400, 0, 0]}}'
+    files["wrong_type.json"] = scene_with(euler={"seq": "XYZ", "deg": "ten"})
+    files["wrong_count.json"] = scene_with(euler={"seq": "XYZ", "deg": [1, 2]})
+    files["unknown_sequence.json"] = scene_with(euler={"seq": "XXY", "deg": [1, 2, 3]})
+    files["missing_version.json"] = json.dumps({"euler": SCENE["euler"]})
+    files["wrong_version.json"] = scene_with(gimbal_lab_scene=2)
+    files["duplicate_key.json"] = '{"gimbal_lab_scene": 1, "title": "a", "title": "b"}'
+    files["ten_megabyte_string.json"] = scene_with(title="x" * (10 * 1024 * 1024))
+    files["deep_nesting.json"] = '{"gimbal_lab_scene": 1, "later": ' + "[" * 100000 + "]" * 100000 + "}"
+    files["not_an_object.json"] = "[1, 2, 3]"
+    return files
+
+
+def convert():
+    files = {}
+    good = '{"quat": [1, 0, 0, 0]}'
+    batch = {
+        "batch_nan": '{"euler": {"seq": "XYZ", "deg": [NaN, 0, 0]}}',
+        "batch_overflow": '{"quat": [1e400, 0, 0, 0]}',
+        "batch_wrong_count": '{"quat": [1, 0, 0]}',
+        "batch_unknown_sequence": '{"euler": {"seq": "XYX", "deg": [1, 2, 3]}, "to_seq": "ABC"}',
+        "batch_two_inputs": '{"quat": [1, 0, 0, 0], "rotvec": [0, 0, 0]}',
+        "batch_duplicate_key": '{"quat": [1, 0, 0, 0], "quat": [1, 0, 0, 0]}',
+        "batch_missing_field": '{"axis_angle": {"axis": [0, 0, 1]}}',
+        "batch_zero_axis": '{"axis_angle": {"axis": [0, 0, 0], "deg": 10}}',
+        "batch_not_unit": '{"quat": [2, 0, 0, 0]}',
+        "batch_deep": "[" * 100000 + "]" * 100000,
+        "batch_empty_line": "",
+        "batch_not_json": "\x80\xff garbage",
+    }
+    # Each bad line sits between two good ones: the answer must be on line 2
+    # and the third line must still be converted.
+    for name, line in batch.items():
+        files[name + ".jsonl"] = good + "\n" + line + "\n" + good + "\n"
+    files["batch_long_line.jsonl"] = good + "\n" + '{"quat": [' + " " * (2 * 1024 * 1024) + "1, 0, 0, 0]}\n" + good + "\n"
+    args = {
+        "args_unknown_flag": ["--quaternion", "1", "0", "0", "0"],
+        "args_missing_value": ["--quat", "1", "0"],
+        "args_nan": ["--quat", "nan", "0", "0", "0"],
+        "args_overflow": ["--euler", "XYZ", "1e999", "0", "0"],
+        "args_unknown_sequence": ["--euler", "XYQ", "1", "2", "3"],
+        "args_two_inputs": ["--quat", "1", "0", "0", "0", "--rotvec", "0", "0", "0"],
+        "args_not_unit": ["--quat", "0", "0", "0", "0"],
+        "args_none": [],
+    }
+    for name, values in args.items():
+        files[name + ".args"] = "".join(v + "\n" for v in values)
+    return files
+
+
+def write(folder, files):
+    os.makedirs(folder, exist_ok=True)
+    for name, data in files.items():
+        if isinstance(data, str):
+            data = data.encode("utf-8", "surrogateescape")
+        with open(os.path.join(folder, name), "wb") as f:
+            f.write(data)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: make_bad.py OUTDIR")
+    out = sys.argv[1]
+    write(os.path.join(out, "models"), models(out))
+    write(os.path.join(out, "scenes"), scenes())
+    write(os.path.join(out, "convert"), convert())
+    write(out, {"secret.bin": bytes(80)})
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""run_bad.py — runs one case of the bad-input corpus (expected.txt) and
+checks what it must do: a non-zero exit that is not a crash, the expected
+message as the one line of stderr (or line 2 of --batch output), within
+--seconds, within --memory-mb, and no file left behind in the folder it ran
+in (no output image, no temporary file, nothing a URI's shell command made).
+
+  run_bad.py --manifest expected.txt --corpus DIR --render gimbal-render
+             --convert gimbal-convert --scene GOOD.json --name FILE
+             [--sanitized] [--seconds S] [--memory-mb M]
+
+Memory is bounded by RLIMIT_AS; a sanitized binary reserves terabytes of
+address space for its shadow memory, so with --sanitized the bound is
+AddressSanitizer's hard_rss_limit_mb instead.
+"""
+import argparse
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def load_case(manifest, name):
+    with open(manifest, encoding="utf-8") as f:
+        for line in f:
+            line = line.rstrip("\n")
+            if not line or line.startswith("#"):
+                continue
+            kind, file, expected = line.split("\t", 2)
+            if file == name:
+                return kind, expected
+    sys.exit("run_bad.py: no case %r in %s" % (name, manifest))
+
+
+def matches(actual, expected):
+    if expected.endswith("..."):
+        return actual.startswith(expected[:-3])
+    return actual == expected
+
+
+def main():
+    p = argparse.ArgumentParser()
+    for flag in ("--manifest", "--corpus", "--render", "--convert", "--scene", "--name"):
+        p.add_argument(flag, required=True)
+    p.add_argument("--sanitized", action="store_true")
+    p.add_argument("--seconds", type=float, default=5.0)
+    p.add_argument("--memory-mb", type=int, default=1024)
+    a = p.parse_args()
+    kind, expected = load_case(a.manifest, a.name)
+
+    stdin = subprocess.DEVNULL
+    if kind == "model":
+        path = os.path.join(a.corpus, "models", a.name)
+        command = [a.render, a.scene, "--model", path, "-o", "OUT.png", "--size", "64x64"]
+        prefix = "gimbal-render: "
+    elif kind == "scene":
+        path = os.path.join(a.corpus, "scenes", a.name)
+        command = [a.render, path, "-o", "OUT.png", "--size", "64x64"]
+        prefix = "gimbal-render: "
+    elif kind == "batch":
+        path = os.path.join(a.corpus, "convert", a.name)
+        command = [a.convert, "--batch"]
+        stdin = open(path, "rb")
+        prefix = ""
+    elif kind == "args":
+        path = os.path.join(a.corpus, "convert", a.name)
+        with open(path, encoding="utf-8") as f:
+            command = [a.convert] + f.read().splitlines()
+        prefix = "gimbal-convert: "
+    else:
+        sys.exit("run_bad.py: unknown kind %r" % kind)
+    expected = expected.replace("{path}", path)
+
+    env = dict(os.environ)
+    limit_bytes = a.memory_mb * 1024 * 1024
+    preexec = None
+    if a.sanitized:
+        env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":hard_rss_limit_mb=%d" % a.memory_mb
+    else:
+        def preexec():
+            resource.setrlimit(resource.RLIMIT_AS, (limit_bytes, limit_bytes))
+
+    failures = []
+    with tempfile.TemporaryDirectory(prefix="bad_") as work:
+        start = time.monotonic()
+        try:
+            run = subprocess.run(command, cwd=work, stdin=stdin, capture_output=True, env=env,
+                                 timeout=a.seconds, preexec_fn=preexec)
+        except subprocess.TimeoutExpired:
+            print("FAIL %s: still running after %.0f s: %s" % (a.name, a.seconds, " ".join(command)))
+            return 1
+        elapsed = time.monotonic() - start
+        left = sorted(os.listdir(work))
+    stdout = run.stdout.decode("utf-8", "replace")
+    stderr = run.stderr.decode("utf-8", "replace")
+
+    if run.returncode == 0:
+        failures.append("exit status 0, expected non-zero")
+    elif run.returncode < 0 or run.returncode > 2:
+        failures.append("exit status %d (a crash or a sanitizer report), expected 1 or 2" % run.returncode)
+    if "Sanitizer" in stderr or "runtime error:" in stderr:
+        failures.append("sanitizer report on stderr")
+    if left:
+        failures.append("left files behind: %s" % ", ".join(left))
+    if kind == "batch":
+        lines = stdout.splitlines()
+        if len(lines) != 3:
+            failures.append("expected 3 output lines, got %d" % len(lines))
+        else:
+            if not matches(lines[1], expected):
+                failures.append("line 2 is\n    %s\n  expected\n    %s" % (lines[1], expected))
+            for n in (0, 2):
+                if not lines[n].startswith('{"quat":'):
+                    failures.append("line %d is not a conversion: %s" % (n + 1, lines[n]))
+        if stderr:
+            failures.append("unexpected stderr: %s" % stderr)
+    else:
+        lines = stderr.splitlines()
+        if len(lines) != 1:
+            failures.append("expected one line on stderr, got %d:\n%s" % (len(lines), stderr[:2000]))
+        elif not lines[0].startswith(prefix) or not matches(lines[0][len(prefix):], expected):
+            failures.append("stderr is\n    %s\n  expected\n    %s%s" % (lines[0][:2000], prefix, expected))
+
+    if failures:
+        print("FAIL %s (%s): %s" % (a.name, " ".join(command), "\n  ".join(failures)))
+        return 1
+    print("ok %s: exit %d in %.2f s: %s" % (a.name, run.returncode, elapsed,
+                                             (lines[1] if kind == "batch" else lines[0])[:300]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
