@@ -10,6 +10,7 @@ add_executable(gimbal_core_tests
   test_interpolation.cpp
   test_lecture_examples.cpp
   test_lock.cpp
+  test_long_runs.cpp
   test_optimiser.cpp
   test_quaternion.cpp)
 target_link_libraries(gimbal_core_tests PRIVATE gimbal_core GTest::gtest_main)
