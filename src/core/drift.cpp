@@ -1,5 +1,6 @@
 #include "core/drift.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -44,7 +45,7 @@ double angleBetweenMatrices(const glm::dmat3& a, const glm::dmat3& b) {
 
 }  // namespace
 
-std::vector<DriftSample> simulateDrift(const Quat& step, const DriftOptions& options) {
+DriftRun runDrift(const Quat& step, const DriftOptions& options) {
     const glm::mat3 stepF(quatToMatrix(step));
     const glm::quat stepQ(step);
     glm::mat3 plain(1.0f);
@@ -54,7 +55,12 @@ std::vector<DriftSample> simulateDrift(const Quat& step, const DriftOptions& opt
     const float noiseAmplitude =
         static_cast<float>(options.roundoffScale) * std::numeric_limits<float>::epsilon();
 
-    std::vector<DriftSample> samples;
+    const AxisAngle stepAxisAngle = toAxisAngle(step);
+    const auto exactAfter = [&](int n) {
+        return quatToMatrix(quatFromAxisAngle(stepAxisAngle.axis, stepAxisAngle.angleRad * n));
+    };
+    DriftRun run;
+    std::vector<DriftSample>& samples = run.samples;
     const int every = options.sampleEvery > 0 ? options.sampleEvery : 1;
     for (int n = 1; n <= options.steps; ++n) {
         plain = plain * stepF;
@@ -67,8 +73,7 @@ std::vector<DriftSample> simulateDrift(const Quat& step, const DriftOptions& opt
         q = glm::normalize(q * stepQ);  // q is never near zero here
 
         if (n % every != 0 && n != options.steps) continue;
-        const glm::dmat3 exact = quatToMatrix(quatFromAxisAngle(toAxisAngle(step).axis,
-                                                                toAxisAngle(step).angleRad * n));
+        const glm::dmat3 exact = exactAfter(n);
         DriftSample s;
         s.step = n;
         s.matrixOrthoError = orthogonalityError(glm::dmat3(plain));
@@ -79,7 +84,15 @@ std::vector<DriftSample> simulateDrift(const Quat& step, const DriftOptions& opt
         s.quatAngleErrorRad = angleBetweenMatrices(exact, quatToMatrix(Quat(q) / norm(Quat(q))));
         samples.push_back(s);
     }
-    return samples;
+    run.plainMatrix = glm::dmat3(plain);
+    run.reorthoMatrix = glm::dmat3(reortho);
+    run.quat = Quat(q);
+    run.exactMatrix = exactAfter(std::max(options.steps, 0));
+    return run;
+}
+
+std::vector<DriftSample> simulateDrift(const Quat& step, const DriftOptions& options) {
+    return runDrift(step, options).samples;
 }
 
 }  // namespace gimbal

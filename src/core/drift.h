@@ -33,6 +33,19 @@ struct DriftOptions {
     double roundoffScale = 0.0;
 };
 
+// The samples and where the three compositions ended, for a picture of the
+// drifted body (the plain matrix is not orthonormal; draw it as it is).
+struct DriftRun {
+    std::vector<DriftSample> samples;
+    glm::dmat3 plainMatrix{1.0};       // the plain float matrix after the last step
+    glm::dmat3 reorthoMatrix{1.0};     // re-orthonormalised after every step
+    Quat quat{1, 0, 0, 0};             // the normalised float quaternion, in double
+    glm::dmat3 exactMatrix{1.0};       // the exact rotation, step^steps
+};
+
+DriftRun runDrift(const Quat& step, const DriftOptions& options);
+
+// runDrift's samples only.
 std::vector<DriftSample> simulateDrift(const Quat& step, const DriftOptions& options);
 
 }  // namespace gimbal

@@ -196,3 +196,52 @@ TEST(AsRotation, AcceptsRotationsAndRejectsTheRest) {
     EXPECT_FALSE(gimbal::isFinite(withNan));
     EXPECT_TRUE(gimbal::isFinite(r));
 }
+
+TEST(Drift, RunEndsWhereTheLastSampleSaysAndTheQuaternionStaysOnTheExactRotation) {
+    gimbal::DriftOptions options;
+    options.steps = 5000;
+    options.sampleEvery = 500;
+    const gimbal::DriftRun run = gimbal::runDrift(kStep, options);
+    ASSERT_EQ(run.samples.size(), 10u);
+    const gimbal::DriftSample& last = run.samples.back();
+    // The final matrices are the ones the last sample measured.
+    EXPECT_EQ(gimbal::orthogonalityError(run.plainMatrix), last.matrixOrthoError);
+    EXPECT_EQ(gimbal::orthogonalityError(run.reorthoMatrix), last.reorthoOrthoError);
+    EXPECT_NEAR(gimbal::norm(run.quat), 1.0, 1e-6);
+    // The exact rotation is the step turned 5000 times: 50 rad about (1, 2, 3).
+    const glm::dmat3 expected =
+        gimbal::quatToMatrix(gimbal::quatFromAxisAngle(glm::normalize(glm::dvec3(1, 2, 3)), 50.0));
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) {
+            EXPECT_NEAR(run.exactMatrix[c][r], expected[c][r], 1e-9) << "column " << c << " row " << r;
+            // Float quaternion and re-orthonormalised matrix stay near it.
+            EXPECT_NEAR(gimbal::quatToMatrix(run.quat / gimbal::norm(run.quat))[c][r], expected[c][r], 1e-3);
+            EXPECT_NEAR(run.reorthoMatrix[c][r], expected[c][r], 1e-3);
+        }
+    // The same samples as simulateDrift.
+    EXPECT_EQ(gimbal::simulateDrift(kStep, options).back().matrixOrthoError, last.matrixOrthoError);
+}
+
+TEST(Drift, ExaggeratedRoundoffShearsThePlainMatrixVisibly) {
+    // The tour's drift step: 2000 products of 1° about (1, 2, 3), round-off
+    // exaggerated so that the sword's shear shows on a projector.
+    gimbal::DriftOptions options;
+    options.steps = 2000;
+    options.sampleEvery = 2000;
+    options.roundoffScale = 100000.0;
+    const Quat step = gimbal::quatFromAxisAngle(glm::normalize(glm::dvec3(1, 2, 3)), 1.0 * M_PI / 180.0);
+    const gimbal::DriftRun run = gimbal::runDrift(step, options);
+    const glm::dmat3& m = run.plainMatrix;
+    // Columns no longer perpendicular or unit: a shear of at least a few
+    // degrees, or a scale change of a few percent.
+    double worst = 0.0;
+    for (int a = 0; a < 3; ++a) {
+        worst = std::fmax(worst, std::abs(glm::length(m[a]) - 1.0));
+        for (int b = a + 1; b < 3; ++b) worst = std::fmax(worst, std::abs(glm::dot(m[a], m[b])));
+    }
+    std::cout << "[ drift ] 2000 steps of 1°, roundoffScale 1e5: worst column error " << worst << ", ‖MᵀM − I‖ "
+              << run.samples.back().matrixOrthoError << "\n";
+    EXPECT_GT(worst, 0.03);
+    EXPECT_LT(run.samples.back().reorthoOrthoError, 1e-6);
+    EXPECT_LT(run.samples.back().quatNormError, 1e-6);
+}
