@@ -3,6 +3,7 @@
 //   gimbal-render [SCENE.json] -o OUT.png [--size WxH] [--t T] [--ui] [--model FILE]
 //   gimbal-render SCENE.json --frames N -o 'frame_%03d.png'    (t from 0 to 1)
 //   gimbal-render [SCENE.json] --bench N [--size WxH] [--ui]   (timing, no files)
+//   gimbal-render SCENE.json --video OUT.mp4|OUT.gif [--frames N]  (a clip, through ffmpeg)
 //
 // Exit status 0 on success, 1 for a failure, 2 for a bad command line; one
 // line on stderr either way. PNGs are written to a temporary name and
@@ -21,6 +22,7 @@
 
 #include "assets/gltf_loader.h"
 #include "headless/osmesa_context.h"
+#include "headless/video.h"
 #include "render/image.h"
 #include "render/picture.h"
 #include "render/timing.h"
@@ -42,19 +44,22 @@ struct Options {
     bool ui = false;
     int frames = 0;
     int bench = 0;
+    std::string videoPath;
     AntiAliasing antiAliasing = AntiAliasing::Auto;
     bool glInfo = false;
 };
 
 const char* kUsage =
     "usage: gimbal-render [SCENE.json] -o OUT.png [--size WxH] [--t T] [--ui] [--model FILE]\n"
-    "                     [--frames N] [--bench N] [--aa auto|none|edges|fxaa|msaa]\n"
+    "                     [--frames N] [--video OUT.mp4|OUT.gif] [--bench N] [--aa auto|none|edges|fxaa|msaa]\n"
     "  -o OUT.png     output file; with --frames, a pattern with one %d (e.g. out_%03d.png)\n"
     "  --size WxH     image size, 16x16 to 8192x8192 (default 1280x720)\n"
     "  --t T          position on the scene's path, in [0, 1]\n"
     "  --ui           include the state panel under the two views\n"
     "  --model FILE   a .glb or .gltf to show instead of the sword\n"
     "  --frames N     render N frames over t = 0..1 of the scene's path\n"
+    "  --video OUT    the path's frames as a clip, OUT.mp4 or OUT.gif (needs ffmpeg on PATH;\n"
+    "                 60 frames at 30 per second unless --frames N)\n"
     "  --bench N      render N frames without writing files; print timings as JSON\n"
     "  --aa MODE      anti-aliasing (auto: edge strips on software GL, 4x MSAA on hardware)\n"
     "  --gl-info      print the OpenGL vendor, renderer and version, then exit\n";
@@ -141,6 +146,8 @@ Options parseArguments(int argc, char** argv) {
             options.modelPath = value(i, arg);
         } else if (arg == "--frames") {
             options.frames = parseCount(arg, value(i, arg), 100000);
+        } else if (arg == "--video") {
+            options.videoPath = value(i, arg);
         } else if (arg == "--bench") {
             options.bench = parseCount(arg, value(i, arg), 1000000);
         } else if (arg == "--aa") {
@@ -160,6 +167,13 @@ Options parseArguments(int argc, char** argv) {
         }
     }
     if (options.glInfo) return options;
+    if (!options.videoPath.empty()) {
+        if (!options.outPath.empty() || options.bench > 0 || options.t)
+            usageError("--video writes the clip itself: drop -o, --t and --bench");
+        auto format = videoFormatOf(options.videoPath);
+        if (!format) usageError(format.error());
+        return options;
+    }
     if (options.bench == 0 && options.outPath.empty()) usageError("no output file (-o OUT.png)");
     if (options.bench > 0 && (options.frames > 0 || !options.outPath.empty()))
         usageError("--bench writes no files: drop -o and --frames");
@@ -277,6 +291,34 @@ void runBench(const Options& options, Renderer& renderer, UiContext& ui, const S
         jsonEscape(renderer.info().renderer).c_str());
 }
 
+// The path from t = 0 to 1 as a clip (--video).
+constexpr int kVideoFrames = 60;
+constexpr int kVideoFps = 30;
+
+void writeVideo(const Options& options, const std::string& ffmpeg, Renderer& renderer, UiContext& ui,
+                const OsMesaContext& context, Scene scene, const PictureOptions& picture) {
+    const int frames = options.frames > 0 ? options.frames : kVideoFrames;
+    auto opened = VideoWriter::open(ffmpeg, options.videoPath, videoFormatOf(options.videoPath).value(),
+                                    options.width, options.height, kVideoFps);
+    if (!opened) fail(1, opened.error());
+    std::unique_ptr<VideoWriter> video = opened.take();
+    // fail() exits without unwinding: the writer is closed first, so that
+    // ffmpeg ends and its half-written temporary file is removed.
+    const auto stop = [&](const std::string& message) {
+        video.reset();
+        fail(1, message);
+    };
+    for (int i = 0; i < frames; ++i) {
+        scene.path.t = frames == 1 ? 0.0 : static_cast<double>(i) / (frames - 1);
+        auto drawn = drawPicture(renderer, ui, scene, picture);
+        if (!drawn) stop(drawn.error());
+        auto added = video->add(readBack(context));
+        if (!added) stop(added.error());
+    }
+    auto finished = video->finish();
+    if (!finished) stop(finished.error());
+}
+
 void printGlInfo() {
     auto context = OsMesaContext::create(kMinSize, kMinSize);
     if (!context) fail(1, context.error());
@@ -293,10 +335,16 @@ int run(int argc, char** argv) {
         return 0;
     }
     Scene scene = loadScene(options);
-    if (options.t || options.frames > 0) {
+    if (options.t || options.frames > 0 || !options.videoPath.empty()) {
         if (!scene.path.enabled)
-            usageError(std::string(options.t ? "--t" : "--frames") + ": the scene has no path (path.enabled is false)");
+            usageError(std::string(options.t ? "--t" : !options.videoPath.empty() ? "--video" : "--frames") +
+                       ": the scene has no path (path.enabled is false)");
     }
+    // Before anything is rendered: without ffmpeg there is no clip.
+    const std::string ffmpeg = options.videoPath.empty() ? "" : findFfmpeg();
+    if (!options.videoPath.empty() && ffmpeg.empty())
+        fail(1, "--video needs ffmpeg, which is not on PATH; install it, or write a PNG sequence with --frames N -o "
+                "'frame_%03d.png'");
     if (options.t) scene.path.t = *options.t;
     bool fit = false;
     const Model body = loadBody(options, scene, fit);
@@ -324,6 +372,10 @@ int run(int argc, char** argv) {
     picture.width = options.width;
     picture.height = options.height;
     picture.showPanel = options.ui;
+    if (!options.videoPath.empty()) {
+        writeVideo(options, ffmpeg, *renderer, ui, *context.value(), scene, picture);
+        return 0;
+    }
     const int frames = std::max(options.frames, 1);
     for (int i = 0; i < frames; ++i) {
         if (options.frames > 0) scene.path.t = frames == 1 ? 0.0 : static_cast<double>(i) / (frames - 1);

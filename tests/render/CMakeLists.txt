@@ -37,6 +37,27 @@ foreach(scene IN LISTS scenes)
   endforeach()
 endforeach()
 
+# gimbal-render --video (video_test.cmake): without ffmpeg a one-line error
+# and no file; frames piped to a stand-in ffmpeg; a failing ffmpeg leaves
+# nothing; and a real clip when ffmpeg was found at configure time.
+set(video_scene ${PROJECT_SOURCE_DIR}/assets/scenes/path_euler_vs_slerp.json)
+find_program(GIMBAL_FFMPEG ffmpeg)
+set(video_modes no_ffmpeg piped failing)
+if(GIMBAL_FFMPEG)
+  list(APPEND video_modes real)
+endif()
+foreach(mode IN LISTS video_modes)
+  set(ext mp4)
+  if(mode STREQUAL "piped")
+    set(ext gif)
+  endif()
+  add_test(NAME video.${mode}
+    COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:gimbal-render> -DSCENE=${video_scene} -DMODE=${mode}
+      -DFFMPEG=${GIMBAL_FFMPEG} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/video-${mode}/clip.${ext}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/video_test.cmake)
+  set_tests_properties(video.${mode} PROPERTIES LABELS render)
+endforeach()
+
 # A missing golden is its own failure (see missing_golden_test.cmake).
 add_test(NAME golden.missing_golden_is_a_failure
   COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:golden_check>
