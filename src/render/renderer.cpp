@@ -55,7 +55,7 @@ void Renderer::SurfaceUniforms::lookUp(GLuint program) {
 
 namespace {
 
-constexpr int kMeshKinds = 7;
+constexpr int kMeshKinds = 9;
 
 struct Vertex {
     glm::vec3 position;
@@ -91,6 +91,16 @@ void uploadPrimitive(const Primitive& primitive, GLuint vao, GLuint vbo, GLuint 
     glBindVertexArray(0);
 }
 
+// A cylinder without its caps: pieces of a trail meet end to end.
+Primitive openTube(int segments) {
+    Primitive tube = makeCylinder(1.0f, 1.0f, segments);
+    const std::size_t sideIndices = static_cast<std::size_t>(segments) * 6;  // makeCylinder: the side first
+    tube.indices.resize(sideIndices);
+    return tube;
+}
+
+bool seeThrough(const DrawItem& item) { return item.color.a < 1.0f; }
+
 Primitive shapeFor(MeshKind kind) {
     switch (kind) {
         case MeshKind::RingOuter: return makeTorus(kRingRadius[0], kRingTubeRadius, 48, 8);
@@ -99,6 +109,8 @@ Primitive shapeFor(MeshKind kind) {
         case MeshKind::Pin: return makeCylinder(kPinRadius, 1.0f, 12);
         case MeshKind::Arrow: return makeArrow(0.022f, 0.065f, 0.14f, 16);
         case MeshKind::Sphere: return makeSphere(1.0f, 8, 12);
+        case MeshKind::Trail: return openTube(6);
+        case MeshKind::Globe: return makeSphere(1.0f, 24, 48);
         case MeshKind::Body: break;
     }
     return {};
@@ -317,6 +329,7 @@ void Renderer::drawEdgeStrips(const FrameDescription& frame) {
     for (const ViewDescription* view : {&frame.euler, &frame.quat}) {
         if (view->viewport.z <= 0 || view->viewport.w <= 0) continue;
         for (const DrawItem& item : view->items) {
+            if (seeThrough(item)) continue;  // faint already; their edges need no smoothing
             if (item.mesh == MeshKind::Body) {
                 for (const GpuMesh& mesh : bodyMeshes_) collect(*view, mesh, item.transform * bodyTransform_, item.color);
             } else {
@@ -362,13 +375,14 @@ void Renderer::drawEdgeStrips(const FrameDescription& frame) {
     glDisable(GL_BLEND);
 }
 
-void Renderer::drawView(const ViewDescription& view, int frameHeight) {
+void Renderer::drawView(const ViewDescription& view, int frameHeight, bool seeThroughPass) {
     const glm::ivec4& vp = view.viewport;
     if (vp.z <= 0 || vp.w <= 0) return;
     glViewport(vp.x, frameHeight - vp.y - vp.w, vp.z, vp.w);
     glUniformMatrix4fv(meshUniforms_.view, 1, GL_FALSE, glm::value_ptr(view.view));
     glUniformMatrix4fv(meshUniforms_.projection, 1, GL_FALSE, glm::value_ptr(view.projection));
     for (const DrawItem& item : view.items) {
+        if (seeThrough(item) != seeThroughPass) continue;
         if (item.mesh == MeshKind::Body) {
             const glm::mat4 transform = item.transform * bodyTransform_;
             for (const GpuMesh& mesh : bodyMeshes_) drawMesh(mesh, transform, item.color);
@@ -432,9 +446,21 @@ Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLu
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);  // user models may be open or double-sided
     glUseProgram(meshProgram_.id());
-    drawView(frame.euler, frame.height);
-    drawView(frame.quat, frame.height);
+    drawView(frame.euler, frame.height, false);
+    drawView(frame.quat, frame.height, false);
     if (mode == AntiAliasing::Edges) drawEdgeStrips(frame);
+    // See-through items over the opaque ones: their front faces only, blended,
+    // tested against the depth of what is drawn but not hiding anything.
+    glUseProgram(meshProgram_.id());
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glEnable(GL_CULL_FACE);
+    glDepthMask(GL_FALSE);
+    drawView(frame.euler, frame.height, true);
+    drawView(frame.quat, frame.height, true);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
 
     if (mode == AntiAliasing::Msaa4) {

@@ -70,7 +70,8 @@ private:
     Renderer() = default;
     Result<bool> init(GLADloadfunc load, const RendererOptions& options);
     Result<bool> ensureTargets(int width, int height);
-    void drawView(const ViewDescription& view, int frameHeight);
+    // The view's opaque items, or (seeThroughPass) those with alpha < 1.
+    void drawView(const ViewDescription& view, int frameHeight, bool seeThroughPass);
     // The pixels (x, y from the bottom, width, height) that the view's meshes
     // can cover, so FXAA can skip the empty background.
     glm::ivec4 coveredRect(const ViewDescription& view, int frameHeight) const;

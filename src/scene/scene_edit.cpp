@@ -1,5 +1,7 @@
 #include "scene/scene_edit.h"
 
+#include "scene/path.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -46,6 +48,22 @@ void setSequence(Scene& scene, const EulerSeq& sequence) {
     scene.sequence = sequence;
     const SliderRange beta = sliderRange(sequence, 1);
     scene.eulerDeg.y = std::clamp(scene.eulerDeg.y, beta.minDeg, beta.maxDeg);
+}
+
+glm::dvec3 currentEulerDeg(const Scene& scene) {
+    return scene.path.enabled ? eulerPathDeg(scene.path, scene.path.t) : scene.eulerDeg;
+}
+
+void followPath(Scene& scene, bool on) {
+    PathState& path = scene.path;
+    if (on && !path.enabled && path.keyADeg == path.keyBDeg) path.keyADeg = path.keyBDeg = scene.eulerDeg;
+    if (!on) path.playing = false;
+    path.enabled = on;
+}
+
+void captureKeyframe(Scene& scene, Keyframe which) {
+    const glm::dvec3 now = currentEulerDeg(scene);
+    (which == Keyframe::A ? scene.path.keyADeg : scene.path.keyBDeg) = now;
 }
 
 void orbitCamera(Camera& camera, double dxPixels, double dyPixels) {

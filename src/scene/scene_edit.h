@@ -53,6 +53,20 @@ void resetOrientation(Scene& scene);
 // quaternion side is not touched.
 void setSequence(Scene& scene, const EulerSeq& sequence);
 
+// Paths. The Euler angles the left view shows now: on the path at t when the
+// scene follows it, the sliders' otherwise.
+glm::dvec3 currentEulerDeg(const Scene& scene);
+
+// Following the path, or not. Turned on for a scene whose keyframes are
+// still equal (no path yet), both keyframes start at the current angles, so
+// nothing jumps; turned off, playing stops and the sliders' angles show again.
+void followPath(Scene& scene, bool on);
+
+enum class Keyframe { A, B };
+// The keyframe takes the current orientation, as Euler angles in the scene's
+// sequence (currentEulerDeg).
+void captureKeyframe(Scene& scene, Keyframe which);
+
 // Camera control by mouse. Orbit: `dxPixels`, `dyPixels` is the drag in
 // screen pixels; yaw follows the horizontal drag as if the picture were
 // grabbed, pitch the vertical one, kept within the format's [−89°, 89°].

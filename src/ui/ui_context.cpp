@@ -52,7 +52,7 @@ UiContext::UiContext(float uiScale) : uiScale_(uiScale) {
     // 16-bit indices (a 40 kB caption used to abort).
     io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
 
-    fonts_.body = addFont("DejaVuSans.ttf", 17.0f * uiScale);
+    fonts_.body = addFont("DejaVuSans.ttf", kBodyFontPixels * uiScale);
     fonts_.heading = addFont("DejaVuSans-Bold.ttf", 21.0f * uiScale);
     fonts_.mono = addFont("DejaVuSansMono.ttf", 16.0f * uiScale);
     // DejaVu Sans Mono lacks a few symbols (ᵀ): take them from DejaVu Sans.

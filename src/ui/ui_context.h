@@ -12,6 +12,9 @@ struct ImFont;
 
 namespace gimbal {
 
+// The body text's size in pixels at UI scale 1; ImGui's default font.
+inline constexpr float kBodyFontPixels = 17.0f;
+
 struct UiFonts {
     ImFont* body = nullptr;
     ImFont* heading = nullptr;

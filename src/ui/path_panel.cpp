@@ -1,0 +1,194 @@
+#include "ui/path_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cstdio>
+
+#include "scene/frame.h"
+#include "scene/path.h"
+#include "scene/scene_edit.h"
+
+namespace gimbal {
+
+namespace {
+
+// Samples of the speed plot, and the speed a path may be given while playing.
+constexpr int kPlotSamples = 129;
+constexpr double kSpeedMin = 0.02;
+constexpr double kSpeedMax = 2.0;
+constexpr double kTMin = 0.0;
+constexpr double kTMax = 1.0;
+constexpr double kKeyMinDeg = -180.0;
+constexpr double kKeyMaxDeg = 180.0;
+const ImVec4 kDimText(0.67f, 0.70f, 0.76f, 1.0f);
+
+ImU32 colorOf(const glm::vec4& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
+
+// The plot and totals depend on the keyframes, the sequence and the
+// interpolation only: worked out again when one of them changes, not while
+// t plays.
+struct PathMeasures {
+    std::string sequence;
+    glm::dvec3 keyADeg{0.0};
+    glm::dvec3 keyBDeg{0.0};
+    PathInterpolation interpolation = PathInterpolation::Slerp;
+    bool valid = false;
+    std::vector<PathSample> samples;
+    PathTotals totals;
+};
+
+const PathMeasures& measuresFor(const Scene& scene) {
+    static PathMeasures cache;
+    const std::string sequence = scene.sequence.name();
+    if (!cache.valid || cache.sequence != sequence || cache.keyADeg != scene.path.keyADeg ||
+        cache.keyBDeg != scene.path.keyBDeg || cache.interpolation != scene.path.interpolation) {
+        cache.sequence = sequence;
+        cache.keyADeg = scene.path.keyADeg;
+        cache.keyBDeg = scene.path.keyBDeg;
+        cache.interpolation = scene.path.interpolation;
+        cache.samples = samplePath(scene, kPlotSamples);
+        cache.totals = measurePath(scene);
+        cache.valid = true;
+    }
+    return cache;
+}
+
+// Three angles of one keyframe and the button that captures it.
+bool keyframeRow(Scene& scene, Keyframe which, float labelWidth) {
+    bool edited = false;
+    const char* name = which == Keyframe::A ? "A" : "B";
+    glm::dvec3& keyDeg = which == Keyframe::A ? scene.path.keyADeg : scene.path.keyBDeg;
+    ImGui::PushID(name);
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(name);
+    ImGui::SameLine(labelWidth);
+    const char* capture = "← now";
+    const float button = ImGui::CalcTextSize(capture).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+    ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - button - ImGui::GetStyle().ItemSpacing.x));
+    double values[3] = {keyDeg.x, keyDeg.y, keyDeg.z};
+    if (ImGui::DragScalarN("##angles", ImGuiDataType_Double, values, 3, 0.5f, &kKeyMinDeg, &kKeyMaxDeg, "%.1f°",
+                           ImGuiSliderFlags_AlwaysClamp)) {
+        keyDeg = {values[0], values[1], values[2]};
+        edited = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button(capture)) {
+        captureKeyframe(scene, which);
+        edited = true;
+    }
+    ImGui::PopID();
+    return edited;
+}
+
+}  // namespace
+
+const char* interpolationLabel(PathInterpolation interpolation) {
+    switch (interpolation) {
+        case PathInterpolation::Slerp: return "SLERP";
+        case PathInterpolation::Nlerp: return "NLERP";
+        case PathInterpolation::QuatLerp: return "quaternion LERP";
+        case PathInterpolation::MatrixLerp: return "matrix LERP";
+    }
+    return "SLERP";
+}
+
+void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
+    const PathMeasures& m = measuresFor(scene);
+    const char* right = interpolationLabel(scene.path.interpolation);
+    ImGui::PushFont(fonts.heading);
+    ImGui::TextUnformatted("Angular speed along t");
+    ImGui::PopFont();
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colorOf(eulerTrailColor())), "— Euler-LERP");
+    ImGui::SameLine();
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colorOf(rightTrailColor())), "  — %s", right);
+
+    double top = 1.0;
+    for (const PathSample& sample : m.samples) top = std::max({top, sample.eulerSpeedDeg, sample.rightSpeedDeg});
+    top *= 1.1;
+
+    const ImVec2 topLeft = ImGui::GetCursorScreenPos();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+    const ImVec2 size(std::max(avail.x, 120.0f * s),
+                      std::max(avail.y - 3.0f * lineHeight - 2.0f * ImGui::GetStyle().ItemSpacing.y, 50.0f * s));
+    ImGui::Dummy(size);
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    const ImVec2 bottomRight(topLeft.x + size.x, topLeft.y + size.y);
+    list->AddRectFilled(topLeft, bottomRight, IM_COL32(255, 255, 255, 16), 3.0f * s);
+    const auto xOf = [&](double t) { return topLeft.x + static_cast<float>(t) * size.x; };
+    const auto yOf = [&](double speed) { return bottomRight.y - static_cast<float>(speed / top) * size.y; };
+    // The geodesic's constant speed: a path on it travels A→B in the least angle.
+    list->AddLine(ImVec2(topLeft.x, yOf(m.totals.geodesicDeg)), ImVec2(bottomRight.x, yOf(m.totals.geodesicDeg)),
+                  IM_COL32(255, 255, 255, 60), 1.0f);
+    const auto curve = [&](bool rightView, ImU32 color) {
+        for (std::size_t k = 1; k < m.samples.size(); ++k) {
+            const PathSample& a = m.samples[k - 1];
+            const PathSample& b = m.samples[k];
+            list->AddLine(ImVec2(xOf(a.t), yOf(rightView ? a.rightSpeedDeg : a.eulerSpeedDeg)),
+                          ImVec2(xOf(b.t), yOf(rightView ? b.rightSpeedDeg : b.eulerSpeedDeg)), color, 2.0f * s);
+        }
+    };
+    curve(false, colorOf(eulerTrailColor()));
+    curve(true, colorOf(rightTrailColor()));
+    list->AddLine(ImVec2(xOf(scene.path.t), topLeft.y), ImVec2(xOf(scene.path.t), bottomRight.y),
+                  IM_COL32(255, 255, 255, 170), 1.5f * s);
+
+    ImGui::PushFont(fonts.mono);
+    ImGui::TextColored(kDimText, "0 … %.0f°/t · t = %.3f · line: geodesic speed", top, scene.path.t);
+    ImGui::Text("turned: Euler-LERP %.1f°, %s %.1f°", m.totals.eulerTravelledDeg, right,
+                m.totals.rightTravelledDeg);
+    ImGui::Text("geodesic A→B: %.1f°", m.totals.geodesicDeg);
+    ImGui::PopFont();
+}
+
+bool drawPathControls(Scene& scene, const UiFonts& fonts, float s) {
+    PathState& path = scene.path;
+    bool edited = false;
+    const float labelWidth = 60.0f * s;
+
+    ImGui::PushFont(fonts.heading);
+    ImGui::TextUnformatted("Path A → B");
+    ImGui::PopFont();
+    ImGui::SameLine();
+    if (ImGui::Button(path.playing ? "Pause" : "Play")) {
+        path.playing = !path.playing;
+        edited = true;
+    }
+    ImGui::SameLine();
+    edited |= ImGui::Checkbox("loop", &path.loop);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(std::max(60.0f * s, ImGui::GetContentRegionAvail().x));
+    edited |= ImGui::SliderScalar("##speed", ImGuiDataType_Double, &path.speed, &kSpeedMin, &kSpeedMax,
+                                  "speed %.2f t/s", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("t");
+    ImGui::SameLine(labelWidth);
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    edited |= ImGui::SliderScalar("##t", ImGuiDataType_Double, &path.t, &kTMin, &kTMax, "t = %.3f",
+                                  ImGuiSliderFlags_AlwaysClamp);
+
+    edited |= keyframeRow(scene, Keyframe::A, labelWidth);
+    edited |= keyframeRow(scene, Keyframe::B, labelWidth);
+
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("right");
+    ImGui::SameLine(labelWidth);
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    if (ImGui::BeginCombo("##interpolation", interpolationLabel(path.interpolation))) {
+        for (PathInterpolation choice : {PathInterpolation::Slerp, PathInterpolation::Nlerp,
+                                         PathInterpolation::QuatLerp, PathInterpolation::MatrixLerp}) {
+            if (ImGui::Selectable(interpolationLabel(choice), choice == path.interpolation)) {
+                path.interpolation = choice;
+                edited = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    drawPathSummary(scene, fonts, s);
+    return edited;
+}
+
+}  // namespace gimbal
