@@ -11,7 +11,8 @@ add_library(gimbal_app_lib STATIC
   keys.cpp
   orientation_dump.cpp
   presets.cpp
-  script.cpp)
+  script.cpp
+  tour.cpp)
 target_include_directories(gimbal_app_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # keys.cpp needs only GLFW's key constants, not the library.
 target_include_directories(gimbal_app_lib PRIVATE ${GLFW3_INCLUDE_DIRS})
@@ -22,10 +23,24 @@ gimbal_warnings(gimbal_app_lib)
 # panel is kPresetFiles in presets.cpp.
 set(GIMBAL_PRESET_SCENES
   identity lock_xyz sword_example lock_zxz xyz_extrinsic_lock yxz_near_lock
-  lock_sides_differ general zyx_general zyz_general path_euler_vs_slerp path_matrix_lerp)
+  lock_sides_differ general zyx_general zyz_general path_euler_vs_slerp path_matrix_lerp
+  path_through_lock path_nlerp_speed path_matrix_lerp_shear optimiser_lock optimiser_harmless)
 list(TRANSFORM GIMBAL_PRESET_SCENES PREPEND ${PROJECT_SOURCE_DIR}/assets/scenes/)
 list(TRANSFORM GIMBAL_PRESET_SCENES APPEND .json)
 gimbal_embed_files(gimbal_app_lib FUNCTION presetScene FILES ${GIMBAL_PRESET_SCENES})
+
+# The lecture tour: every assets/lecture/*.json, in the order of their names
+# (tour.cpp sorts them again), so a step is added by adding a file.
+file(GLOB GIMBAL_TOUR_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/lecture/*.json)
+list(SORT GIMBAL_TOUR_SCENES)
+set(GIMBAL_TOUR_NAMES "")
+foreach(scene IN LISTS GIMBAL_TOUR_SCENES)
+  get_filename_component(name ${scene} NAME)
+  list(APPEND GIMBAL_TOUR_NAMES ${name})
+endforeach()
+list(JOIN GIMBAL_TOUR_NAMES "," GIMBAL_TOUR_FILES)
+set_source_files_properties(tour.cpp PROPERTIES COMPILE_DEFINITIONS "GIMBAL_TOUR_FILES=\"${GIMBAL_TOUR_FILES}\"")
+gimbal_embed_files(gimbal_app_lib FUNCTION tourScene FILES ${GIMBAL_TOUR_SCENES})
 
 add_executable(gimbal-lab main.cpp app.cpp glfw_window.cpp)
 target_link_libraries(gimbal-lab PRIVATE gimbal_app_lib gimbal_render gimbal_ui gimbal_scene PkgConfig::GLFW3

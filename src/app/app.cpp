@@ -24,6 +24,7 @@
 #include "app/orientation_dump.h"
 #include "app/presets.h"
 #include "app/script.h"
+#include "app/tour.h"
 #include "assets/gltf_loader.h"
 #include "core/matrix.h"
 #include "render/image.h"
@@ -31,6 +32,7 @@
 #include "render/timing.h"
 #include "scene/scene_json.h"
 #include "ui/control_panel.h"
+#include "ui/lesson_view.h"
 
 namespace gimbal {
 
@@ -134,6 +136,7 @@ private:
     void openScene(const std::string& path);
     void openModel(const std::string& path);
     void applyPreset(int index);
+    void showTourStep(int index);
     void saveScene(const std::string& path);
     void restartHistory() { history_.clear(); }
     void note(const std::string& text);
@@ -180,6 +183,8 @@ private:
     bool showPanel_ = true;
     bool showCaption_ = true;   // H: a caption that no longer fits the moved sliders can be hidden
     float userScale_ = 1.0f;
+    int tourIndex_ = -1;        // the tour step shown, from 0; −1 outside the tour
+    int lastTourIndex_ = 0;     // where T takes the tour back to
 
     std::vector<Command> pending_;   // from callbacks and the panel, carried out before the next frame
     std::vector<Command> script_;
@@ -349,6 +354,10 @@ int LectureWindow::run() {
     if (!loadStartFiles()) return exitStatus_;
     if (!openWindow()) return exitStatus_;
     if (!startNote_.empty()) note(startNote_);
+    if (options_.tourStep > 0) {
+        showTourStep(options_.tourStep - 1);
+        if (tourIndex_ < 0) return 1;  // a broken build: the error is on stderr
+    }
     return options_.benchFrames > 0 ? bench() : loop();
 }
 
@@ -524,6 +533,8 @@ void LectureWindow::recordDumpStep(const std::string& command) {
     step.panelShown = showPanel_;
     step.captionShown = showCaption_;
     step.historyJump = !history_.empty() && history_.latest().jump;
+    step.tourStep = tourIndex_ + 1;
+    step.tourSteps = static_cast<int>(tourSteps().size());
     dump_.add(std::move(step));
 }
 
@@ -562,7 +573,11 @@ bool LectureWindow::drawFrame(double seconds) {
         inputs.fonts = &ui_->fonts();
         inputs.uiScale = ui_->uiScale();
         inputs.history = &history_;
+        // The R² plane takes the pointer before the panel: a drag there turns θ.
+        if (lessonPointerInput(scene_, frame, ui_->uiScale())) actions.sceneEdited = true;
         drawn = drawControlPanel(scene_, panel_, inputs, actions);
+        if (tourIndex_ >= 0)
+            drawTourBadge(frame, ui_->fonts(), ui_->uiScale(), tourIndex_ + 1, static_cast<int>(tourSteps().size()));
         lastPanelMs_ = millisecondsSince(panelStart);
     };
     // What the picture shows of the scene's text: nothing when hidden, and
@@ -778,6 +793,24 @@ void LectureWindow::execute(const Command& command) {
             applyPreset(panel_.presetIndex < 0 ? (step == 1 ? 0 : n - 1) : (panel_.presetIndex + step) % n);
             break;
         }
+        case CommandKind::ToggleTour:
+            if (tourIndex_ >= 0) {
+                lastTourIndex_ = tourIndex_;
+                tourIndex_ = -1;
+                note("Left the tour (T goes back to step " + std::to_string(lastTourIndex_ + 1) + ")");
+            } else {
+                showTourStep(lastTourIndex_);
+            }
+            break;
+        case CommandKind::NextStep:
+        case CommandKind::PreviousStep: {
+            // A clicker at either end stays there: a lecture does not wrap.
+            const int last = static_cast<int>(tourSteps().size()) - 1;
+            const int from = tourIndex_ >= 0 ? tourIndex_ : lastTourIndex_ - (command.kind == CommandKind::NextStep ? 1 : -1);
+            showTourStep(std::clamp(from + (command.kind == CommandKind::NextStep ? 1 : -1), 0, std::max(last, 0)));
+            break;
+        }
+        case CommandKind::TourStep: showTourStep(command.count); break;
         case CommandKind::Open:
             if (!command.paths.empty()) {
                 openFile(command.paths[0]);
@@ -813,7 +846,7 @@ void LectureWindow::execute(const Command& command) {
                 error("unknown key " + command.text);
                 break;
             }
-            const auto mapped = press->key >= 0 ? commandForKey(press->key, press->mods, false)
+            const auto mapped = press->key >= 0 ? commandForKey(press->key, press->mods, false, tourIndex_ >= 0)
                                                 : commandForChar(press->codepoint, false);
             if (mapped) execute(*mapped);
             break;
@@ -894,6 +927,8 @@ void LectureWindow::openScene(const std::string& path) {
     scenePath_ = path;
     panel_.filePath = path;
     panel_.presetIndex = -1;
+    if (tourIndex_ >= 0) lastTourIndex_ = tourIndex_;
+    tourIndex_ = -1;
     restartHistory();
     setTitle();
     const auto& warnings = loaded.value().warnings;
@@ -928,6 +963,23 @@ void LectureWindow::applyPreset(int index) {
     scene_ = preset.value();
     homeCamera_ = scene_.camera;
     panel_.presetIndex = index;
+    if (tourIndex_ >= 0) lastTourIndex_ = tourIndex_;
+    tourIndex_ = -1;  // PageDown / PageUp step through the presets again
+    restartHistory();
+}
+
+void LectureWindow::showTourStep(int index) {
+    auto step = loadTourStep(static_cast<std::size_t>(std::max(index, 0)));
+    if (index < 0 || !step) {
+        error(step.ok() ? "there is no tour step " + std::to_string(index + 1) : step.error());
+        return;
+    }
+    // As a preset: the model the lecturer dropped stays.
+    scene_ = step.value();
+    homeCamera_ = scene_.camera;
+    panel_.presetIndex = -1;
+    tourIndex_ = index;
+    lastTourIndex_ = index;
     restartHistory();
 }
 
@@ -963,7 +1015,8 @@ void LectureWindow::onKey(GLFWwindow* window, int key, int scancode, int action,
                           key == GLFW_KEY_E || key == GLFW_KEY_D;
     // Held keys repeat only where repeating makes sense: moving a slider.
     if (action == GLFW_REPEAT && !(nudgeKey && (mods & GLFW_MOD_CONTROL) == 0)) return;
-    if (auto command = commandForKey(key, mods, ImGui::GetIO().WantCaptureKeyboard)) app.pending_.push_back(*command);
+    if (auto command = commandForKey(key, mods, ImGui::GetIO().WantCaptureKeyboard, app.tourIndex_ >= 0))
+        app.pending_.push_back(*command);
 }
 
 void LectureWindow::onChar(GLFWwindow* window, unsigned int codepoint) {

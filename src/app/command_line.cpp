@@ -1,9 +1,12 @@
 #include "app/command_line.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+
+#include "app/tour.h"
 
 namespace gimbal {
 
@@ -43,10 +46,12 @@ bool parseSize(const std::string& text, int& width, int& height) {
 }  // namespace
 
 const char* usageText() {
-    return "usage: gimbal-lab [SCENE.json] [--model FILE.glb] [--fullscreen] [--ui-scale S]\n"
+    return "usage: gimbal-lab [SCENE.json | --tour [STEP]] [--model FILE.glb] [--fullscreen] [--ui-scale S]\n"
            "                  [--window-size WxH] [--frames N] [--screenshot OUT.png]\n"
            "                  [--bench-frames N] [--script FILE] [--dump-orientations OUT.json]\n"
            "  SCENE.json            a scene to open (docs/scene-format.md)\n"
+           "  --tour [STEP]         start the lecture tour at STEP (from 1; default 1); in the tour\n"
+           "                        PageDown, Right and Space go on, PageUp and Left go back; T leaves it\n"
            "  --model FILE          a .glb or .gltf to show instead of the sword\n"
            "  --fullscreen          start fullscreen (F11 toggles)\n"
            "  --ui-scale S          text and panel size, 0.25 to 4, times the automatic scale\n"
@@ -77,6 +82,19 @@ Result<AppOptions> parseCommandLine(const std::vector<std::string>& args) {
         if (takesValue && !value(v)) return Parsed::failure(arg + ": missing value");
         if (arg == "-h" || arg == "--help") {
             options.help = true;
+        } else if (arg == "--tour") {
+            const int count = static_cast<int>(tourSteps().size());
+            options.tourStep = 1;
+            // The step is optional: a following word that is not a flag or a
+            // scene file is the step, and must be one.
+            const std::string next = i + 1 < args.size() ? args[i + 1] : "";
+            const bool negative = next.size() > 1 && next[0] == '-' && std::isdigit(static_cast<unsigned char>(next[1]));
+            if (!next.empty() && (next[0] != '-' || negative) && next.find(".json") == std::string::npos) {
+                const std::string& step = args[++i];
+                if (!parseCount(step, count, options.tourStep))
+                    return Parsed::failure("--tour: expected a step from 1 to " + std::to_string(count) + ", got \"" +
+                                           step + "\"");
+            }
         } else if (arg == "--fullscreen") {
             options.fullscreen = true;
         } else if (arg == "--model") {
@@ -109,6 +127,8 @@ Result<AppOptions> parseCommandLine(const std::vector<std::string>& args) {
         }
     }
     if (options.help) return Parsed::success(options);
+    if (options.tourStep > 0 && !options.scenePath.empty())
+        return Parsed::failure("--tour starts at a tour step: drop the scene " + options.scenePath);
     if (!options.screenshotPath.empty() && !framesGiven) options.frames = kDefaultScreenshotFrames;
     if (options.benchFrames > 0 && (framesGiven || !options.screenshotPath.empty() || !options.dumpPath.empty()))
         return Parsed::failure("--bench-frames only measures: drop --frames, --screenshot and --dump-orientations");

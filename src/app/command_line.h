@@ -1,6 +1,6 @@
 // command_line.h — gimbal-lab's command line (DESIGN.md, "Command lines"):
 //
-//   gimbal-lab [SCENE.json] [--model FILE.glb] [--fullscreen] [--ui-scale S]
+//   gimbal-lab [SCENE.json | --tour [STEP]] [--model FILE.glb] [--fullscreen] [--ui-scale S]
 //              [--window-size WxH] [--frames N] [--screenshot OUT.png]
 //              [--bench-frames N] [--script FILE] [--dump-orientations OUT.json]
 //
@@ -35,6 +35,7 @@ struct AppOptions {
     int benchFrames = 0;      // > 0: after the script, redraw this many frames, print timings as JSON, exit
     std::string scriptPath;
     std::string dumpPath;
+    int tourStep = 0;         // > 0: start the lecture tour at this step (from 1)
     bool help = false;
 
     // True when no one is expected to watch: frames are counted, time is

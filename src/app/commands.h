@@ -24,6 +24,10 @@ enum class CommandKind {
     Preset,           // count: index from 0, or text: a preset's file name
     NextPreset,
     PreviousPreset,
+    ToggleTour,       // the lecture tour on (at the step last shown) / off
+    NextStep,         // the tour's next / previous step (starts the tour when off)
+    PreviousStep,
+    TourStep,         // count: a tour step by index from 0
     Open,             // paths[0]: a scene (.json) or a model (.glb, .gltf)
     Drop,             // paths: files dropped on the window
     Save,             // paths[0]

@@ -33,7 +33,8 @@ constexpr NamedKey kNamedKeys[] = {
     {"Escape", GLFW_KEY_ESCAPE},   {"Esc", GLFW_KEY_ESCAPE},      {"Space", GLFW_KEY_SPACE},
     {"Backspace", GLFW_KEY_BACKSPACE}, {"Tab", GLFW_KEY_TAB},     {"Home", GLFW_KEY_HOME},
     {"PageUp", GLFW_KEY_PAGE_UP},  {"PageDown", GLFW_KEY_PAGE_DOWN}, {"=", GLFW_KEY_EQUAL},
-    {"-", GLFW_KEY_MINUS},
+    {"-", GLFW_KEY_MINUS},         {"Left", GLFW_KEY_LEFT},       {"Right", GLFW_KEY_RIGHT},
+    {"Enter", GLFW_KEY_ENTER},
 };
 
 }  // namespace
@@ -72,7 +73,7 @@ std::optional<KeyPress> keyFromName(std::string_view name) {
     return std::nullopt;
 }
 
-std::optional<Command> commandForKey(int key, int mods, bool keyboardTaken) {
+std::optional<Command> commandForKey(int key, int mods, bool keyboardTaken, bool touring) {
     const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
     const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
     switch (key) {
@@ -103,6 +104,16 @@ std::optional<Command> commandForKey(int key, int mods, bool keyboardTaken) {
         }
     }
     if (keyboardTaken) return std::nullopt;
+    if (touring) {
+        switch (key) {
+            case GLFW_KEY_PAGE_DOWN:
+            case GLFW_KEY_RIGHT: return make(CommandKind::NextStep, "next step");
+            case GLFW_KEY_PAGE_UP:
+            case GLFW_KEY_LEFT: return make(CommandKind::PreviousStep, "previous step");
+            case GLFW_KEY_SPACE: return make(shift ? CommandKind::PreviousStep : CommandKind::NextStep, "Space");
+            default: break;
+        }
+    }
     const double step = shift ? kFineNudgeDeg : kNudgeDeg;
     switch (key) {
         case GLFW_KEY_Q: return nudge(0, step);
@@ -112,6 +123,9 @@ std::optional<Command> commandForKey(int key, int mods, bool keyboardTaken) {
         case GLFW_KEY_E: return nudge(2, step);
         case GLFW_KEY_D: return nudge(2, -step);
         case GLFW_KEY_SPACE: return make(CommandKind::SyncQuatToEuler, "Space");
+        case GLFW_KEY_ENTER:
+        case GLFW_KEY_KP_ENTER: return make(CommandKind::SyncQuatToEuler, "Enter");
+        case GLFW_KEY_T: return make(CommandKind::ToggleTour, "T");
         case GLFW_KEY_BACKSPACE: return make(CommandKind::ResetOrientation, "Backspace");
         case GLFW_KEY_B: return make(CommandKind::ToggleSliderAxes, "B");
         case GLFW_KEY_I: return make(CommandKind::ToggleFrame, "I");

@@ -26,11 +26,15 @@ struct KeyPress {
     unsigned int codepoint = 0;  // for keys known by their character ('?')
 };
 
-// "F1", "Space", "PageDown", "Q", "Shift+Q", "Ctrl+S", "?", "1", ...
+// "F1", "Space", "PageDown", "Left", "Right", "Enter", "Q", "Shift+Q", "Ctrl+S", "?", "1", ...
 std::optional<KeyPress> keyFromName(std::string_view name);
 
 // `keyboardTaken`: ImGui has the keyboard (a text field or a widget is active).
-std::optional<Command> commandForKey(int key, int mods, bool keyboardTaken);
+// `touring`: the lecture tour is on; then PageDown, Right and Space (what a
+// presenter clicker sends) go to the next step, PageUp, Left and Shift+Space
+// to the previous one. Outside the tour PageDown / PageUp step through the
+// presets and Space syncs the quaternion side (Enter does that always).
+std::optional<Command> commandForKey(int key, int mods, bool keyboardTaken, bool touring = false);
 std::optional<Command> commandForChar(unsigned int codepoint, bool keyboardTaken);
 
 }  // namespace gimbal

@@ -88,6 +88,12 @@ std::string OrientationDump::toJson() const {
         s["panel_shown"] = step.panelShown;
         s["caption_shown"] = step.captionShown;
         s["history_jump"] = step.historyJump;
+        s["tour_step"] = step.tourStep;
+        s["tour_steps"] = step.tourSteps;
+        s["lesson"] = scene.lesson.kind == LessonKind::Rotation2D ? "rotation_2d"
+                      : scene.lesson.kind == LessonKind::Drift    ? "drift"
+                      : scene.lesson.kind == LessonKind::Optimiser ? "optimiser"
+                                                                   : "none";
         steps.push_back(std::move(s));
     }
     // Invalid UTF-8 in a message (a file name, say) must not abort the dump.

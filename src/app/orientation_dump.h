@@ -14,7 +14,9 @@
 //      "message": "", "message_kind": "none" | "note" | "error",
 //      "error_banner_drawn": false, "jump_highlight_drawn": false,
 //      "help_drawn": false, "panel_shown": true, "caption_shown": true,
-//      "history_jump": false}, ...]}
+//      "history_jump": false, "tour_step": 0, "tour_steps": 10,
+//      "lesson": "none" | "rotation_2d" | "drift"}, ...]}
+// tour_step is the step shown, from 1, or 0 outside the tour.
 //
 // Matrices are rows (v' = R·v). "turn" is the rotation from the previous
 // step to this one in world axes, R_now·R_beforeᵀ, as axis and angle (the
@@ -41,6 +43,8 @@ struct DumpStep {
     bool panelShown = true;
     bool captionShown = true;
     bool historyJump = false;     // the quaternion side's newest history sample is a jump
+    int tourStep = 0;             // from 1; 0 outside the tour
+    int tourSteps = 0;
 };
 
 class OrientationDump {

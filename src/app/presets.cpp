@@ -14,6 +14,8 @@ constexpr const char* kPresetFiles[] = {
     "lock_zxz.json",          "xyz_extrinsic_lock.json", "yxz_near_lock.json",
     "lock_sides_differ.json", "general.json",            "zyx_general.json",
     "zyz_general.json",       "path_euler_vs_slerp.json", "path_matrix_lerp.json",
+    "path_through_lock.json", "path_nlerp_speed.json", "path_matrix_lerp_shear.json",
+    "optimiser_lock.json",    "optimiser_harmless.json",
 };
 
 Result<Scene> parsePreset(const std::string& fileName) {

@@ -3,6 +3,9 @@
 # nlohmann::json only. One source per line.
 add_library(gimbal_scene STATIC
   frame.cpp
+  lesson_frame.cpp
+  optimiser_frame.cpp
+  path.cpp
   scene_edit.cpp
   scene_json.cpp)
 target_include_directories(gimbal_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -9,8 +9,9 @@
 
 #include "core/angles.h"
 #include "core/axis_angle.h"
-#include "core/interpolation.h"
 #include "core/matrix.h"
+#include "scene/optimiser_frame.h"
+#include "scene/path.h"
 
 namespace gimbal {
 
@@ -44,6 +45,8 @@ glm::mat4 placed(const glm::mat3& rotation, const glm::vec3& offset, const glm::
 }
 
 glm::vec4 mix(const glm::vec4& a, const glm::vec4& b, float w) { return a + (b - a) * w; }
+
+constexpr float kTrailRadius = 0.012f;
 
 std::string axisName(Axis axis) { return std::string(1, axisLetter(axis)); }
 
@@ -198,9 +201,18 @@ void describeQuatView(const Scene& scene, const glm::dmat3& rotation, ViewDescri
 
     const auto exact = asRotation(rotation, 1e-6);
     if (!exact.ok()) {
-        // Matrix LERP: the body is drawn as the (non-rotation) matrix says.
-        const double shrink = glm::length(rotation * glm::dvec3(0.0, 1.0, 0.0));
-        view.readout.push_back("not a rotation: ‖R·ŷ‖ = " + format("%.3f", shrink));
+        // Matrix LERP: the body is drawn as the (non-rotation) matrix says;
+        // the lengths it gives the unit axes show the shrink, their angle the shear.
+        const glm::dvec3 x = rotation * glm::dvec3(1.0, 0.0, 0.0);
+        const glm::dvec3 y = rotation * glm::dvec3(0.0, 1.0, 0.0);
+        const glm::dvec3 z = rotation * glm::dvec3(0.0, 0.0, 1.0);
+        char line[160];
+        std::snprintf(line, sizeof line, "not a rotation: unit x, y, z → lengths %.3f, %.3f, %.3f", glm::length(x),
+                      glm::length(y), glm::length(z));
+        view.readout.push_back(line);
+        const double cosine = glm::dot(x, y) / std::max(glm::length(x) * glm::length(y), 1e-12);
+        view.readout.push_back("x and y end " + degrees(radToDeg(std::acos(std::clamp(cosine, -1.0, 1.0)))) +
+                               " apart (90° when not sheared)");
         return;
     }
     const Quat q = canonical(matrixToQuat(exact.value()));
@@ -224,6 +236,18 @@ void describeQuatView(const Scene& scene, const glm::dmat3& rotation, ViewDescri
     }
 }
 
+void addTrails(const Scene& scene, FrameDescription& frame) {
+    const std::vector<PathSample> samples = samplePath(scene, kTrailSegments + 1);
+    std::vector<glm::vec3> euler;
+    std::vector<glm::vec3> right;
+    for (const PathSample& sample : samples) {
+        euler.emplace_back(sample.eulerTip);
+        right.emplace_back(sample.rightTip);
+    }
+    addTipTrail(euler, eulerTrailColor(), "A", "B", frame.euler);
+    addTipTrail(right, rightTrailColor(), "A", "B", frame.quat);
+}
+
 }  // namespace
 
 glm::vec4 axisColor(Axis axis) {
@@ -244,32 +268,42 @@ float lockWarningWeight(double lockDistanceDeg) {
     return static_cast<float>(w * w * (3.0 - 2.0 * w));  // smoothstep
 }
 
+void addTipTrail(const std::vector<glm::vec3>& points, const glm::vec4& color, const std::string& startLabel,
+                 const std::string& endLabel, ViewDescription& view) {
+    if (points.empty()) return;
+    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+        const glm::vec3 step = points[k + 1] - points[k];
+        const float length = glm::length(step);
+        if (length < 1e-6f) continue;
+        view.items.push_back(
+            {MeshKind::Trail,
+             placed(frameAlong(step / length), points[k], glm::vec3(kTrailRadius, kTrailRadius, length)), color});
+    }
+    for (std::size_t k : {std::size_t{0}, points.size() - 1}) {
+        view.items.push_back({MeshKind::Sphere, placed(glm::mat3(1.0f), points[k], glm::vec3(0.025f)), color});
+        const std::string& label = k == 0 ? startLabel : endLabel;
+        if (!label.empty()) view.labels.push_back({points[k] * 1.12f, label, color});
+    }
+    // The current point: the sword tip itself.
+    const glm::vec3 tip = glm::mat3(view.bodyRotation) * glm::vec3(1.0f, 0.0f, 0.0f);
+    view.items.push_back({MeshKind::Sphere, placed(glm::mat3(1.0f), tip, glm::vec3(0.04f)), glm::vec4(1.0f)});
+    view.items.push_back({MeshKind::Globe, glm::mat4(1.0f), glm::vec4(0.70f, 0.76f, 0.88f, 0.10f)});
+}
+
+glm::vec4 eulerTrailColor() { return {0.36f, 0.84f, 1.0f, 1.0f}; }
+glm::vec4 rightTrailColor() { return {1.0f, 0.72f, 0.30f, 1.0f}; }
+
 glm::dmat3 eulerViewRotation(const Scene& scene) {
-    const glm::dvec3 deg = scene.path.enabled ? eulerLerp(scene.path.keyADeg, scene.path.keyBDeg, scene.path.t)
-                                              : scene.eulerDeg;
-    return eulerToMatrix(scene.sequence, glm::dvec3(degToRad(deg.x), degToRad(deg.y), degToRad(deg.z)));
+    if (!scene.path.enabled)
+        return eulerToMatrix(scene.sequence, glm::dvec3(degToRad(scene.eulerDeg.x), degToRad(scene.eulerDeg.y),
+                                                        degToRad(scene.eulerDeg.z)));
+    return eulerPathRotation(scene, scene.path.t);
 }
 
 glm::dmat3 quatViewRotation(const Scene& scene) {
+    if (const auto lesson = lessonQuatRotation(scene)) return *lesson;
     if (!scene.path.enabled) return quatToMatrix(scene.quatState);
-    const auto toRad = [](const glm::dvec3& deg) {
-        return glm::dvec3(degToRad(deg.x), degToRad(deg.y), degToRad(deg.z));
-    };
-    const Quat a = eulerToQuat(scene.sequence, toRad(scene.path.keyADeg));
-    const Quat b = eulerToQuat(scene.sequence, toRad(scene.path.keyBDeg));
-    const double t = scene.path.t;
-    switch (scene.path.interpolation) {
-        case PathInterpolation::Slerp: return quatToMatrix(slerp(a, b, t));
-        case PathInterpolation::Nlerp: return quatToMatrix(nlerp(a, b, t));
-        case PathInterpolation::QuatLerp: {
-            // R_q of a non-unit q scales by ‖q‖²; show the rotation it points at.
-            const Quat q = quatLerp(a, b, t);
-            const auto unit = normalized(q);
-            return unit.ok() ? quatToMatrix(unit.value()) : glm::dmat3(1.0);
-        }
-        case PathInterpolation::MatrixLerp: return matrixLerp(quatToMatrix(a), quatToMatrix(b), t);
-    }
-    return glm::dmat3(1.0);
+    return rightPathMatrix(scene, scene.path.t);
 }
 
 FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) {
@@ -284,11 +318,18 @@ FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) 
     setCamera(scene.camera, frame.euler);
     setCamera(scene.camera, frame.quat);
 
-    const glm::dvec3 eulerDeg = scene.path.enabled
-                                    ? eulerLerp(scene.path.keyADeg, scene.path.keyBDeg, scene.path.t)
-                                    : scene.eulerDeg;
-    describeEulerView(scene, eulerDeg, frame.euler);
+    if (scene.lesson.kind == LessonKind::Optimiser) {
+        // The left view is the Euler optimiser's gimbal, in its problem's sequence.
+        Scene optimiser = scene;
+        optimiser.sequence = optimiserProblem(scene.lesson).seq;
+        describeEulerView(optimiser, optimiserEulerDeg(scene.lesson), frame.euler);
+    } else {
+        const glm::dvec3 eulerDeg = scene.path.enabled ? eulerPathDeg(scene.path, scene.path.t) : scene.eulerDeg;
+        describeEulerView(scene, eulerDeg, frame.euler);
+    }
     describeQuatView(scene, quatViewRotation(scene), frame.quat);
+    if (scene.path.enabled && scene.view.showTrail && scene.lesson.kind == LessonKind::None) addTrails(scene, frame);
+    applyLesson(scene, frame);
     return frame;
 }
 

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "core/lock.h"
+#include "scene/lesson_frame.h"
 #include "scene/scene.h"
 
 #include <glm/mat4x4.hpp>
@@ -26,7 +27,9 @@
 namespace gimbal {
 
 // The meshes a view is built from; the renderer owns one of each.
-enum class MeshKind { Body, RingOuter, RingMiddle, RingInner, Pin, Arrow, Sphere };
+// Trail: a thin open tube along +z from 0 to 1 (one piece of a path's trail);
+// Globe: a smooth unit sphere, drawn see-through under a trail.
+enum class MeshKind { Body, RingOuter, RingMiddle, RingInner, Pin, Arrow, Sphere, Trail, Globe };
 
 // Sizes shared by the frame description and the renderer's meshes, in sword
 // lengths (the sword reaches from −0.3 to 1.0 along its x-axis).
@@ -37,8 +40,15 @@ inline constexpr float kPinRadius = 0.03f;
 struct DrawItem {
     MeshKind mesh = MeshKind::Body;
     glm::mat4 transform{1.0f};   // model → world
-    glm::vec4 color{1.0f};       // for Body: a tint multiplied with its materials
+    glm::vec4 color{1.0f};       // for Body: a tint multiplied with its materials;
+                                 // alpha < 1: see-through, drawn after the opaque items
 };
+
+// The colours of the two paths' trails, and of their curves in the panel.
+glm::vec4 eulerTrailColor();
+glm::vec4 rightTrailColor();
+// Pieces of the sword tip's trail drawn per view.
+inline constexpr int kTrailSegments = 64;
 
 struct Label {
     glm::vec3 positionWorld{0.0f};
@@ -61,6 +71,7 @@ struct ViewDescription {
     double lockDistanceDeg = 90.0;       // angle between outer and inner axes' lines
     bool atLock = false;
     std::string lockSentence;            // what the audience should notice
+    bool showAxesGizmo = true;           // the small x, y, z axes (not on a flat lesson picture)
 };
 
 struct FrameOptions {
@@ -84,6 +95,7 @@ struct FrameDescription {
     std::string caption;
     glm::vec4 background{0.0f};
     glm::vec4 panelBackground{0.0f};  // the renderer clears frame.panel to this
+    LessonDescription lesson;         // a tour step's lesson (scene/lesson_frame.h)
 };
 
 // Colours used in the picture and the panel, chosen to read on a projector.
@@ -104,5 +116,12 @@ glm::dmat3 eulerViewRotation(const Scene& scene);
 glm::dmat3 quatViewRotation(const Scene& scene);
 
 FrameDescription describeFrame(const Scene& scene, const FrameOptions& options);
+
+// Draws a path of the sword tip into a view: pieces of trail between the
+// points, the two ends marked (and labelled unless the label is empty), the
+// current point at the view's sword tip (set bodyRotation first), all on a
+// faint unit sphere.
+void addTipTrail(const std::vector<glm::vec3>& points, const glm::vec4& color, const std::string& startLabel,
+                 const std::string& endLabel, ViewDescription& view);
 
 }  // namespace gimbal

@@ -1,7 +1,10 @@
 # gimbal_ui: ImGui panels and the overlay over the views. No GL calls.
 add_library(gimbal_ui STATIC
   control_panel.cpp
+  lesson_view.cpp
+  optimiser_view.cpp
   overlay.cpp
+  path_panel.cpp
   state_panel.cpp
   ui_context.cpp)
 target_include_directories(gimbal_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -11,6 +11,8 @@
 #include "core/angles.h"
 #include "core/axis_angle.h"
 #include "core/matrix.h"
+#include "ui/lesson_view.h"
+#include "ui/path_panel.h"
 
 namespace gimbal {
 
@@ -163,28 +165,18 @@ void fileRow(PanelState& state, float labelWidth, PanelActions& actions) {
     if (ImGui::Button("Save") && !state.filePath.empty()) actions.savePath = state.filePath;
 }
 
+// Following the path puts its controls where the history plot was.
 void pathRow(Scene& scene, float labelWidth, PanelActions& actions) {
-    PathState& path = scene.path;
-    if (!path.enabled && path.keyADeg == path.keyBDeg) return;
     rowLabel("Path", labelWidth);
-    if (ImGui::Checkbox("follow", &path.enabled)) actions.sceneEdited = true;
-    ImGui::SameLine();
-    if (ImGui::Button(path.playing ? "Pause" : "Play")) {
-        path.playing = !path.playing;
-        if (path.playing) path.enabled = true;
-        actions.sceneEdited = true;
-    }
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(-FLT_MIN);
-    if (ImGui::SliderScalar("##t", ImGuiDataType_Double, &path.t, &kPathMin, &kPathMax, "t = %.3f",
-                            ImGuiSliderFlags_AlwaysClamp)) {
-        path.enabled = true;
-        actions.sceneEdited = true;
-    }
+    bool on = scene.path.enabled;
+    if (!ImGui::Checkbox("follow A → B (controls on the right)", &on)) return;
+    followPath(scene, on);
+    actions.sceneEdited = true;
 }
 
 void controls(Scene& scene, PanelState& state, float s, PanelActions& actions) {
     const float labelWidth = 84.0f * s;
+    if (drawLessonControls(scene, s, labelWidth)) actions.sceneEdited = true;  // a tour step's own controls first
     sliders(scene, s, actions);
     sequenceRow(scene, s, labelWidth, actions);
     quaternionRows(scene, labelWidth, actions);
@@ -437,7 +429,11 @@ void panel(Scene& scene, PanelState& state, const PanelInputs& in, PanelActions&
         ImGui::TableNextColumn();
         readouts(scene, frame, fonts, marks);
         ImGui::TableNextColumn();
-        if (in.history != nullptr) historyPlot(scene, *in.history, fonts, s);
+        if (scene.path.enabled) {
+            if (drawPathControls(scene, fonts, s)) actions.sceneEdited = true;
+        } else if (in.history != nullptr) {
+            historyPlot(scene, *in.history, fonts, s);
+        }
         ImGui::EndTable();
     }
     ImGui::End();
@@ -513,12 +509,14 @@ const std::vector<Shortcut>& shortcuts() {
         {"W / S", "β + 5° / − 5°"},
         {"E / D", "γ + 5° / − 5°"},
         {"ctrl+click a slider", "type a value"},
-        {"Space", "quaternion side ← Euler side"},
+        {"Space or Enter", "quaternion side ← Euler side (in the tour Space is next step)"},
         {"Backspace", "reset both sides to the identity"},
         {"B", "quaternion side turns about world / body axes"},
         {"I", "intrinsic / extrinsic"},
         {"1 … 9", "presets 1 to 9"},
-        {"PageDown / PageUp", "next / previous preset"},
+        {"PageDown / PageUp", "next / previous preset (in the tour: step)"},
+        {"T", "lecture tour on / off"},
+        {"in the tour: PageDown, →, Space", "next step (PageUp, ←: previous)"},
         {"Tab", "show / hide the panel"},
         {"H", "show / hide the scene's title and caption"},
         {"Ctrl+O / Ctrl+S", "open / save the file named in the panel"},

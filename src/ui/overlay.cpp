@@ -1,5 +1,7 @@
 #include "ui/overlay.h"
 
+#include "ui/lesson_view.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -201,7 +203,7 @@ void drawView(ImDrawList* list, const ViewDescription& view, const UiFonts& font
              toColor(view.atLock ? glm::vec4(1.0f, 0.55f, 0.35f, 1.0f) : warningColor()), view.lockSentence,
              sentenceWrap);
     }
-    drawAxesGizmo(list, view, fonts, s, bottom);
+    if (view.showAxesGizmo) drawAxesGizmo(list, view, fonts, s, bottom);
 }
 
 // Draws the title and caption centred at the bottom of the views (of the
@@ -239,6 +241,7 @@ void drawOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiSc
     for (const ViewDescription* view : {&frame.euler, &frame.quat})
         drawView(list, *view, fonts, uiScale,
                  std::min(captionTop, static_cast<float>(view->viewport.y + view->viewport.w)));
+    drawLessonOverlay(list, frame, fonts, uiScale, captionTop);
 }
 
 }  // namespace gimbal

@@ -7,6 +7,8 @@
 #include "core/angles.h"
 #include "core/axis_angle.h"
 #include "core/matrix.h"
+#include "ui/lesson_view.h"
+#include "ui/path_panel.h"
 
 namespace gimbal {
 
@@ -57,14 +59,20 @@ void drawStatePanel(const Scene& scene, const FrameDescription& frame, const UiF
                                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::Begin("State", nullptr, flags);
-    if (ImGui::BeginTable("views", 2, ImGuiTableFlags_BordersInnerV)) {
+    // A scene that follows its path adds the path's speed plot and totals.
+    if (ImGui::BeginTable("views", scene.path.enabled ? 3 : 2, ImGuiTableFlags_BordersInnerV)) {
         ImGui::TableNextColumn();
         readouts("Euler view", scene, frame.euler.bodyRotation, fonts);
         ImGui::TableNextColumn();
         readouts("Quaternion view", scene, frame.quat.bodyRotation, fonts);
+        if (scene.path.enabled) {
+            ImGui::TableNextColumn();
+            drawPathSummary(scene, fonts, ImGui::GetFontSize() / kBodyFontPixels);
+        }
         ImGui::EndTable();
     }
     ImGui::End();
+    drawLessonState(scene, frame, fonts, ImGui::GetFontSize() / kBodyFontPixels);
 }
 
 }  // namespace gimbal

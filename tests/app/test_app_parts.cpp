@@ -6,6 +6,7 @@
 #include "app/orientation_dump.h"
 #include "app/presets.h"
 #include "app/script.h"
+#include "app/tour.h"
 #include "scene/scene_edit.h"
 #include "ui/control_panel.h"
 
@@ -299,6 +300,95 @@ TEST(PanelTimers, NotesFadeErrorsStay) {
     state.jumpHighlightSeconds = kJumpHighlightSeconds;
     EXPECT_TRUE(advancePanelTimers(state, kJumpHighlightSeconds));
     EXPECT_FALSE(advancePanelTimers(state, 0.1));
+}
+
+}  // namespace
+}  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+TEST(Keys, InTheTourTheClickerKeysMoveBetweenStepsAndNothingElseChanges) {
+    auto kind = [](int key, int mods, bool taken, bool touring) {
+        const auto c = commandForKey(key, mods, taken, touring);
+        return c ? c->kind : CommandKind::Wait;
+    };
+    // What a presenter clicker sends: PageDown / PageUp, the arrows, Space.
+    EXPECT_EQ(kind(GLFW_KEY_PAGE_DOWN, 0, false, true), CommandKind::NextStep);
+    EXPECT_EQ(kind(GLFW_KEY_RIGHT, 0, false, true), CommandKind::NextStep);
+    EXPECT_EQ(kind(GLFW_KEY_SPACE, 0, false, true), CommandKind::NextStep);
+    EXPECT_EQ(kind(GLFW_KEY_PAGE_UP, 0, false, true), CommandKind::PreviousStep);
+    EXPECT_EQ(kind(GLFW_KEY_LEFT, 0, false, true), CommandKind::PreviousStep);
+    EXPECT_EQ(kind(GLFW_KEY_SPACE, GLFW_MOD_SHIFT, false, true), CommandKind::PreviousStep);
+    // Outside the tour they keep their old meaning; the arrows do nothing.
+    EXPECT_EQ(kind(GLFW_KEY_PAGE_DOWN, 0, false, false), CommandKind::NextPreset);
+    EXPECT_EQ(kind(GLFW_KEY_PAGE_UP, 0, false, false), CommandKind::PreviousPreset);
+    EXPECT_EQ(kind(GLFW_KEY_SPACE, 0, false, false), CommandKind::SyncQuatToEuler);
+    EXPECT_EQ(kind(GLFW_KEY_RIGHT, 0, false, false), CommandKind::Wait);
+    // Enter syncs in and out of the tour; T turns the tour on and off.
+    EXPECT_EQ(kind(GLFW_KEY_ENTER, 0, false, true), CommandKind::SyncQuatToEuler);
+    EXPECT_EQ(kind(GLFW_KEY_T, 0, false, false), CommandKind::ToggleTour);
+    EXPECT_EQ(kind(GLFW_KEY_T, 0, false, true), CommandKind::ToggleTour);
+    // The other shortcuts are the same in the tour.
+    EXPECT_EQ(kind(GLFW_KEY_Q, 0, false, true), CommandKind::NudgeSlider);
+    EXPECT_EQ(kind(GLFW_KEY_3, 0, false, true), CommandKind::Preset);
+    EXPECT_EQ(kind(GLFW_KEY_F11, 0, false, true), CommandKind::ToggleFullscreen);
+    // Typing in a field: the clicker keys are text there too.
+    EXPECT_EQ(kind(GLFW_KEY_SPACE, 0, true, true), CommandKind::Wait);
+    EXPECT_EQ(keyFromName("Left")->key, GLFW_KEY_LEFT);
+    EXPECT_EQ(keyFromName("Right")->key, GLFW_KEY_RIGHT);
+    EXPECT_EQ(keyFromName("Enter")->key, GLFW_KEY_ENTER);
+}
+
+TEST(Tour, TheFirstStepsAreTheLectureTopicsInLectureOrder) {
+    const std::vector<std::string> expected = {
+        "01_rotation_2d.json",  "02_basic_rotations.json", "03_matrix_drift.json",  "04_matrix_lerp.json",
+        "05_gimbal_lock.json",  "06_sword_movement.json",  "07_axis_angle.json",    "08_quaternions.json",
+        "09_composition.json",  "10_slerp_vs_euler_lerp.json"};
+    // Later steps (beyond the lecture) may follow: a step is a file.
+    ASSERT_GE(tourSteps().size(), expected.size());
+    for (std::size_t i = 1; i < tourSteps().size(); ++i)
+        EXPECT_LT(tourSteps()[i - 1].fileName, tourSteps()[i].fileName) << "sorted by name";
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(tourSteps()[i].fileName, expected[i]);
+        auto scene = loadTourStep(i);
+        ASSERT_TRUE(scene.ok()) << scene.error();
+        EXPECT_EQ(tourSteps()[i].title, scene.value().title);
+        EXPECT_FALSE(scene.value().caption.empty()) << expected[i] << " needs a caption";
+        EXPECT_EQ(scene.value().title.rfind(std::to_string(i + 1) + " · ", 0), 0u)
+            << expected[i] << ": its title starts with its step number";
+    }
+    EXPECT_EQ(loadTourStep(0).value().lesson.kind, LessonKind::Rotation2D);
+    EXPECT_EQ(loadTourStep(2).value().lesson.kind, LessonKind::Drift);
+    EXPECT_TRUE(loadTourStep(3).value().path.enabled);
+    EXPECT_EQ(loadTourStep(3).value().path.interpolation, PathInterpolation::MatrixLerp);
+    EXPECT_EQ(loadTourStep(4).value().eulerDeg.y, 90.0);
+    EXPECT_EQ(loadTourStep(9).value().path.interpolation, PathInterpolation::Slerp);
+    EXPECT_FALSE(loadTourStep(tourSteps().size()).ok());
+}
+
+TEST(CommandLine, TourTakesAnOptionalStepAndRefusesABadOne) {
+    auto ok = parseCommandLine({"--tour"});
+    ASSERT_TRUE(ok.ok());
+    EXPECT_EQ(ok.value().tourStep, 1);
+    ok = parseCommandLine({"--tour", "3", "--fullscreen"});
+    ASSERT_TRUE(ok.ok());
+    EXPECT_EQ(ok.value().tourStep, 3);
+    EXPECT_TRUE(ok.value().fullscreen);
+    ok = parseCommandLine({"--tour", "--ui-scale", "2"});
+    ASSERT_TRUE(ok.ok());
+    EXPECT_EQ(ok.value().tourStep, 1);
+    EXPECT_EQ(parseCommandLine({}).value().tourStep, 0);
+    const std::string count = std::to_string(tourSteps().size());
+    const std::string past = std::to_string(tourSteps().size() + 1);
+    for (const std::string& bad : {std::string("0"), past, std::string("-1"), std::string("two"), std::string("3.5")}) {
+        const auto parsed = parseCommandLine({"--tour", bad});
+        ASSERT_FALSE(parsed.ok()) << bad;
+        EXPECT_EQ(parsed.error(), "--tour: expected a step from 1 to " + count + ", got \"" + bad + "\"");
+    }
+    const auto both = parseCommandLine({"--tour", "scene.json"});
+    ASSERT_FALSE(both.ok());
+    EXPECT_NE(both.error().find("drop the scene scene.json"), std::string::npos);
 }
 
 }  // namespace

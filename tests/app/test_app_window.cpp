@@ -21,6 +21,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -394,6 +396,78 @@ TEST_F(AppWindow, KeysPresetsAndCamera) {
     EXPECT_EQ(steps[13]["help_drawn"], true);
     EXPECT_EQ(steps[13]["caption_shown"], true);
     EXPECT_EQ(steps[14]["caption_shown"], false);
+}
+
+TEST_F(AppWindow, TheTourStartsAtItsStepAndTheClickerKeysWalkThroughIt) {
+    REQUIRE_XVFB();
+    const fs::path scriptFile = folder_ / "clicker.txt";
+    const fs::path dumpFile = folder_ / "orientations.json";
+    const auto runTour = [&](const std::string& step, const std::string& script) {
+        writeWhole(scriptFile, script);
+        const RunResult r = run({"--tour", step, "--window-size", kWindowSize, "--frames", "1", "--script",
+                                 scriptFile.string(), "--dump-orientations", dumpFile.string()});
+        EXPECT_EQ(r.status, 0) << r.err;
+        return json::parse(readWhole(dumpFile))["steps"];
+    };
+    const json steps = runTour("2",
+                               "key PageUp\n"       // 1
+                               "key Left\n"         // stays at the first step
+                               "key PageDown\n"     // 2
+                               "key Right\n"        // 3
+                               "key Space\n"        // 4: Space is "next" in the tour
+                               "key Shift+Space\n"  // 3
+                               "key E\n"            // γ + 5°: the sliders still work
+                               "key T\n"            // tour off
+                               "key PageDown\n"     // now the next preset
+                               "key T\n");          // back to step 3
+    ASSERT_EQ(steps.size(), 11u);
+    const int expected[] = {2, 1, 1, 2, 3, 4, 3, 3, 0, 0, 3};
+    for (std::size_t i = 0; i < steps.size(); ++i)
+        EXPECT_EQ(steps[i]["tour_step"], expected[i]) << "after " << steps[i]["command"];
+    EXPECT_EQ(steps[0]["title"], "2 · The basic rotations");
+    EXPECT_EQ(steps[1]["title"], "1 · Rotation in R²");
+    EXPECT_EQ(steps[4]["title"], "3 · Matrix drift");
+    EXPECT_EQ(steps[5]["title"], "4 · Matrix LERP is not a rotation");
+    EXPECT_EQ(steps[7]["title"], steps[6]["title"]);
+    // Outside the tour PageDown is the next preset again (from none: the first).
+    EXPECT_EQ(steps[9]["title"], "Identity");
+    EXPECT_EQ(steps[10]["title"], "3 · Matrix drift");
+
+    // At the last step the clicker stays there.
+    const int count = steps[0]["tour_steps"].get<int>();
+    EXPECT_GE(count, 10);
+    const json last = runTour(std::to_string(count), "key PageDown\nkey Space\n");
+    ASSERT_EQ(last.size(), 3u);
+    for (const json& step : last) EXPECT_EQ(step["tour_step"], count);
+}
+
+TEST_F(AppWindow, ABadTourStepIsOneLineAndExit2) {
+    const RunResult r = run({"--tour", "999"}, noDisplay());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("gimbal-lab: --tour: expected a step from 1 to ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(", got \"999\" (see gimbal-lab --help)\n"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+}
+
+TEST_F(AppWindow, TheLessonStepsShowTheirStepNumberAndLesson) {
+    REQUIRE_XVFB();
+    const fs::path scriptFile = folder_ / "steps.txt";
+    const fs::path dumpFile = folder_ / "orientations.json";
+    const fs::path shot = folder_ / "drift.png";
+    writeWhole(scriptFile, "key PageDown\nkey PageDown\n");
+    const RunResult r = run({"--tour", "--window-size", kWindowSize, "--frames", "2", "--script", scriptFile.string(),
+                             "--dump-orientations", dumpFile.string(), "--screenshot", shot.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json steps = json::parse(readWhole(dumpFile))["steps"];
+    ASSERT_EQ(steps.size(), 3u);
+    EXPECT_EQ(steps[0]["lesson"], "rotation_2d");
+    EXPECT_EQ(steps[1]["lesson"], "none");
+    EXPECT_EQ(steps[2]["lesson"], "drift");
+    // The right sword of the R² step is Rz(θ), θ = 30°, whatever the file's quaternion.
+    EXPECT_NEAR(steps[0]["quat"]["quaternion"][3].get<double>(), std::sin(degToRad(15.0)), 1e-9);
+    auto image = readPng(shot.string());
+    ASSERT_TRUE(image.ok()) << image.error();
+    EXPECT_EQ(image.value().width, 1280);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-# Golden-image tests: every scene in assets/scenes rendered headless, with and
-# without the panel, and compared with tests/golden/<name>[_ui].png.
+# Golden-image tests: every scene in assets/scenes and every tour step in
+# assets/lecture rendered headless, with and without the panel, and compared
+# with tests/golden/<name>[_ui].png (lecture_<name>[_ui].png for the tour).
 #
 # Tolerance: a pixel may differ by up to 8 in any channel (of 255), and at most
 # 0.1% of the pixels may exceed that. llvmpipe gave byte-identical images for
@@ -17,9 +18,15 @@ gimbal_warnings(golden_check)
 
 set(out ${CMAKE_CURRENT_BINARY_DIR}/golden-out)
 file(MAKE_DIRECTORY ${out})
+# The lecture tour's steps too (assets/lecture), as golden.lecture_<name>.
 file(GLOB scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
+file(GLOB lecture_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/lecture/*.json)
+list(APPEND scenes ${lecture_scenes})
 foreach(scene IN LISTS scenes)
   get_filename_component(name ${scene} NAME_WE)
+  if(scene IN_LIST lecture_scenes)
+    set(name lecture_${name})
+  endif()
   foreach(variant IN ITEMS "" "_ui")
     set(extra "")
     if(variant STREQUAL "_ui")

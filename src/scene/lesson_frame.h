@@ -1,0 +1,80 @@
+// lesson_frame.h — what a tour step's lesson shows, worked out from the Scene
+// without GL: the middle step of Scene → frame description → pixels for the
+// two lecture topics the gimbal views cannot show by themselves.
+//
+// - Rotation in R² (LessonKind::Rotation2D): the vector v, its image R(θ)·v
+//   and the 2×2 matrix R(θ) = [[cos θ, −sin θ], [sin θ, cos θ]]. The left
+//   view's 3D picture gives way to a flat plane (src/ui/lesson_view draws
+//   it); the right view shows the same turn in 3D, Rz(θ), whose upper-left
+//   2×2 block is R(θ).
+// - Matrix drift (LessonKind::Drift): one small float rotation composed n
+//   times (core/drift.h), ‖RᵀR − I‖ against the step with and without
+//   re-orthonormalisation and |‖q‖ − 1| of the normalised float quaternion.
+//   The left view's sword is drawn with the drifted float matrix as it is
+//   (sheared and scaled, visibly so when the round-off is exaggerated), the
+//   right one with the normalised quaternion.
+//
+// Conventions as in docs/conventions.md: column vectors, v' = R·v, angles in
+// degrees in the Scene. Depends on the core and the scene only.
+#pragma once
+
+#include "core/drift.h"
+#include "scene/optimiser_frame.h"
+#include "scene/scene.h"
+
+#include <glm/mat2x2.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace gimbal {
+
+struct FrameDescription;
+
+// The axis the drift step's small rotation turns about (docs/scene-format.md).
+inline constexpr glm::dvec3 kDriftAxis{1.0, 2.0, 3.0};
+// At most this many points of the drift plot, however many products.
+inline constexpr int kDriftPlotPoints = 400;
+
+struct Rotation2DLesson {
+    double angleDeg = 0.0;
+    glm::dvec2 vector{1.0, 0.0};
+    glm::dvec2 rotated{1.0, 0.0};   // matrix · vector
+    glm::dmat2 matrix{1.0};         // [column][row], as GLM stores it
+};
+
+struct DriftLesson {
+    int steps = 0;
+    double stepDeg = 0.0;
+    double roundoffScale = 0.0;
+    std::vector<DriftSample> samples;  // at most kDriftPlotPoints, log-spaced, the last one at `steps`
+    glm::dmat3 plainMatrix{1.0};       // what the left sword is drawn with
+    glm::dmat3 quatMatrix{1.0};        // the normalised float quaternion's rotation (right sword)
+};
+
+struct LessonDescription {
+    LessonKind kind = LessonKind::None;
+    // Where the lesson's own picture goes, in pixels from the top-left
+    // corner (x, y, width, height): for Rotation2D the plane (the left view
+    // below its heading), for Drift the plot (the lower part of the left view).
+    glm::ivec4 area{0};
+    Rotation2DLesson rotation2d;
+    DriftLesson drift;
+    OptimiserLesson optimiser;  // scene/optimiser_frame.h; area: the error plot
+};
+
+// The lesson's numbers, without the layout.
+LessonDescription describeLesson(const Scene& scene);
+
+// The rotation the right view shows during a lesson (Rz(θ) for Rotation2D,
+// the normalised float quaternion for Drift); none outside a lesson.
+std::optional<glm::dmat3> lessonQuatRotation(const Scene& scene);
+
+// Fills frame.lesson and adapts the left view to the lesson (called last by
+// describeFrame): for Rotation2D the 3D items give way to the plane, for
+// Drift the sword takes the drifted matrix.
+void applyLesson(const Scene& scene, FrameDescription& frame);
+
+}  // namespace gimbal

@@ -1,0 +1,42 @@
+// lesson_view.h — the tour's lesson pictures and controls, drawn with ImGui
+// draw lists, so they look the same in the window and in headless images.
+//
+// - drawLessonOverlay: over the views (called by the overlay). Rotation in
+//   R²: the plane with its grid and axes, the vector v and its image R(θ)·v,
+//   the arc of θ and the 2×2 matrix with its numbers. Matrix drift: ‖RᵀR − I‖
+//   of the plain and the re-orthonormalised float matrix and |‖q‖ − 1| of the
+//   normalised float quaternion against the step, on a log scale.
+// - drawLessonControls: the lesson's rows of the control panel (θ; the
+//   number of products, the step and the round-off exaggeration).
+// - drawLessonState: one line on the read-only state panel (gimbal-render --ui).
+// - lessonPointerInput: in the window, dragging on the R² plane turns θ.
+// - drawTourBadge: "Step 3 / 10" in the window's top right corner.
+// The numbers come from scene/lesson_frame.h. No GL here.
+#pragma once
+
+#include "scene/frame.h"
+#include "ui/ui_context.h"
+
+#include <string>
+
+struct ImDrawList;
+
+namespace gimbal {
+
+// `bottom`: the lowest y the lesson's marks may use (the caption's top).
+void drawLessonOverlay(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float uiScale,
+                       float bottom);
+
+// Returns true when the scene was edited.
+bool drawLessonControls(Scene& scene, float uiScale, float labelWidth);
+
+void drawLessonState(const Scene& scene, const FrameDescription& frame, const UiFonts& fonts, float uiScale);
+
+// An invisible ImGui window over the R² plane that takes the pointer: a drag
+// sets θ to the angle from v to the pointer. Returns true when θ changed.
+bool lessonPointerInput(Scene& scene, const FrameDescription& frame, float uiScale);
+
+// `step` from 1 to `count`.
+void drawTourBadge(const FrameDescription& frame, const UiFonts& fonts, float uiScale, int step, int count);
+
+}  // namespace gimbal
