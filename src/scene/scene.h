@@ -55,6 +55,7 @@ enum class LessonKind {
     None,
     Rotation2D,  // rotation in R²: a 2D view of a vector, turned by θ, and its 2×2 matrix
     Drift,       // matrix drift: float matrices composed, ‖RᵀR − I‖ against the step
+    Optimiser,   // gradient descent over Euler angles against steps on the rotation itself
 };
 
 struct LessonState {
@@ -66,6 +67,12 @@ struct LessonState {
     // Drift: extra round-off per product, in float epsilons (0: float's own);
     // large values make the shear visible on the sword (DriftOptions).
     double driftRoundoffScale = 0.0;
+    // Optimiser: a preset of core/optimiser.h ("lock" or "harmless"), Gauss–
+    // Newton instead of gradient descent, and the iteration both views show
+    // (a run that has converged stays at its last one).
+    std::string optimiserPreset = "lock";
+    bool optimiserGaussNewton = false;
+    int optimiserIteration = 0;
 };
 
 struct Scene {

@@ -15,6 +15,8 @@
 
 #include "scene/scene_json.h"
 
+#include "core/optimiser.h"
+
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
@@ -253,6 +255,7 @@ constexpr NumberRule kVectorRule{-1e3, 1e3, "a number in [-1000, 1000]"};
 constexpr NumberRule kDriftStepsRule{1.0, 1e6, "a whole number in [1, 1000000]"};
 constexpr NumberRule kDriftStepRule{0.001, 180.0, "a number in [0.001, 180]"};
 constexpr NumberRule kRoundoffRule{0.0, 1e6, "a number in [0, 1e6]"};
+constexpr NumberRule kIterationRule{0.0, kOptimiserMaxIterations, "a whole number in [0, 10000]"};
 
 struct InterpolationName {
     PathInterpolation value;
@@ -273,7 +276,14 @@ constexpr LessonName kLessonNames[] = {
     {LessonKind::None, "none"},
     {LessonKind::Rotation2D, "rotation_2d"},
     {LessonKind::Drift, "drift"},
+    {LessonKind::Optimiser, "optimiser"},
 };
+
+struct MethodName {
+    bool value;  // LessonState::optimiserGaussNewton
+    const char* name;
+};
+constexpr MethodName kMethodNames[] = {{false, "gd"}, {true, "gn"}};
 
 template <typename Table, typename Value>
 const char* nameIn(const Table& table, Value value) {
@@ -540,15 +550,31 @@ private:
         if (!readObject(root, "", "lesson", object)) return false;
         if (object == nullptr) return true;
         warnUnknownKeys(*object, "lesson",
-                        {"kind", "angle_deg", "vector", "drift_steps", "drift_step_deg", "drift_roundoff_scale"});
+                        {"kind", "angle_deg", "vector", "drift_steps", "drift_step_deg", "drift_roundoff_scale",
+                         "optimiser_preset", "optimiser_method", "optimiser_iteration"});
         double steps = lesson.driftSteps;
+        double iteration = lesson.optimiserIteration;
         const bool ok = readChoice(*object, "lesson", "kind", kLessonNames, lesson.kind) &&
                         readNumber(*object, "lesson", "angle_deg", kAngleRule, lesson.angleDeg) &&
                         readVector2(*object, "lesson", "vector", lesson.vector) &&
                         readNumber(*object, "lesson", "drift_steps", kDriftStepsRule, steps) &&
                         readNumber(*object, "lesson", "drift_step_deg", kDriftStepRule, lesson.driftStepDeg) &&
-                        readNumber(*object, "lesson", "drift_roundoff_scale", kRoundoffRule, lesson.driftRoundoffScale);
+                        readNumber(*object, "lesson", "drift_roundoff_scale", kRoundoffRule, lesson.driftRoundoffScale) &&
+                        readString(*object, "lesson", "optimiser_preset", lesson.optimiserPreset) &&
+                        readChoice(*object, "lesson", "optimiser_method", kMethodNames, lesson.optimiserGaussNewton) &&
+                        readNumber(*object, "lesson", "optimiser_iteration", kIterationRule, iteration);
         if (!ok) return false;
+        if (findOptimiserPreset(lesson.optimiserPreset) == nullptr) {
+            std::string known;
+            for (const OptimiserPreset& preset : optimiserPresets())
+                known += std::string(known.empty() ? "" : ", ") + "\"" + preset.name + "\"";
+            return fail("lesson.optimiser_preset",
+                        "unknown preset " + quoted(std::string(lesson.optimiserPreset)) + " (expected one of " + known + ")");
+        }
+        if (iteration != std::floor(iteration))
+            return fail("lesson.optimiser_iteration", std::string("expected ") + kIterationRule.expected + ", got " +
+                                                          member(*object, "optimiser_iteration")->dump());
+        lesson.optimiserIteration = static_cast<int>(iteration);
         if (steps != std::floor(steps))
             return fail("lesson.drift_steps", std::string("expected ") + kDriftStepsRule.expected + ", got " +
                                                   member(*object, "drift_steps")->dump());
@@ -773,6 +799,9 @@ std::string sceneToJson(const Scene& scene) {
         lesson["drift_steps"] = scene.lesson.driftSteps;
         lesson["drift_step_deg"] = scene.lesson.driftStepDeg;
         lesson["drift_roundoff_scale"] = scene.lesson.driftRoundoffScale;
+        lesson["optimiser_preset"] = scene.lesson.optimiserPreset;
+        lesson["optimiser_method"] = nameIn(kMethodNames, scene.lesson.optimiserGaussNewton);
+        lesson["optimiser_iteration"] = scene.lesson.optimiserIteration;
         doc["lesson"] = std::move(lesson);
     }
 

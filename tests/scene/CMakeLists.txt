@@ -4,6 +4,8 @@
 # description (layout of views and panel, lock marks).
 add_executable(gimbal_scene_tests
   test_frame.cpp
+  test_optimiser_frame.cpp
+  test_path.cpp
   test_scene_assets.cpp
   test_scene_errors.cpp
   test_scene_files.cpp

@@ -71,6 +71,9 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.lesson.driftSteps, b.lesson.driftSteps);
     expectSameDouble("lesson.driftStepDeg", a.lesson.driftStepDeg, b.lesson.driftStepDeg);
     expectSameDouble("lesson.driftRoundoffScale", a.lesson.driftRoundoffScale, b.lesson.driftRoundoffScale);
+    EXPECT_EQ(a.lesson.optimiserPreset, b.lesson.optimiserPreset);
+    EXPECT_EQ(a.lesson.optimiserGaussNewton, b.lesson.optimiserGaussNewton);
+    EXPECT_EQ(a.lesson.optimiserIteration, b.lesson.optimiserIteration);
     EXPECT_EQ(a.model, b.model);
 }
 
@@ -107,6 +110,9 @@ inline Scene nonDefaultScene() {
     s.lesson.driftSteps = 123456;
     s.lesson.driftStepDeg = 0.001;
     s.lesson.driftRoundoffScale = 1e6;
+    s.lesson.optimiserPreset = "harmless";
+    s.lesson.optimiserGaussNewton = true;
+    s.lesson.optimiserIteration = 10000;
     s.model = "models/my sword (v2).glb";
     return s;
 }

@@ -169,9 +169,9 @@ TEST(SceneErrors, Path) {
 TEST(SceneErrors, Lesson) {
     EXPECT_EQ(errorOf(scene(R"("lesson": [])")), "s.json: lesson: expected an object, got an array of 0 elements");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"kind": "quiz"})")),
-              "s.json: lesson.kind: unknown value \"quiz\" (expected one of \"none\", \"rotation_2d\", \"drift\")");
+              "s.json: lesson.kind: unknown value \"quiz\" (expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\")");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"kind": 2})")),
-              "s.json: lesson.kind: expected one of \"none\", \"rotation_2d\", \"drift\", got 2");
+              "s.json: lesson.kind: expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", got 2");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [0, 0]})")),
               "s.json: lesson.vector: expected a non-zero vector, got [0, 0]");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [1, 2, 3]})")),
@@ -182,6 +182,14 @@ TEST(SceneErrors, Lesson) {
               "s.json: lesson.drift_steps: 0 is out of range: expected a whole number in [1, 1000000]");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"drift_roundoff_scale": -1})")),
               "s.json: lesson.drift_roundoff_scale: -1 is out of range: expected a number in [0, 1e6]");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"optimiser_preset": "cliff"})")),
+              "s.json: lesson.optimiser_preset: unknown preset \"cliff\" (expected one of \"lock\", \"harmless\")");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"optimiser_method": "adam"})")),
+              "s.json: lesson.optimiser_method: unknown value \"adam\" (expected one of \"gd\", \"gn\")");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"optimiser_iteration": 1.5})")),
+              "s.json: lesson.optimiser_iteration: expected a whole number in [0, 10000], got 1.5");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"optimiser_iteration": 10001})")),
+              "s.json: lesson.optimiser_iteration: 10001 is out of range: expected a whole number in [0, 10000]");
 }
 
 TEST(SceneErrors, StringsAndEnums) {

@@ -63,6 +63,9 @@ TEST(SceneRoundTrip, NonDefaultSceneReallyDiffersFromDefaultEverywhere) {
     EXPECT_NE(a.lesson.driftSteps, d.lesson.driftSteps);
     EXPECT_NE(a.lesson.driftStepDeg, d.lesson.driftStepDeg);
     EXPECT_NE(a.lesson.driftRoundoffScale, d.lesson.driftRoundoffScale);
+    EXPECT_NE(a.lesson.optimiserPreset, d.lesson.optimiserPreset);
+    EXPECT_NE(a.lesson.optimiserGaussNewton, d.lesson.optimiserGaussNewton);
+    EXPECT_NE(a.lesson.optimiserIteration, d.lesson.optimiserIteration);
     EXPECT_NE(a.model, d.model);
 }
 

@@ -1,0 +1,130 @@
+#include "scene/optimiser_frame.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <utility>
+
+#include "core/angles.h"
+#include "scene/frame.h"
+
+namespace gimbal {
+
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, fmt, a, b, c, d);
+    return buffer;
+}
+
+const IterationRecord& recordAt(const OptimiserRun& run, int iteration) {
+    return run.trace[static_cast<std::size_t>(std::clamp(iteration, 0, static_cast<int>(run.trace.size()) - 1))];
+}
+
+// The tip's path over iterations 0 … shown, thinned to the trail's pieces.
+std::vector<glm::vec3> tipPath(const OptimiserRun& run, int shown) {
+    std::vector<glm::vec3> points;
+    const int last = std::clamp(shown, 0, static_cast<int>(run.trace.size()) - 1);
+    const int pieces = std::min(last, kTrailSegments);
+    for (int k = 0; k <= pieces; ++k) {
+        const int iteration = pieces == 0 ? 0 : static_cast<int>(std::lround(static_cast<double>(k) * last / pieces));
+        points.emplace_back(run.trace[static_cast<std::size_t>(iteration)].swordTip);
+    }
+    return points;
+}
+
+std::vector<double> errorsOf(const OptimiserRun& run) {
+    std::vector<double> errors;
+    errors.reserve(run.trace.size());
+    for (const IterationRecord& record : run.trace) errors.push_back(record.errorRad);
+    return errors;
+}
+
+// Where the error plot goes: the lower part of the right view, whose sword
+// sits in the middle, above the caption.
+constexpr float kPlotTop = 0.52f;
+constexpr float kPlotBottom = 0.84f;
+
+}  // namespace
+
+const OptimiserProblem& optimiserProblem(const LessonState& lesson) {
+    const OptimiserPreset* preset = findOptimiserPreset(lesson.optimiserPreset);
+    return (preset != nullptr ? *preset : optimiserPresets().front()).problem;
+}
+
+const OptimiserComparison& optimiserRuns(const LessonState& lesson) {
+    // Deterministic and a few milliseconds each: kept per preset and method.
+    static std::map<std::pair<std::string, bool>, OptimiserComparison> runs;
+    const auto key = std::make_pair(lesson.optimiserPreset, lesson.optimiserGaussNewton);
+    auto found = runs.find(key);
+    if (found == runs.end()) {
+        OptimiserSettings settings;
+        settings.method = lesson.optimiserGaussNewton ? OptimiserMethod::GaussNewton : OptimiserMethod::GradientDescent;
+        found = runs.emplace(key, compareOptimisers(optimiserProblem(lesson), settings)).first;
+    }
+    return found->second;
+}
+
+glm::dvec3 optimiserEulerDeg(const LessonState& lesson) {
+    const glm::dvec3 rad = recordAt(optimiserRuns(lesson).euler, lesson.optimiserIteration).eulerAnglesRad;
+    return {radToDeg(rad.x), radToDeg(rad.y), radToDeg(rad.z)};
+}
+
+glm::dmat3 optimiserQuatRotation(const LessonState& lesson) {
+    return quatToMatrix(recordAt(optimiserRuns(lesson).tangent, lesson.optimiserIteration).quat);
+}
+
+OptimiserLesson describeOptimiserLesson(const LessonState& lesson) {
+    const OptimiserComparison& runs = optimiserRuns(lesson);
+    OptimiserLesson out;
+    out.preset = lesson.optimiserPreset;
+    out.gaussNewton = lesson.optimiserGaussNewton;
+    out.iteration = lesson.optimiserIteration;
+    out.eulerErrorRad = errorsOf(runs.euler);
+    out.tangentErrorRad = errorsOf(runs.tangent);
+    out.eulerConverged = runs.euler.converged;
+    out.tangentConverged = runs.tangent.converged;
+    out.eulerShown = std::min(lesson.optimiserIteration, runs.euler.iterations);
+    out.tangentShown = std::min(lesson.optimiserIteration, runs.tangent.iterations);
+    const IterationRecord& euler = recordAt(runs.euler, out.eulerShown);
+    out.singularValues = euler.singularValues;
+    out.conditionNumber = euler.conditionNumber;
+    return out;
+}
+
+void adaptOptimiser(const LessonState& state, const OptimiserLesson& lesson, FrameDescription& frame) {
+    const OptimiserComparison& runs = optimiserRuns(state);
+    const OptimiserProblem& problem = optimiserProblem(state);
+    const char* method = lesson.gaussNewton ? "Gauss–Newton" : "gradient descent";
+    const glm::vec3 target = glm::vec3(quatToMatrix(problem.target) * glm::dvec3(1.0, 0.0, 0.0));
+    const auto describe = [&](ViewDescription& view, const OptimiserRun& run, int shown, bool converged,
+                              const glm::vec4& color, const std::string& what) {
+        view.heading = what + " · " + method;
+        const double errorDeg = radToDeg(run.trace[static_cast<std::size_t>(shown)].errorRad);
+        view.readout.insert(view.readout.begin(),
+                            format("iteration %.0f of %.0f   error %.3g°", shown, run.iterations, errorDeg) +
+                                (converged && shown == run.iterations ? "   converged" : ""));
+        addTipTrail(tipPath(run, shown), color, "start", "", view);
+        glm::mat4 marker(0.035f);
+        marker[3] = glm::vec4(target, 1.0f);
+        view.items.push_back({MeshKind::Sphere, marker, color});
+        view.labels.push_back({target * 1.14f, "target", color});
+    };
+    describe(frame.euler, runs.euler, lesson.eulerShown, lesson.eulerConverged, eulerTrailColor(), "Euler angles " + problem.seq.name());
+    frame.euler.readout.insert(frame.euler.readout.begin() + 1,
+                               format("Jacobian σ = %.3f, %.3f, %.3f   condition %.3g", lesson.singularValues.x,
+                                      lesson.singularValues.y, lesson.singularValues.z, lesson.conditionNumber));
+    describe(frame.quat, runs.tangent, lesson.tangentShown, lesson.tangentConverged, rightTrailColor(),
+             "Steps on the rotation");
+
+    const glm::ivec4& vp = frame.quat.viewport;
+    const int top = static_cast<int>(std::round(kPlotTop * static_cast<float>(vp.w)));
+    const int bottom = static_cast<int>(std::round(kPlotBottom * static_cast<float>(vp.w)));
+    const int margin = std::max(8, vp.z / 40);
+    frame.lesson.area = {vp.x + margin, vp.y + top, vp.z - 2 * margin, bottom - top};
+    frame.quat.showAxesGizmo = false;  // its corner is under the plot
+}
+
+}  // namespace gimbal

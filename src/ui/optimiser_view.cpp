@@ -1,0 +1,139 @@
+#include "ui/optimiser_view.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+
+#include "core/angles.h"
+#include "core/optimiser.h"
+#include "scene/optimiser_frame.h"
+
+namespace gimbal {
+
+namespace {
+
+const ImU32 kText = IM_COL32(232, 236, 242, 255);
+const ImU32 kDimText = IM_COL32(170, 178, 192, 255);
+const ImU32 kBox = IM_COL32(10, 12, 18, 170);
+const ImU32 kGrid = IM_COL32(255, 255, 255, 26);
+// Errors below the runs' tolerance are drawn on the floor of the scale.
+constexpr double kFloorRad = 1e-9;
+
+ImU32 toColor(const glm::vec4& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
+
+}  // namespace
+
+void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float s) {
+    const OptimiserLesson& lesson = frame.lesson.optimiser;
+    const glm::ivec4& area = frame.lesson.area;
+    if (frame.lesson.kind != LessonKind::Optimiser || area.z < 60 || area.w < 40) return;
+    const ImVec2 boxMin(static_cast<float>(area.x), static_cast<float>(area.y));
+    const ImVec2 boxMax(static_cast<float>(area.x + area.z), static_cast<float>(area.y + area.w));
+    list->AddRectFilled(boxMin, boxMax, kBox, 4.0f * s);
+
+    const float size = 14.0f * s;
+    const float pad = 6.0f * s;
+    // The title, then which curve is which, in the colours of the tip paths.
+    ImVec2 at(boxMin.x + pad, boxMin.y + pad);
+    const auto words = [&](const char* text, ImU32 color) {
+        list->AddText(fonts.body, size, at, color, text);
+        at.x += fonts.body->CalcTextSizeA(size, FLT_MAX, 0.0f, text).x;
+    };
+    words("error against iteration (log)    ", kText);
+    words("— Euler angles    ", toColor(eulerTrailColor()));
+    words("— on the rotation", toColor(rightTrailColor()));
+    const float left = boxMin.x + pad + fonts.mono->CalcTextSizeA(size, FLT_MAX, 0.0f, "1e-9").x + pad;
+    const ImVec2 plotMin(left, boxMin.y + 2.0f * pad + size);
+    const ImVec2 plotMax(boxMax.x - pad, boxMax.y - 2.0f * pad - size);
+    if (plotMax.x - plotMin.x < 20.0f || plotMax.y - plotMin.y < 20.0f) return;
+
+    const std::size_t last = std::max(lesson.eulerErrorRad.size(), lesson.tangentErrorRad.size());
+    const double iterations = static_cast<double>(std::max<std::size_t>(last, 2) - 1);
+    double top = 1e-9;
+    for (double e : lesson.eulerErrorRad) top = std::max(top, e);
+    for (double e : lesson.tangentErrorRad) top = std::max(top, e);
+    const double topLog = std::ceil(std::log10(top));
+    const double floorLog = std::log10(kFloorRad);
+    const auto xOf = [&](double k) { return plotMin.x + static_cast<float>(k / iterations) * (plotMax.x - plotMin.x); };
+    const auto yOf = [&](double e) {
+        const double l = std::log10(std::max(e, kFloorRad));
+        return plotMax.y - static_cast<float>((l - floorLog) / (topLog - floorLog)) * (plotMax.y - plotMin.y);
+    };
+    char label[32];
+    for (double decade = floorLog; decade <= topLog; decade += 3.0) {
+        const float y = yOf(std::pow(10.0, decade));
+        list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), kGrid, 1.0f);
+        std::snprintf(label, sizeof label, "1e%.0f", decade);
+        list->AddText(fonts.mono, size, ImVec2(boxMin.x + pad, y - 0.5f * size), kDimText, label);
+    }
+    const auto curve = [&](const std::vector<double>& errors, const glm::vec4& color) {
+        for (std::size_t k = 1; k < errors.size(); ++k)
+            list->AddLine(ImVec2(xOf(static_cast<double>(k - 1)), yOf(errors[k - 1])),
+                          ImVec2(xOf(static_cast<double>(k)), yOf(errors[k])), toColor(color), 2.0f * s);
+    };
+    curve(lesson.tangentErrorRad, rightTrailColor());
+    curve(lesson.eulerErrorRad, eulerTrailColor());
+    const float shown = xOf(static_cast<double>(std::min<std::size_t>(static_cast<std::size_t>(lesson.iteration), last - 1)));
+    list->AddLine(ImVec2(shown, plotMin.y), ImVec2(shown, plotMax.y), IM_COL32(255, 255, 255, 150), 1.5f * s);
+
+    char footer[160];
+    std::snprintf(footer, sizeof footer, "Euler %zu, rotation %zu iterations (of %.0f)", lesson.eulerErrorRad.size() - 1,
+                  lesson.tangentErrorRad.size() - 1, iterations);
+    list->AddText(fonts.mono, size, ImVec2(plotMin.x, plotMax.y + pad), kDimText, footer);
+}
+
+bool drawOptimiserControls(Scene& scene, float labelWidth) {
+    LessonState& lesson = scene.lesson;
+    bool edited = false;
+    const auto label = [&](const char* name) {
+        ImGui::AlignTextToFramePadding();
+        ImGui::TextUnformatted(name);
+        ImGui::SameLine(labelWidth);
+    };
+    label("target");
+    for (const OptimiserPreset& preset : optimiserPresets()) {
+        if (ImGui::RadioButton(preset.name, lesson.optimiserPreset == preset.name)) {
+            lesson.optimiserPreset = preset.name;
+            edited = true;
+        }
+        ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    label("method");
+    if (ImGui::RadioButton("gradient descent", !lesson.optimiserGaussNewton)) {
+        lesson.optimiserGaussNewton = false;
+        edited = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Gauss–Newton", lesson.optimiserGaussNewton)) {
+        lesson.optimiserGaussNewton = true;
+        edited = true;
+    }
+    const OptimiserComparison& runs = optimiserRuns(lesson);
+    const int last = std::max(runs.euler.iterations, runs.tangent.iterations);
+    label("iteration");
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    int iteration = std::min(lesson.optimiserIteration, last);
+    const int first = 0;
+    if (ImGui::SliderScalar("##iteration", ImGuiDataType_S32, &iteration, &first, &last, "%d",
+                            ImGuiSliderFlags_AlwaysClamp)) {
+        lesson.optimiserIteration = iteration;
+        edited = true;
+    }
+    return edited;
+}
+
+std::string optimiserStateLine(const FrameDescription& frame) {
+    const OptimiserLesson& lesson = frame.lesson.optimiser;
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "Lesson: optimiser, preset %s, %s: Euler %zu iterations, rotation %zu; Jacobian σ_min %.3g",
+                  lesson.preset.c_str(), lesson.gaussNewton ? "Gauss–Newton" : "gradient descent",
+                  lesson.eulerErrorRad.size() - 1, lesson.tangentErrorRad.size() - 1, lesson.singularValues.z);
+    return line;
+}
+
+}  // namespace gimbal

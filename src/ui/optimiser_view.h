@@ -1,0 +1,28 @@
+// optimiser_view.h — the optimiser lab's plot and controls (LessonKind::
+// Optimiser, scene/optimiser_frame.h), drawn with ImGui.
+//
+// - drawOptimiserPlot: over the views, in frame.lesson.area: the error of
+//   both optimisers against the iteration on a log scale, the iteration
+//   shown marked, each curve ending where its run stopped.
+// - drawOptimiserControls: the preset, the method and the iteration shown.
+// - optimiserStateLine: one line for the read-only state panel.
+// No GL here.
+#pragma once
+
+#include "scene/frame.h"
+#include "ui/ui_context.h"
+
+#include <string>
+
+struct ImDrawList;
+
+namespace gimbal {
+
+void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float uiScale);
+
+// Returns true when the scene was edited.
+bool drawOptimiserControls(Scene& scene, float labelWidth);
+
+std::string optimiserStateLine(const FrameDescription& frame);
+
+}  // namespace gimbal
