@@ -811,6 +811,24 @@ void LectureWindow::execute(const Command& command) {
             break;
         }
         case CommandKind::TourStep: showTourStep(command.count); break;
+        case CommandKind::FollowPath: followPath(scene_, command.count != 0); break;
+        case CommandKind::SetKeyframe:
+            (command.slider == 0 ? scene_.path.keyADeg : scene_.path.keyBDeg) = {command.x, command.y, command.value};
+            break;
+        case CommandKind::CaptureKeyframe:
+            captureKeyframe(scene_, command.slider == 0 ? Keyframe::A : Keyframe::B);
+            break;
+        case CommandKind::SetPathT: scene_.path.t = std::clamp(command.value, 0.0, 1.0); break;
+        case CommandKind::PlayPath:
+            if (command.count != 0) followPath(scene_, true);
+            scene_.path.playing = command.count != 0;
+            break;
+        case CommandKind::SetInterpolation:
+            scene_.path.interpolation = command.text == "nlerp"         ? PathInterpolation::Nlerp
+                                        : command.text == "lerp"        ? PathInterpolation::QuatLerp
+                                        : command.text == "matrix_lerp" ? PathInterpolation::MatrixLerp
+                                                                        : PathInterpolation::Slerp;
+            break;
         case CommandKind::Open:
             if (!command.paths.empty()) {
                 openFile(command.paths[0]);

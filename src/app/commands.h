@@ -28,6 +28,12 @@ enum class CommandKind {
     NextStep,         // the tour's next / previous step (starts the tour when off)
     PreviousStep,
     TourStep,         // count: a tour step by index from 0
+    FollowPath,       // count: 1 on, 0 off (scene_edit.h followPath)
+    SetKeyframe,      // slider: 0 for A, 1 for B; x, y, value: its three angles (degrees)
+    CaptureKeyframe,  // slider: 0 for A, 1 for B; takes the current orientation
+    SetPathT,         // value: t in [0, 1]
+    PlayPath,         // count: 1 play, 0 pause
+    SetInterpolation, // text: "slerp", "nlerp", "lerp" or "matrix_lerp"
     Open,             // paths[0]: a scene (.json) or a model (.glb, .gltf)
     Drop,             // paths: files dropped on the window
     Save,             // paths[0]

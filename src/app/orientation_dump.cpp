@@ -80,6 +80,14 @@ std::string OrientationDump::toJson() const {
         s["title"] = scene.title;
         s["model"] = step.model;
         s["path_enabled"] = scene.path.enabled;
+        s["path"] = {{"a_deg", {scene.path.keyADeg.x, scene.path.keyADeg.y, scene.path.keyADeg.z}},
+                     {"b_deg", {scene.path.keyBDeg.x, scene.path.keyBDeg.y, scene.path.keyBDeg.z}},
+                     {"t", scene.path.t},
+                     {"playing", scene.path.playing},
+                     {"interpolation", scene.path.interpolation == PathInterpolation::Nlerp        ? "nlerp"
+                                       : scene.path.interpolation == PathInterpolation::QuatLerp   ? "lerp"
+                                       : scene.path.interpolation == PathInterpolation::MatrixLerp ? "matrix_lerp"
+                                                                                                   : "slerp"}};
         s["message"] = step.message;
         s["message_kind"] = step.messageKind;
         s["error_banner_drawn"] = step.errorBannerDrawn;

@@ -11,6 +11,7 @@
 //                "turn": {"axis": [x, y, z], "deg": θ}},
 //      "quat": { the same, for the right view },
 //      "camera": {...}, "model": "", "path_enabled": false,
+//      "path": {"a_deg": [...], "b_deg": [...], "t": 0, "playing": false, "interpolation": "slerp"},
 //      "message": "", "message_kind": "none" | "note" | "error",
 //      "error_banner_drawn": false, "jump_highlight_drawn": false,
 //      "help_drawn": false, "panel_shown": true, "caption_shown": true,

@@ -63,6 +63,55 @@ std::string resolve(const std::string& path, const std::string& folder) {
     return (std::filesystem::path(folder) / p).string();
 }
 
+// "path follow on|off", "path a|b A1 A2 A3", "path capture a|b",
+// "path t T", "path play|pause", "path interpolation NAME".
+std::string parsePath(const std::vector<std::string>& w, Command& c) {
+    const std::string usage =
+        "path takes follow on|off, a|b and three angles, capture a|b, t and a value, play, pause, or "
+        "interpolation slerp|nlerp|lerp|matrix_lerp";
+    if (w.size() < 2) return usage;
+    const std::string& what = w[1];
+    const auto keyframe = [&](const std::string& name) { return name == "a" || name == "A" ? 0 : name == "b" || name == "B" ? 1 : -1; };
+    if (what == "follow" && w.size() == 3 && (w[2] == "on" || w[2] == "off")) {
+        c.kind = CommandKind::FollowPath;
+        c.count = w[2] == "on" ? 1 : 0;
+        return "";
+    }
+    if (w.size() == 5 && keyframe(what) >= 0) {
+        c.kind = CommandKind::SetKeyframe;
+        c.slider = keyframe(what);
+        double* out[3] = {&c.x, &c.y, &c.value};
+        for (int i = 0; i < 3; ++i)
+            if (!parseNumber(w[static_cast<std::size_t>(i) + 2], *out[i]))
+                return "expected a number within ±1e6, got \"" + w[static_cast<std::size_t>(i) + 2] + "\"";
+        return "";
+    }
+    if (what == "capture" && w.size() == 3 && keyframe(w[2]) >= 0) {
+        c.kind = CommandKind::CaptureKeyframe;
+        c.slider = keyframe(w[2]);
+        return "";
+    }
+    if (what == "t" && w.size() == 3) {
+        if (!parseNumber(w[2], c.value) || c.value < 0.0 || c.value > 1.0)
+            return "path t: expected a number in [0, 1], got \"" + w[2] + "\"";
+        c.kind = CommandKind::SetPathT;
+        return "";
+    }
+    if ((what == "play" || what == "pause") && w.size() == 2) {
+        c.kind = CommandKind::PlayPath;
+        c.count = what == "play" ? 1 : 0;
+        return "";
+    }
+    if (what == "interpolation" && w.size() == 3) {
+        if (w[2] != "slerp" && w[2] != "nlerp" && w[2] != "lerp" && w[2] != "matrix_lerp")
+            return "path interpolation: expected slerp, nlerp, lerp or matrix_lerp, got \"" + w[2] + "\"";
+        c.kind = CommandKind::SetInterpolation;
+        c.text = w[2];
+        return "";
+    }
+    return usage;
+}
+
 // One line to one command; an empty message means success.
 std::string parseLine(const std::vector<std::string>& w, const std::string& folder, Command& c) {
     const std::string& verb = w[0];
@@ -154,6 +203,7 @@ std::string parseLine(const std::vector<std::string>& w, const std::string& fold
         c.kind = CommandKind::Zoom;
         return number(1, c.value);
     }
+    if (verb == "path") return parsePath(w, c);
     if (verb == "key") {
         if (!(error = needArgs(1)).empty()) return error;
         c.kind = CommandKind::Key;

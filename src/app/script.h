@@ -8,6 +8,10 @@
 //   axes body              the quaternion side turns about world or body axes
 //   sync | reset           quaternion side ← Euler side | both to the identity
 //   preset lock_xyz        by file name, or by number from 1 as in the panel
+//   path follow on|off     follow the path between keyframes A and B, or not
+//   path a 0 45 90         keyframe A (or b: B) as three Euler angles
+//   path capture a         keyframe A (or b) ← the current orientation
+//   path t 0.5 | path play | path pause | path interpolation nlerp
 //   open FILE | drop FILE... | save FILE
 //   camera YAW PITCH DISTANCE | orbit DX DY | zoom STEPS | reset-camera
 //   key F1                 a shortcut, as if pressed (names as in the help)

@@ -138,6 +138,42 @@ quit
     EXPECT_EQ(c[18].kind, CommandKind::Quit);
 }
 
+TEST(Script, PathCommands) {
+    const auto parsed = parseScript("path follow on\npath a 1 2 3\npath B -4 5.5 6\npath capture b\npath t 0.25\n"
+                                    "path play\npath pause\npath interpolation matrix_lerp\npath follow off\n",
+                                    "p.txt", "");
+    ASSERT_TRUE(parsed.ok()) << parsed.error();
+    const std::vector<Command>& c = parsed.value();
+    ASSERT_EQ(c.size(), 9u);
+    EXPECT_EQ(c[0].kind, CommandKind::FollowPath);
+    EXPECT_EQ(c[0].count, 1);
+    EXPECT_EQ(c[1].kind, CommandKind::SetKeyframe);
+    EXPECT_EQ(c[1].slider, 0);
+    EXPECT_EQ(glm::dvec3(c[1].x, c[1].y, c[1].value), glm::dvec3(1, 2, 3));
+    EXPECT_EQ(c[2].slider, 1);
+    EXPECT_EQ(glm::dvec3(c[2].x, c[2].y, c[2].value), glm::dvec3(-4, 5.5, 6));
+    EXPECT_EQ(c[3].kind, CommandKind::CaptureKeyframe);
+    EXPECT_EQ(c[3].slider, 1);
+    EXPECT_EQ(c[4].kind, CommandKind::SetPathT);
+    EXPECT_EQ(c[4].value, 0.25);
+    EXPECT_EQ(c[5].kind, CommandKind::PlayPath);
+    EXPECT_EQ(c[5].count, 1);
+    EXPECT_EQ(c[6].count, 0);
+    EXPECT_EQ(c[7].kind, CommandKind::SetInterpolation);
+    EXPECT_EQ(c[7].text, "matrix_lerp");
+    EXPECT_EQ(c[8].count, 0);
+    const std::string usage =
+        "path takes follow on|off, a|b and three angles, capture a|b, t and a value, play, pause, or "
+        "interpolation slerp|nlerp|lerp|matrix_lerp";
+    EXPECT_EQ(parseScript("path\n", "p.txt", "").error(), "p.txt:1: " + usage);
+    EXPECT_EQ(parseScript("path a 1 2\n", "p.txt", "").error(), "p.txt:1: " + usage);
+    EXPECT_EQ(parseScript("path c 1 2 3\n", "p.txt", "").error(), "p.txt:1: " + usage);
+    EXPECT_EQ(parseScript("path t 1.5\n", "p.txt", "").error(), "p.txt:1: path t: expected a number in [0, 1], got \"1.5\"");
+    EXPECT_EQ(parseScript("path a 1 x 3\n", "p.txt", "").error(), "p.txt:1: expected a number within ±1e6, got \"x\"");
+    EXPECT_EQ(parseScript("path interpolation cubic\n", "p.txt", "").error(),
+              "p.txt:1: path interpolation: expected slerp, nlerp, lerp or matrix_lerp, got \"cubic\"");
+}
+
 TEST(Script, ErrorsNameTheLine) {
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"set beta 90\nfly away\n", "m.txt:2: unknown command \"fly\""},

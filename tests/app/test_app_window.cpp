@@ -253,6 +253,42 @@ TEST_F(AppWindow, AtTheLockAlphaAndGammaTurnTheLeftSwordAboutOneAxisButNotTheRig
     EXPECT_EQ(alpha["history_jump"], false);
 }
 
+TEST_F(AppWindow, APathIsBuiltFromKeyframesAndFollowedInBothViews) {
+    REQUIRE_XVFB();
+    const json steps = runScript(scenePath("identity.json"),
+                                 "set alpha 30\n"
+                                 "path follow on\n"       // A = B = the sliders' angles: nothing jumps
+                                 "path b 90 45 90\n"
+                                 "path t 0.5\n"
+                                 "path capture a\n"       // A ← the Euler-LERP point at t = 0.5
+                                 "path interpolation matrix_lerp\n"
+                                 "path follow off\n");
+    ASSERT_EQ(steps.size(), 8u);
+    const auto angles = [](const json& a) { return glm::dvec3(a[0].get<double>(), a[1].get<double>(), a[2].get<double>()); };
+    const json& on = steps[2];
+    EXPECT_EQ(on["path_enabled"], true);
+    EXPECT_EQ(angles(on["path"]["a_deg"]), glm::dvec3(30, 0, 0));
+    EXPECT_EQ(angles(on["path"]["b_deg"]), glm::dvec3(30, 0, 0));
+    EXPECT_EQ(on["euler"]["matrix"], steps[1]["euler"]["matrix"]);
+    // Halfway from (30, 0, 0) to (90, 45, 90): the left view shows (60, 22.5, 45).
+    const json& half = steps[4];
+    EXPECT_EQ(half["path"]["t"], 0.5);
+    const glm::dvec3 extracted = angles(half["euler"]["extracted_deg"]);
+    EXPECT_NEAR(extracted.x, 60.0, 1e-9);
+    EXPECT_NEAR(extracted.y, 22.5, 1e-9);
+    EXPECT_NEAR(extracted.z, 45.0, 1e-9);
+    const glm::dvec3 captured = angles(steps[5]["path"]["a_deg"]);
+    EXPECT_NEAR(captured.x, 60.0, 1e-12);
+    EXPECT_NEAR(captured.y, 22.5, 1e-12);
+    EXPECT_NEAR(captured.z, 45.0, 1e-12);
+    // Matrix LERP on the right: not a rotation halfway between A and B.
+    EXPECT_EQ(steps[6]["path"]["interpolation"], "matrix_lerp");
+    EXPECT_EQ(steps[6]["quat"]["not_a_rotation"], true);
+    // Off again: the sliders' orientation is back on the left.
+    EXPECT_EQ(steps[7]["path_enabled"], false);
+    EXPECT_EQ(steps[7]["euler"]["matrix"], steps[1]["euler"]["matrix"]);
+}
+
 TEST_F(AppWindow, BodyAxesTurnTheRightSwordAboutItsOwnAxes) {
     REQUIRE_XVFB();
     const json steps = runScript(scenePath("identity.json"), "set beta 90\naxes body\nmove gamma 10\nmove alpha 10\n");
