@@ -1,5 +1,7 @@
 #include "ui/lesson_view.h"
 
+#include "ui/im_color.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -32,7 +34,6 @@ const ImU32 kQuat = IM_COL32(120, 230, 120, 255);
 // exactly 1) are drawn on it.
 constexpr double kPlotFloor = 1e-9;
 
-ImU32 toColor(const glm::vec4& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
 
 void text(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const char* s) {
     list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), kShadow, s);
@@ -141,8 +142,8 @@ void drawRotation2D(ImDrawList* list, const FrameDescription& frame, const UiFon
         list->AddLine(ImVec2(c.x - d, c.y - r), ImVec2(c.x - d, c.y + r), kGrid, 1.0f);
         list->AddLine(ImVec2(c.x + d, c.y - r), ImVec2(c.x + d, c.y + r), kGrid, 1.0f);
     }
-    const ImU32 xColor = toColor(axisColor(Axis::X));
-    const ImU32 yColor = toColor(axisColor(Axis::Y));
+    const ImU32 xColor = imColor(axisColor(Axis::X));
+    const ImU32 yColor = imColor(axisColor(Axis::Y));
     arrow(list, ImVec2(c.x - r, c.y), ImVec2(c.x + r, c.y), xColor, 2.0f * s, 10.0f * s);
     arrow(list, ImVec2(c.x, c.y + r), ImVec2(c.x, c.y - r), yColor, 2.0f * s, 10.0f * s);
     text(list, fonts.body, 16.0f * s, ImVec2(c.x + r - 14.0f * s, c.y + 4.0f * s), xColor, "x");

@@ -1,5 +1,7 @@
 #include "ui/optimiser_view.h"
 
+#include "ui/im_color.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -22,7 +24,6 @@ const ImU32 kGrid = IM_COL32(255, 255, 255, 26);
 // Errors below the runs' tolerance are drawn on the floor of the scale.
 constexpr double kFloorRad = 1e-9;
 
-ImU32 toColor(const glm::vec4& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
 
 }  // namespace
 
@@ -43,8 +44,8 @@ void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const Ui
         at.x += fonts.body->CalcTextSizeA(size, FLT_MAX, 0.0f, text).x;
     };
     words("error against iteration (log)    ", kText);
-    words("— Euler angles    ", toColor(eulerTrailColor()));
-    words("— on the rotation", toColor(rightTrailColor()));
+    words("— Euler angles    ", imColor(eulerTrailColor()));
+    words("— on the rotation", imColor(rightTrailColor()));
     const float left = boxMin.x + pad + fonts.mono->CalcTextSizeA(size, FLT_MAX, 0.0f, "1e-9").x + pad;
     const ImVec2 plotMin(left, boxMin.y + 2.0f * pad + size);
     const ImVec2 plotMax(boxMax.x - pad, boxMax.y - 2.0f * pad - size);
@@ -72,7 +73,7 @@ void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const Ui
     const auto curve = [&](const std::vector<double>& errors, const glm::vec4& color) {
         for (std::size_t k = 1; k < errors.size(); ++k)
             list->AddLine(ImVec2(xOf(static_cast<double>(k - 1)), yOf(errors[k - 1])),
-                          ImVec2(xOf(static_cast<double>(k)), yOf(errors[k])), toColor(color), 2.0f * s);
+                          ImVec2(xOf(static_cast<double>(k)), yOf(errors[k])), imColor(color), 2.0f * s);
     };
     curve(lesson.tangentErrorRad, rightTrailColor());
     curve(lesson.eulerErrorRad, eulerTrailColor());

@@ -1,5 +1,7 @@
 #include "ui/overlay.h"
 
+#include "ui/im_color.h"
+
 #include "ui/lesson_view.h"
 
 #include <imgui.h>
@@ -16,9 +18,6 @@ namespace gimbal {
 
 namespace {
 
-ImU32 toColor(const glm::vec4& c, float alpha = 1.0f) {
-    return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha));
-}
 
 const ImU32 kText = IM_COL32(232, 236, 242, 255);
 const ImU32 kDimText = IM_COL32(170, 178, 192, 255);
@@ -53,7 +52,7 @@ void drawAxesGizmo(ImDrawList* list, const ViewDescription& view, const UiFonts&
     for (int axis : order) {
         const glm::vec3 d = rotation * glm::vec3(axis == 0, axis == 1, axis == 2);
         const ImVec2 tip(origin.x + d.x * 30.0f * s, origin.y - d.y * 30.0f * s);
-        const ImU32 color = toColor(axisColor(static_cast<Axis>(axis)));
+        const ImU32 color = imColor(axisColor(static_cast<Axis>(axis)));
         list->AddLine(origin, tip, color, 3.0f * s);
         text(list, fonts.body, 15.0f * s, ImVec2(tip.x + d.x * 6.0f * s - 4.0f * s, tip.y - d.y * 6.0f * s - 8.0f * s),
              color, names[axis]);
@@ -120,9 +119,9 @@ void drawLockMeter(ImDrawList* list, const ViewDescription& view, const UiFonts&
 
     text(list, fonts.body, kMeterTextSize * s, ImVec2(topLeft.x, topLeft.y - 21.0f * s), kDimText, "lock meter");
     list->AddRectFilled(topLeft, ImVec2(right, topLeft.y + height), IM_COL32(255, 255, 255, 40), 3.0f * s);
-    list->AddRectFilled(topLeft, ImVec2(topLeft.x + width * fill, topLeft.y + height), toColor(color), 3.0f * s);
+    list->AddRectFilled(topLeft, ImVec2(topLeft.x + width * fill, topLeft.y + height), imColor(color), 3.0f * s);
     text(list, fonts.body, kMeterTextSize * s, ImVec2(topLeft.x, topLeft.y + height + 3.0f * s),
-         view.atLock ? toColor(locked) : kText, meterStatus(view));
+         view.atLock ? imColor(locked) : kText, meterStatus(view));
 }
 
 // Moves a label of `size` at `at` the shortest way out of `box` (grown by
@@ -195,12 +194,12 @@ void drawView(ImDrawList* list, const ViewDescription& view, const UiFonts& font
         for (int round = 0; round < 3; ++round)
             for (const Taken& box : taken) at = clearOf(at, size, box.min, box.max, box.gap, left, right, top, lowest);
         taken.push_back({at, ImVec2(at.x + size.x, at.y + size.y), 0.0f});
-        text(list, fonts.body, 16.0f * s, at, toColor(label.color), label.text);
+        text(list, fonts.body, 16.0f * s, at, imColor(label.color), label.text);
     }
     if (view.showLockMeter) drawLockMeter(list, view, fonts, s, meter);
     if (!view.lockSentence.empty()) {
         text(list, fonts.body, 17.0f * s, sentenceAt,
-             toColor(view.atLock ? glm::vec4(1.0f, 0.55f, 0.35f, 1.0f) : warningColor()), view.lockSentence,
+             imColor(view.atLock ? glm::vec4(1.0f, 0.55f, 0.35f, 1.0f) : warningColor()), view.lockSentence,
              sentenceWrap);
     }
     if (view.showAxesGizmo) drawAxesGizmo(list, view, fonts, s, bottom);

@@ -1,5 +1,7 @@
 #include "ui/path_panel.h"
 
+#include "ui/im_color.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -24,7 +26,6 @@ constexpr double kKeyMinDeg = -180.0;
 constexpr double kKeyMaxDeg = 180.0;
 const ImVec4 kDimText(0.67f, 0.70f, 0.76f, 1.0f);
 
-ImU32 colorOf(const glm::vec4& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a)); }
 
 // The plot and totals depend on the keyframes, the sequence and the
 // interpolation only: worked out again when one of them changes, not while
@@ -100,9 +101,9 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
     ImGui::PushFont(fonts.heading);
     ImGui::TextUnformatted("Angular speed along t");
     ImGui::PopFont();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colorOf(eulerTrailColor())), "— Euler-LERP");
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(eulerTrailColor())), "— Euler-LERP");
     ImGui::SameLine();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(colorOf(rightTrailColor())), "  — %s", right);
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(rightTrailColor())), "  — %s", right);
 
     double top = 1.0;
     for (const PathSample& sample : m.samples) top = std::max({top, sample.eulerSpeedDeg, sample.rightSpeedDeg});
@@ -130,8 +131,8 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
                           ImVec2(xOf(b.t), yOf(rightView ? b.rightSpeedDeg : b.eulerSpeedDeg)), color, 2.0f * s);
         }
     };
-    curve(false, colorOf(eulerTrailColor()));
-    curve(true, colorOf(rightTrailColor()));
+    curve(false, imColor(eulerTrailColor()));
+    curve(true, imColor(rightTrailColor()));
     list->AddLine(ImVec2(xOf(scene.path.t), topLeft.y), ImVec2(xOf(scene.path.t), bottomRight.y),
                   IM_COL32(255, 255, 255, 170), 1.5f * s);
 
