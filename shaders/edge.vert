@@ -22,19 +22,19 @@ uniform mat4 uProjection;
 uniform vec2 uViewportSize;   // pixels
 uniform float uWidth;         // strip width, pixels
 
-out vec3 vNormalView;
-out vec2 vTexcoord;
+out vec4 vColor;                    // the surface's shading (shading.glsl)
 noperspective out float vOutward;   // pixels from the edge
+
+vec4 shadeSurface(vec3 normalView, vec2 texcoord);
 
 void main() {
     mat4 modelViewProjection = uProjection * uView * uModel;
     vec4 here = modelViewProjection * vec4(aPosition, 1.0);
     vec4 there = modelViewProjection * vec4(aOther, 1.0);
     vec4 inside = modelViewProjection * vec4(aInside, 1.0);
-    vTexcoord = aTexcoord;
     vOutward = aOutward * uWidth;
-    vNormalView = mat3(uView) * (uNormalMatrix * aNormal);
     if (min(here.w, min(there.w, inside.w)) < 1e-4) {
+        vColor = vec4(0.0);
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // at or behind the eye: clipped away
         return;
     }
@@ -47,7 +47,8 @@ void main() {
     float insideDistance = dot(across, inside.xy / inside.w * halfSize - p);  // signed, pixels
     if (insideDistance > 0.0) across = -across;
     vec3 insideNormal = mat3(uView) * (uNormalMatrix * aInsideNormal);
-    vNormalView = mix(vNormalView, insideNormal, min(0.5 / max(abs(insideDistance), 1e-3), 1.0));
+    vec3 normalView = mix(mat3(uView) * (uNormalMatrix * aNormal), insideNormal, min(0.5 / max(abs(insideDistance), 1e-3), 1.0));
+    vColor = shadeSurface(normalView, aTexcoord);
     p += uWidth * (aOutward * across + 0.5 * along);
     gl_Position = vec4(p / halfSize * here.w, here.z, here.w);
 }

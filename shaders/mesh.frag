@@ -1,5 +1,5 @@
 #version 330 core
-// Meshes of the picture: the lit surface of shading.frag.
+// Meshes of the picture: the lit surface of shading.glsl.
 in vec3 vNormalView;
 in vec2 vTexcoord;
 

@@ -30,7 +30,7 @@ done
 echo "one 1280x720 render to PNG, whole process, best of 5: ${best} ms"
 
 for size in 1280x720 1920x1080; do
-  for aa in fxaa none msaa; do
+  for aa in edges fxaa none msaa; do
     for ui in "" "--ui"; do
       "$render" "$scene" --bench "$frames" --size "$size" --aa "$aa" $ui
     done

@@ -345,6 +345,7 @@ private:
             }
             material.metallic = unit(pbr.metallicFactor);
             material.roughness = unit(pbr.roughnessFactor);
+            material.doubleSided = source.doubleSided;
             if (used[m] && pbr.baseColorTexture.index >= 0) {
                 if (auto e = attachTexture(m, pbr.baseColorTexture, material); !e.empty()) return e;
             }

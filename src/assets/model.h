@@ -31,6 +31,7 @@ struct Material {
     int baseColorTexture = -1;  // index into Model::textures, −1 for none
     float metallic = 0.0f;
     float roughness = 0.5f;
+    bool doubleSided = false;   // glTF: when false, back faces are not drawn
 };
 
 // One indexed triangle list in model space (node transforms applied).

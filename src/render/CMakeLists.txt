@@ -26,6 +26,7 @@ target_include_directories(gimbal_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gimbal_render PUBLIC gimbal_glad gimbal_ui gimbal_assets gimbal_scene PNG::PNG)
 gimbal_warnings(gimbal_render)
 
-file(GLOB GIMBAL_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+file(GLOB GIMBAL_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
+  ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 gimbal_embed_files(gimbal_render FUNCTION shaderFile FILES ${GIMBAL_SHADERS})
 gimbal_embed_files(gimbal_render FUNCTION builtinAsset FILES ${PROJECT_SOURCE_DIR}/assets/sword.glb)

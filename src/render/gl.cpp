@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace gimbal {
@@ -110,17 +111,18 @@ GlObject GlObject::texture() { return generated(Kind::Texture, glGenTextures); }
 GlObject GlObject::framebuffer() { return generated(Kind::Framebuffer, glGenFramebuffers); }
 GlObject GlObject::renderbuffer() { return generated(Kind::Renderbuffer, glGenRenderbuffers); }
 
-Result<GlObject> buildProgram(const char* vertexFile, std::initializer_list<const char*> fragmentFiles) {
+Result<GlObject> buildProgram(std::initializer_list<const char*> vertexFiles,
+                              std::initializer_list<const char*> fragmentFiles) {
     std::vector<GlObject> shaders;
-    std::string names = vertexFile;
-    auto vertex = compileShader(GL_VERTEX_SHADER, vertexFile);
-    if (!vertex) return Result<GlObject>::failure(vertex.error());
-    shaders.push_back(vertex.take());
-    for (const char* file : fragmentFiles) {
-        auto fragment = compileShader(GL_FRAGMENT_SHADER, file);
-        if (!fragment) return Result<GlObject>::failure(fragment.error());
-        shaders.push_back(fragment.take());
-        names += std::string(" + ") + file;
+    std::string names;
+    for (const auto& [type, files] : {std::make_pair(GL_VERTEX_SHADER, vertexFiles),
+                                      std::make_pair(GL_FRAGMENT_SHADER, fragmentFiles)}) {
+        for (const char* file : files) {
+            auto shader = compileShader(static_cast<GLenum>(type), file);
+            if (!shader) return Result<GlObject>::failure(shader.error());
+            shaders.push_back(shader.take());
+            names += (names.empty() ? "" : " + ") + std::string(file);
+        }
     }
     GlObject program(GlObject::Kind::Program, glCreateProgram());
     for (const GlObject& shader : shaders) glAttachShader(program.id(), shader.id());

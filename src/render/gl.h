@@ -76,9 +76,11 @@ private:
     GLuint id_ = 0;
 };
 
-// Compiles and links a program from embedded shader files (shaders/): one
-// vertex shader and one or more fragment shader objects (a main and the
-// functions it shares with other programs). The error carries the info log.
-Result<GlObject> buildProgram(const char* vertexFile, std::initializer_list<const char*> fragmentFiles);
+// Compiles and links a program from embedded shader files (shaders/): one or
+// more shader objects per stage (a main, and files of functions shared
+// between programs or stages, such as shading.glsl). The error carries the
+// info log.
+Result<GlObject> buildProgram(std::initializer_list<const char*> vertexFiles,
+                              std::initializer_list<const char*> fragmentFiles);
 
 }  // namespace gimbal

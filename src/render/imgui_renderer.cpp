@@ -7,7 +7,7 @@
 namespace gimbal {
 
 Result<bool> ImGuiRenderer::init() {
-    auto program = buildProgram("imgui.vert", {"imgui.frag"});
+    auto program = buildProgram({"imgui.vert"}, {"imgui.frag"});
     if (!program) return Result<bool>::failure(program.error());
     program_ = program.take();
     projectionLocation_ = glGetUniformLocation(program_.id(), "uProjection");

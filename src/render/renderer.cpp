@@ -23,6 +23,7 @@ struct Renderer::GpuMesh {
     float metallic = 0.0f;
     float roughness = 0.5f;
     GLuint texture = 0;  // 0: none
+    bool cullBackFaces = false;  // closed shapes, and glTF materials that are not double-sided
     Primitive source;     // kept for the silhouettes of edge anti-aliasing
     EdgeList edges;
 };
@@ -135,12 +136,12 @@ Result<bool> Renderer::init(GLADloadfunc load, const RendererOptions& options) {
     if (antiAliasing_ == AntiAliasing::Auto)
         antiAliasing_ = info_.software ? AntiAliasing::Edges : AntiAliasing::Msaa4;
 
-    auto mesh = buildProgram("mesh.vert", {"mesh.frag", "shading.frag"});
+    auto mesh = buildProgram({"mesh.vert"}, {"mesh.frag", "shading.glsl"});
     if (!mesh) return Result<bool>::failure(mesh.error());
     meshProgram_ = mesh.take();
     meshUniforms_.lookUp(meshProgram_.id());
 
-    auto edge = buildProgram("edge.vert", {"edge.frag", "shading.frag"});
+    auto edge = buildProgram({"edge.vert", "shading.glsl"}, {"edge.frag"});
     if (!edge) return Result<bool>::failure(edge.error());
     edgeProgram_ = edge.take();
     edgeUniforms_.lookUp(edgeProgram_.id());
@@ -162,7 +163,7 @@ Result<bool> Renderer::init(GLADloadfunc load, const RendererOptions& options) {
     attribute(6, 1, offsetof(StripVertex, outward));
     glBindVertexArray(0);
 
-    auto fxaa = buildProgram("fullscreen.vert", {"fxaa.frag"});
+    auto fxaa = buildProgram({"fullscreen.vert"}, {"fxaa.frag"});
     if (!fxaa) return Result<bool>::failure(fxaa.error());
     fxaaProgram_ = fxaa.take();
     glUseProgram(fxaaProgram_.id());
@@ -188,6 +189,7 @@ Result<bool> Renderer::init(GLADloadfunc load, const RendererOptions& options) {
         gpu.boundsMax = bounds.boundsMax;
         gpu.metallic = 0.35f;
         gpu.roughness = 0.35f;
+        gpu.cullBackFaces = true;  // closed, wound counter-clockwise outwards
         gpu.edges = buildEdgeList(shape);
         gpu.source = shape;
     }
@@ -227,11 +229,13 @@ void Renderer::setBody(const Model& model, bool fit) {
             gpu.baseColor = material.baseColorFactor;
             gpu.metallic = material.metallic;
             gpu.roughness = material.roughness;
+            gpu.cullBackFaces = !material.doubleSided;
             if (material.baseColorTexture >= 0 &&
                 static_cast<std::size_t>(material.baseColorTexture) < bodyTextures_.size())
                 gpu.texture = bodyTextures_[static_cast<std::size_t>(material.baseColorTexture)].id();
         } else {
             gpu.baseColor = glm::vec4(0.8f, 0.8f, 0.82f, 1.0f);
+            gpu.cullBackFaces = true;  // glTF's default material is single-sided
         }
         bodyMeshes_.push_back(std::move(gpu));
     }
@@ -301,8 +305,19 @@ void Renderer::setSurface(const SurfaceUniforms& uniforms, const GpuMesh& mesh, 
 
 void Renderer::drawMesh(const GpuMesh& mesh, const glm::mat4& transform, const glm::vec4& tint) {
     setSurface(meshUniforms_, mesh, transform, tint);
+    // Back faces of closed meshes are never seen, and skipping them saves
+    // software GL about half the triangles. A mirroring transform turns the
+    // front faces clockwise.
+    if (mesh.cullBackFaces) {
+        glEnable(GL_CULL_FACE);
+        glFrontFace(glm::determinant(glm::mat3(transform)) < 0.0f ? GL_CW : GL_CCW);
+    }
     glBindVertexArray(mesh.vao.id());
     glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+    if (mesh.cullBackFaces) {
+        glDisable(GL_CULL_FACE);
+        glFrontFace(GL_CCW);
+    }
 }
 
 void Renderer::drawEdgeStrips(const FrameDescription& frame) {
@@ -444,22 +459,21 @@ Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLu
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);  // user models may be open or double-sided
+    glDisable(GL_CULL_FACE);  // per mesh (drawMesh): double-sided glTF materials keep both sides
     glUseProgram(meshProgram_.id());
     drawView(frame.euler, frame.height, false);
     drawView(frame.quat, frame.height, false);
     if (mode == AntiAliasing::Edges) drawEdgeStrips(frame);
-    // See-through items over the opaque ones: their front faces only, blended,
-    // tested against the depth of what is drawn but not hiding anything.
+    // See-through items over the opaque ones (front faces only: they are
+    // closed shapes), blended, tested against the depth of what is drawn but
+    // not hiding anything.
     glUseProgram(meshProgram_.id());
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    glEnable(GL_CULL_FACE);
     glDepthMask(GL_FALSE);
     drawView(frame.euler, frame.height, true);
     drawView(frame.quat, frame.height, true);
     glDepthMask(GL_TRUE);
-    glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
 

@@ -1,6 +1,8 @@
 #version 330 core
-// The surface shading shared by the meshes (mesh.frag) and their edge
-// anti-aliasing strips (edge.frag), linked into both programs.
+// The surface shading shared by the meshes (mesh.frag, per pixel) and their
+// edge anti-aliasing strips (edge.vert, per vertex), linked into both
+// programs: compiled as a fragment shader for the one and as a vertex shader
+// for the other (texture() takes the base level there).
 //
 // Lighting in view space, so the picture reads the same from every orbit:
 // a key light from the upper left, a dim fill from the right, a hemisphere
