@@ -88,6 +88,7 @@ TEST(GltfFixtures, MaterialAndExternalTextureWithASpaceInItsName) {
     EXPECT_EQ(m.baseColorFactor, glm::vec4(1, 0.5f, 0.25f, 1));
     EXPECT_FLOAT_EQ(m.metallic, 0.0f);
     EXPECT_FLOAT_EQ(m.roughness, 0.8f);
+    EXPECT_TRUE(m.doubleSided);  // the renderer keeps both sides of this one
     ASSERT_EQ(m.baseColorTexture, 0);
     ASSERT_EQ(model.textures.size(), 1u);
     const Texture& t = model.textures[0];
@@ -116,6 +117,7 @@ TEST(GltfFixtures, DataUriBufferAndPngWithMissingNormals) {
     EXPECT_EQ(model.materials[0].baseColorFactor, glm::vec4(1));
     EXPECT_FLOAT_EQ(model.materials[0].metallic, 1.0f);
     EXPECT_FLOAT_EQ(model.materials[0].roughness, 1.0f);
+    EXPECT_FALSE(model.materials[0].doubleSided);  // culled: glTF's default
 }
 
 TEST(GltfFixtures, EmbeddedPngDecodesToRgba8TopDown) {

@@ -123,7 +123,7 @@ def external():
         ],
         "materials": [{"name": "checker", "pbrMetallicRoughness": {
             "baseColorFactor": [1, 0.5, 0.25, 1], "baseColorTexture": {"index": 0},
-            "metallicFactor": 0, "roughnessFactor": 0.8}}],
+            "metallicFactor": 0, "roughnessFactor": 0.8}, "doubleSided": True}],
         "textures": [{"source": 0}],
         "images": [{"uri": "checker texture.png"}],
         "accessors": [
