@@ -11,6 +11,7 @@ Result<bool> ImGuiRenderer::init() {
     if (!program) return Result<bool>::failure(program.error());
     program_ = program.take();
     projectionLocation_ = glGetUniformLocation(program_.id(), "uProjection");
+    whiteTexcoordLocation_ = glGetUniformLocation(program_.id(), "uWhiteTexcoord");
     glUseProgram(program_.id());
     glUniform1i(glGetUniformLocation(program_.id(), "uTexture"), 0);
 
@@ -64,6 +65,8 @@ void ImGuiRenderer::render(ImDrawData* drawData, int framebufferWidth, int frame
                                   (r + l) / (l - r), (t + b) / (b - t), 0, 1.0f};
     glUseProgram(program_.id());
     glUniformMatrix4fv(projectionLocation_, 1, GL_FALSE, projection);
+    const ImVec2 white = ImGui::GetIO().Fonts->TexUvWhitePixel;
+    glUniform2f(whiteTexcoordLocation_, white.x, white.y);
     glBindVertexArray(vao_.id());
     glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());  // not part of the VAO's state
     glActiveTexture(GL_TEXTURE0);

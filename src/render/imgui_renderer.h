@@ -25,6 +25,7 @@ private:
     GlObject ibo_;
     GlObject fontTexture_;
     GLint projectionLocation_ = -1;
+    GLint whiteTexcoordLocation_ = -1;
 };
 
 }  // namespace gimbal
