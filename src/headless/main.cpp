@@ -251,6 +251,19 @@ void runBench(const Options& options, Renderer& renderer, UiContext& ui, const S
     std::vector<double> baselineMs;
     frameMs.reserve(static_cast<std::size_t>(options.bench));
     baselineMs.reserve(static_cast<std::size_t>(options.bench));
+    // The floor: clearing the same buffer and reading it back, nothing drawn.
+    // Timed after every frame rather than in a run of its own, so that both
+    // see the same load on a shared machine.
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(options.width) * options.height * 4);
+    const auto clearAndReadBack = [&](int i) {
+        const auto start = Clock::now();
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, options.width, options.height);
+        glClearColor(0.1f, 0.1f, 0.1f + 0.001f * static_cast<float>(i % 100), 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+        return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    };
     long rssStartKib = -1;
     for (int i = 0; i < options.bench; ++i) {
         Scene animated = scene;
@@ -262,22 +275,12 @@ void runBench(const Options& options, Renderer& renderer, UiContext& ui, const S
         if (!drawn) fail(1, drawn.error());
         glFinish();
         frameMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+        baselineMs.push_back(clearAndReadBack(i));
         // After the first frame: what it allocates once (shaders, fonts,
         // buffers) is not growth.
         if (i == 0) rssStartKib = residentKib();
     }
     const long rssEndKib = residentKib();
-    // The floor: clearing the same buffer and reading it back, nothing drawn.
-    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(options.width) * options.height * 4);
-    for (int i = 0; i < options.bench; ++i) {
-        const auto start = Clock::now();
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glViewport(0, 0, options.width, options.height);
-        glClearColor(0.1f, 0.1f, 0.1f + 0.001f * static_cast<float>(i % 100), 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glReadPixels(0, 0, options.width, options.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-        baselineMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-    }
     const double median = percentile(frameMs, 0.5);
     const double baseline = percentile(baselineMs, 0.5);
     std::printf(
