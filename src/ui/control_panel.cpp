@@ -169,7 +169,7 @@ void fileRow(PanelState& state, float labelWidth, PanelActions& actions) {
 void pathRow(Scene& scene, float labelWidth, PanelActions& actions) {
     rowLabel("Path", labelWidth);
     bool on = scene.path.enabled;
-    if (!ImGui::Checkbox("follow A → B (controls on the right)", &on)) return;
+    if (!ImGui::Checkbox("follow A → B", &on)) return;
     followPath(scene, on);
     actions.sceneEdited = true;
 }
@@ -422,7 +422,9 @@ void panel(Scene& scene, PanelState& state, const PanelInputs& in, PanelActions&
     if (ImGui::BeginTable("##cells", columns, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {
         ImGui::TableSetupColumn("##controls", ImGuiTableColumnFlags_WidthStretch, 1.0f);
         if (columns >= 2) ImGui::TableSetupColumn("##readouts", ImGuiTableColumnFlags_WidthFixed, readoutsWidth);
-        if (columns >= 3) ImGui::TableSetupColumn("##plot", ImGuiTableColumnFlags_WidthStretch, 0.6f);
+        // The path's controls need more room than the history plot.
+        if (columns >= 3)
+            ImGui::TableSetupColumn("##plot", ImGuiTableColumnFlags_WidthStretch, scene.path.enabled ? 0.9f : 0.6f);
 
         ImGui::TableNextColumn();
         controls(scene, state, s, actions);

@@ -98,12 +98,11 @@ const char* interpolationLabel(PathInterpolation interpolation) {
 void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
     const PathMeasures& m = measuresFor(scene);
     const char* right = interpolationLabel(scene.path.interpolation);
-    ImGui::PushFont(fonts.heading);
-    ImGui::TextUnformatted("Angular speed along t");
-    ImGui::PopFont();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(eulerTrailColor())), "— Euler-LERP");
+    ImGui::TextColored(kDimText, "angular speed");
     ImGui::SameLine();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(rightTrailColor())), "  — %s", right);
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(eulerTrailColor())), " — Euler-LERP");
+    ImGui::SameLine();
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(rightTrailColor())), " — %s", right);
 
     double top = 1.0;
     for (const PathSample& sample : m.samples) top = std::max({top, sample.eulerSpeedDeg, sample.rightSpeedDeg});
@@ -113,7 +112,7 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
     const ImVec2 size(std::max(avail.x, 120.0f * s),
-                      std::max(avail.y - 3.0f * lineHeight - 2.0f * ImGui::GetStyle().ItemSpacing.y, 50.0f * s));
+                      std::max(avail.y - lineHeight - ImGui::GetStyle().ItemSpacing.y, 36.0f * s));
     ImGui::Dummy(size);
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImVec2 bottomRight(topLeft.x + size.x, topLeft.y + size.y);
@@ -136,11 +135,13 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
     list->AddLine(ImVec2(xOf(scene.path.t), topLeft.y), ImVec2(xOf(scene.path.t), bottomRight.y),
                   IM_COL32(255, 255, 255, 170), 1.5f * s);
 
+    // The scale in the plot's corner; the line across is the geodesic's speed.
+    char scale[48];
+    std::snprintf(scale, sizeof scale, "%.0f°/t", top);
+    list->AddText(ImVec2(topLeft.x + 4.0f * s, topLeft.y + 2.0f * s), ImGui::GetColorU32(kDimText), scale);
     ImGui::PushFont(fonts.mono);
-    ImGui::TextColored(kDimText, "0 … %.0f°/t · t = %.3f · line: geodesic speed", top, scene.path.t);
-    ImGui::Text("turned: Euler-LERP %.1f°, %s %.1f°", m.totals.eulerTravelledDeg, right,
-                m.totals.rightTravelledDeg);
-    ImGui::Text("geodesic A→B: %.1f°", m.totals.geodesicDeg);
+    ImGui::Text("turned %.1f° and %.1f°; geodesic %.1f°", m.totals.eulerTravelledDeg, m.totals.rightTravelledDeg,
+                m.totals.geodesicDeg);
     ImGui::PopFont();
 }
 
@@ -149,10 +150,6 @@ bool drawPathControls(Scene& scene, const UiFonts& fonts, float s) {
     bool edited = false;
     const float labelWidth = 60.0f * s;
 
-    ImGui::PushFont(fonts.heading);
-    ImGui::TextUnformatted("Path A → B");
-    ImGui::PopFont();
-    ImGui::SameLine();
     if (ImGui::Button(path.playing ? "Pause" : "Play")) {
         path.playing = !path.playing;
         edited = true;
@@ -160,9 +157,9 @@ bool drawPathControls(Scene& scene, const UiFonts& fonts, float s) {
     ImGui::SameLine();
     edited |= ImGui::Checkbox("loop", &path.loop);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(std::max(60.0f * s, ImGui::GetContentRegionAvail().x));
+    ImGui::SetNextItemWidth(-FLT_MIN);
     edited |= ImGui::SliderScalar("##speed", ImGuiDataType_Double, &path.speed, &kSpeedMin, &kSpeedMax,
-                                  "speed %.2f t/s", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+                                  "%.2f t/s", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
 
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("t");
