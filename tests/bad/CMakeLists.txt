@@ -2,11 +2,18 @@
 # the files (a test fixture, so nothing big is committed or built), and each
 # case of expected.txt is one test, run by run_bad.py with a time and a
 # memory limit.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Debian's own python3 first (only its standard library is needed): a
+# version manager's shim earlier in PATH costs about a second per start, once
+# per case.
+find_program(GIMBAL_BAD_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT GIMBAL_BAD_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(GIMBAL_BAD_PYTHON ${Python3_EXECUTABLE})
+endif()
 
 set(GIMBAL_BAD_CORPUS "${CMAKE_CURRENT_BINARY_DIR}/corpus")
 add_test(NAME bad.generate
-  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/make_bad.py ${GIMBAL_BAD_CORPUS})
+  COMMAND ${GIMBAL_BAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/make_bad.py ${GIMBAL_BAD_CORPUS})
 set_tests_properties(bad.generate PROPERTIES FIXTURES_SETUP gimbal_bad_corpus LABELS bad)
 
 set(GIMBAL_BAD_RUN_OPTIONS)
@@ -25,7 +32,7 @@ foreach(case IN LISTS cases)
   endif()
   set(name "bad.${CMAKE_MATCH_1}.${CMAKE_MATCH_2}")
   add_test(NAME ${name}
-    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/run_bad.py
+    COMMAND ${GIMBAL_BAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_bad.py
       --manifest ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt
       --corpus ${GIMBAL_BAD_CORPUS}
       --render $<TARGET_FILE:gimbal-render>
