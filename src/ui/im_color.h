@@ -8,6 +8,13 @@
 
 namespace gimbal {
 
+// The overlay's text over the views, its drop shadow, and the faint grid
+// lines of its plots (overlay, lesson and optimiser views).
+inline constexpr ImU32 kOverlayText = IM_COL32(232, 236, 242, 255);
+inline constexpr ImU32 kOverlayDimText = IM_COL32(170, 178, 192, 255);
+inline constexpr ImU32 kOverlayShadow = IM_COL32(0, 0, 0, 160);
+inline constexpr ImU32 kOverlayGrid = IM_COL32(255, 255, 255, 26);
+
 inline ImU32 imColor(const glm::vec4& c, float alpha = 1.0f) {
     return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a * alpha));
 }

@@ -17,11 +17,7 @@ namespace gimbal {
 
 namespace {
 
-const ImU32 kText = IM_COL32(232, 236, 242, 255);
-const ImU32 kDimText = IM_COL32(170, 178, 192, 255);
-const ImU32 kShadow = IM_COL32(0, 0, 0, 160);
 const ImU32 kBox = IM_COL32(10, 12, 18, 150);
-const ImU32 kGrid = IM_COL32(255, 255, 255, 26);
 const ImU32 kVector = IM_COL32(215, 222, 235, 255);
 const ImU32 kRotated = IM_COL32(250, 209, 64, 255);   // the right view's axis colour
 const ImU32 kArc = IM_COL32(255, 150, 90, 255);
@@ -36,7 +32,7 @@ constexpr double kPlotFloor = 1e-9;
 
 
 void text(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const char* s) {
-    list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), kShadow, s);
+    list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), kOverlayShadow, s);
     list->AddText(font, size, at, color, s);
 }
 
@@ -111,20 +107,20 @@ void drawMatrix(ImDrawList* list, const UiFonts& fonts, float s, ImVec2 at, cons
     const ImVec2 boxMin(at.x - pad, at.y - pad);
     const ImVec2 boxMax(at.x + labelSize.x + 14.0f * s + rowSize.x + 10.0f * s + pad, at.y + 2.0f * lineHeight + pad);
     list->AddRectFilled(boxMin, boxMax, kBox, 5.0f * s);
-    text(list, fonts.body, size, ImVec2(at.x, at.y + 0.5f * lineHeight), kText, label);
+    text(list, fonts.body, size, ImVec2(at.x, at.y + 0.5f * lineHeight), kOverlayText, label);
     const float x0 = at.x + labelSize.x + 8.0f * s;
     const float x1 = x0 + rowSize.x + 16.0f * s;
     // Brackets as lines, so they span both rows.
     for (float x : {x0, x1}) {
         const float hook = x == x0 ? 4.0f * s : -4.0f * s;
-        list->AddLine(ImVec2(x, at.y), ImVec2(x, at.y + 2.0f * lineHeight), kText, 1.5f * s);
-        list->AddLine(ImVec2(x, at.y), ImVec2(x + hook, at.y), kText, 1.5f * s);
-        list->AddLine(ImVec2(x, at.y + 2.0f * lineHeight), ImVec2(x + hook, at.y + 2.0f * lineHeight), kText, 1.5f * s);
+        list->AddLine(ImVec2(x, at.y), ImVec2(x, at.y + 2.0f * lineHeight), kOverlayText, 1.5f * s);
+        list->AddLine(ImVec2(x, at.y), ImVec2(x + hook, at.y), kOverlayText, 1.5f * s);
+        list->AddLine(ImVec2(x, at.y + 2.0f * lineHeight), ImVec2(x + hook, at.y + 2.0f * lineHeight), kOverlayText, 1.5f * s);
     }
     for (int r = 0; r < 2; ++r)
-        text(list, fonts.mono, size, ImVec2(x0 + 8.0f * s, at.y + static_cast<float>(r) * lineHeight + 1.0f * s), kText,
+        text(list, fonts.mono, size, ImVec2(x0 + 8.0f * s, at.y + static_cast<float>(r) * lineHeight + 1.0f * s), kOverlayText,
              rows[r]);
-    text(list, fonts.body, 14.0f * s, ImVec2(boxMin.x + pad, boxMax.y + 4.0f * s), kDimText,
+    text(list, fonts.body, 14.0f * s, ImVec2(boxMin.x + pad, boxMax.y + 4.0f * s), kOverlayDimText,
          "[[cos θ, −sin θ], [sin θ, cos θ]]");
 }
 
@@ -137,10 +133,10 @@ void drawRotation2D(ImDrawList* list, const FrameDescription& frame, const UiFon
     const double step = niceStep(plane.extent, 4);
     for (double g = step; g < plane.extent; g += step) {
         const float d = static_cast<float>(g * plane.pixelsPerUnit);
-        list->AddLine(ImVec2(c.x - r, c.y - d), ImVec2(c.x + r, c.y - d), kGrid, 1.0f);
-        list->AddLine(ImVec2(c.x - r, c.y + d), ImVec2(c.x + r, c.y + d), kGrid, 1.0f);
-        list->AddLine(ImVec2(c.x - d, c.y - r), ImVec2(c.x - d, c.y + r), kGrid, 1.0f);
-        list->AddLine(ImVec2(c.x + d, c.y - r), ImVec2(c.x + d, c.y + r), kGrid, 1.0f);
+        list->AddLine(ImVec2(c.x - r, c.y - d), ImVec2(c.x + r, c.y - d), kOverlayGrid, 1.0f);
+        list->AddLine(ImVec2(c.x - r, c.y + d), ImVec2(c.x + r, c.y + d), kOverlayGrid, 1.0f);
+        list->AddLine(ImVec2(c.x - d, c.y - r), ImVec2(c.x - d, c.y + r), kOverlayGrid, 1.0f);
+        list->AddLine(ImVec2(c.x + d, c.y - r), ImVec2(c.x + d, c.y + r), kOverlayGrid, 1.0f);
     }
     const ImU32 xColor = imColor(axisColor(Axis::X));
     const ImU32 yColor = imColor(axisColor(Axis::Y));
@@ -208,7 +204,7 @@ void drawDrift(ImDrawList* list, const FrameDescription& frame, const UiFonts& f
     list->AddRectFilled(boxMin, boxMax, kBox, 5.0f * s);
 
     const float small = 14.0f * s;
-    text(list, fonts.body, 16.0f * s, ImVec2(boxMin.x + 8.0f * s, boxMin.y + 4.0f * s), kText,
+    text(list, fonts.body, 16.0f * s, ImVec2(boxMin.x + 8.0f * s, boxMin.y + 4.0f * s), kOverlayText,
          "Error against the number of products (log scales)");
     // Legend, one line under the title.
     float x = boxMin.x + 8.0f * s;
@@ -221,7 +217,7 @@ void drawDrift(ImDrawList* list, const FrameDescription& frame, const UiFonts& f
         list->AddLine(ImVec2(x, legendY + 0.55f * small), ImVec2(x + 14.0f * s, legendY + 0.55f * small), entry.color,
                       3.0f * s);
         x += 18.0f * s;
-        text(list, fonts.body, small, ImVec2(x, legendY), kDimText, entry.name);
+        text(list, fonts.body, small, ImVec2(x, legendY), kOverlayDimText, entry.name);
         x += textSize(fonts.body, small, entry.name).x + 12.0f * s;
     }
 
@@ -250,11 +246,11 @@ void drawDrift(ImDrawList* list, const FrameDescription& frame, const UiFonts& f
     for (int d = 0; d <= decades; d += every) {
         const double decade = bottomDecade + d;
         const float y = yOf(std::pow(10.0, decade));
-        list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), kGrid, 1.0f);
+        list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), kOverlayGrid, 1.0f);
         char label[16];
         std::snprintf(label, sizeof label, "1e%d", static_cast<int>(decade));
         const ImVec2 size = textSize(fonts.mono, small, label);
-        text(list, fonts.mono, small, ImVec2(plotMin.x - size.x - 4.0f * s, y - 0.5f * size.y), kDimText, label);
+        text(list, fonts.mono, small, ImVec2(plotMin.x - size.x - 4.0f * s, y - 0.5f * size.y), kOverlayDimText, label);
     }
     list->AddLine(ImVec2(plotMin.x, plotMax.y), ImVec2(plotMax.x, plotMax.y), IM_COL32(255, 255, 255, 60), 1.0f);
     // Step labels at 1, 10, 100, … and the last step, where they do not collide.
@@ -266,13 +262,13 @@ void drawDrift(ImDrawList* list, const FrameDescription& frame, const UiFonts& f
         char label[16];
         std::snprintf(label, sizeof label, "%d", step);
         const float at = xOf(step);
-        list->AddLine(ImVec2(at, plotMin.y), ImVec2(at, plotMax.y), kGrid, 1.0f);
+        list->AddLine(ImVec2(at, plotMin.y), ImVec2(at, plotMax.y), kOverlayGrid, 1.0f);
         const float width = textSize(fonts.mono, small, label).x;
         if (at - 0.5f * width < labelsEnd + 6.0f * s || at + 0.5f * width > lastLabelX - 6.0f * s) continue;
-        text(list, fonts.mono, small, ImVec2(std::max(at - 0.5f * width, plotMin.x), plotMax.y + 2.0f * s), kDimText, label);
+        text(list, fonts.mono, small, ImVec2(std::max(at - 0.5f * width, plotMin.x), plotMax.y + 2.0f * s), kOverlayDimText, label);
         labelsEnd = at + 0.5f * width;
     }
-    text(list, fonts.mono, small, ImVec2(lastLabelX, plotMax.y + 2.0f * s), kDimText, stepsLabel);
+    text(list, fonts.mono, small, ImVec2(lastLabelX, plotMax.y + 2.0f * s), kOverlayDimText, stepsLabel);
 
     const auto curve = [&](double DriftSample::*field, ImU32 color) {
         ImVec2 previous(xOf(lesson.samples.front().step), yOf(lesson.samples.front().*field));
@@ -365,7 +361,7 @@ void drawLessonState(const Scene& scene, const FrameDescription& frame, const Ui
     const ImVec2 textExtent = textSize(fonts.body, size, line);
     const ImVec2 at(static_cast<float>(frame.panel.x + frame.panel.z) - textExtent.x - 12.0f * uiScale,
                     static_cast<float>(frame.panel.y + frame.panel.w) - textExtent.y - 6.0f * uiScale);
-    ImGui::GetForegroundDrawList()->AddText(fonts.body, size, at, kDimText, line);
+    ImGui::GetForegroundDrawList()->AddText(fonts.body, size, at, kOverlayDimText, line);
 }
 
 bool lessonPointerInput(Scene& scene, const FrameDescription& frame, float uiScale) {
@@ -410,7 +406,7 @@ void drawTourBadge(const FrameDescription& frame, const UiFonts& fonts, float ui
     ImDrawList* list = ImGui::GetForegroundDrawList();
     list->AddRectFilled(ImVec2(at.x - 8.0f * s, at.y - 4.0f * s), ImVec2(at.x + extent.x + 8.0f * s, at.y + extent.y + 4.0f * s),
                         IM_COL32(40, 70, 120, 200), 5.0f * s);
-    text(list, fonts.heading, size, at, kText, label);
+    text(list, fonts.heading, size, at, kOverlayText, label);
 }
 
 }  // namespace gimbal

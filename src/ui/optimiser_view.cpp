@@ -17,10 +17,7 @@ namespace gimbal {
 
 namespace {
 
-const ImU32 kText = IM_COL32(232, 236, 242, 255);
-const ImU32 kDimText = IM_COL32(170, 178, 192, 255);
 const ImU32 kBox = IM_COL32(10, 12, 18, 170);
-const ImU32 kGrid = IM_COL32(255, 255, 255, 26);
 // Errors below the runs' tolerance are drawn on the floor of the scale.
 constexpr double kFloorRad = 1e-9;
 
@@ -43,7 +40,7 @@ void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const Ui
         list->AddText(fonts.body, size, at, color, text);
         at.x += fonts.body->CalcTextSizeA(size, FLT_MAX, 0.0f, text).x;
     };
-    words("error against iteration (log)    ", kText);
+    words("error against iteration (log)    ", kOverlayText);
     words("— Euler angles    ", imColor(eulerTrailColor()));
     words("— on the rotation", imColor(rightTrailColor()));
     const float left = boxMin.x + pad + fonts.mono->CalcTextSizeA(size, FLT_MAX, 0.0f, "1e-9").x + pad;
@@ -66,9 +63,9 @@ void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const Ui
     char label[32];
     for (double decade = floorLog; decade <= topLog; decade += 3.0) {
         const float y = yOf(std::pow(10.0, decade));
-        list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), kGrid, 1.0f);
+        list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), kOverlayGrid, 1.0f);
         std::snprintf(label, sizeof label, "1e%.0f", decade);
-        list->AddText(fonts.mono, size, ImVec2(boxMin.x + pad, y - 0.5f * size), kDimText, label);
+        list->AddText(fonts.mono, size, ImVec2(boxMin.x + pad, y - 0.5f * size), kOverlayDimText, label);
     }
     const auto curve = [&](const std::vector<double>& errors, const glm::vec4& color) {
         for (std::size_t k = 1; k < errors.size(); ++k)
@@ -83,7 +80,7 @@ void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const Ui
     char footer[160];
     std::snprintf(footer, sizeof footer, "Euler %zu, rotation %zu iterations (of %.0f)", lesson.eulerErrorRad.size() - 1,
                   lesson.tangentErrorRad.size() - 1, iterations);
-    list->AddText(fonts.mono, size, ImVec2(plotMin.x, plotMax.y + pad), kDimText, footer);
+    list->AddText(fonts.mono, size, ImVec2(plotMin.x, plotMax.y + pad), kOverlayDimText, footer);
 }
 
 bool drawOptimiserControls(Scene& scene, float labelWidth) {

@@ -19,14 +19,11 @@ namespace gimbal {
 namespace {
 
 
-const ImU32 kText = IM_COL32(232, 236, 242, 255);
-const ImU32 kDimText = IM_COL32(170, 178, 192, 255);
-const ImU32 kShadow = IM_COL32(0, 0, 0, 160);
 
 // Text with a one-pixel shadow, readable over any part of the picture.
 void text(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s,
           float wrapWidth = 0.0f) {
-    list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), kShadow, s.c_str(), nullptr, wrapWidth);
+    list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), kOverlayShadow, s.c_str(), nullptr, wrapWidth);
     list->AddText(font, size, at, color, s.c_str(), nullptr, wrapWidth);
 }
 
@@ -117,11 +114,11 @@ void drawLockMeter(ImDrawList* list, const ViewDescription& view, const UiFonts&
     const glm::vec4 locked(0.95f, 0.22f, 0.18f, 1.0f);
     const glm::vec4 color = view.atLock ? locked : calm + (warningColor() - calm) * warning;
 
-    text(list, fonts.body, kMeterTextSize * s, ImVec2(topLeft.x, topLeft.y - 21.0f * s), kDimText, "lock meter");
+    text(list, fonts.body, kMeterTextSize * s, ImVec2(topLeft.x, topLeft.y - 21.0f * s), kOverlayDimText, "lock meter");
     list->AddRectFilled(topLeft, ImVec2(right, topLeft.y + height), IM_COL32(255, 255, 255, 40), 3.0f * s);
     list->AddRectFilled(topLeft, ImVec2(topLeft.x + width * fill, topLeft.y + height), imColor(color), 3.0f * s);
     text(list, fonts.body, kMeterTextSize * s, ImVec2(topLeft.x, topLeft.y + height + 3.0f * s),
-         view.atLock ? imColor(locked) : kText, meterStatus(view));
+         view.atLock ? imColor(locked) : kOverlayText, meterStatus(view));
 }
 
 // Moves a label of `size` at `at` the shortest way out of `box` (grown by
@@ -150,11 +147,11 @@ ImVec2 clearOf(ImVec2 at, ImVec2 size, ImVec2 boxMin, ImVec2 boxMax, float gap, 
 // `bottom`: the lowest y free for this view's marks (above the caption).
 void drawView(ImDrawList* list, const ViewDescription& view, const UiFonts& fonts, float s, float bottom) {
     const ImVec2 corner(static_cast<float>(view.viewport.x) + 16.0f * s, static_cast<float>(view.viewport.y) + 12.0f * s);
-    text(list, fonts.heading, 21.0f * s, corner, kText, view.heading);
+    text(list, fonts.heading, 21.0f * s, corner, kOverlayText, view.heading);
     float textRight = corner.x + fonts.heading->CalcTextSizeA(21.0f * s, FLT_MAX, 0.0f, view.heading.c_str()).x;
     float y = corner.y + 28.0f * s;
     for (const std::string& line : view.readout) {
-        text(list, fonts.mono, 16.0f * s, ImVec2(corner.x, y), kDimText, line);
+        text(list, fonts.mono, 16.0f * s, ImVec2(corner.x, y), kOverlayDimText, line);
         textRight = std::max(textRight, corner.x + fonts.mono->CalcTextSizeA(16.0f * s, FLT_MAX, 0.0f, line.c_str()).x);
         y += 20.0f * s;
     }
@@ -220,7 +217,7 @@ float drawCaption(ImDrawList* list, const FrameDescription& frame, const UiFonts
     const ImVec2 at(0.5f * (static_cast<float>(frame.width) - size.x), bottom - size.y - 12.0f * s);
     list->AddRectFilled(ImVec2(at.x - 10.0f * s, at.y - 6.0f * s), ImVec2(at.x + size.x + 10.0f * s, at.y + size.y + 6.0f * s),
                         IM_COL32(10, 12, 18, 170), 5.0f * s);
-    text(list, fonts.body, 17.0f * s, at, kText, line, wrap);
+    text(list, fonts.body, 17.0f * s, at, kOverlayText, line, wrap);
     return at.y - 6.0f * s;
 }
 
