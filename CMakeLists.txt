@@ -41,6 +41,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
+add_subdirectory(src/io)
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
 add_subdirectory(src/assets)
