@@ -16,7 +16,7 @@ add_library(gimbal_app_lib STATIC
 target_include_directories(gimbal_app_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # keys.cpp needs only GLFW's key constants, not the library.
 target_include_directories(gimbal_app_lib PRIVATE ${GLFW3_INCLUDE_DIRS})
-target_link_libraries(gimbal_app_lib PUBLIC gimbal_scene PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(gimbal_app_lib PUBLIC gimbal_scene gimbal_io PRIVATE nlohmann_json::nlohmann_json)
 gimbal_warnings(gimbal_app_lib)
 
 # The presets, embedded so gimbal-lab runs from any folder. The order of the

@@ -27,6 +27,9 @@
 #include "app/tour.h"
 #include "assets/gltf_loader.h"
 #include "core/matrix.h"
+#include "io/files.h"
+#include "io/messages.h"
+#include "io/paths.h"
 #include "render/image.h"
 #include "render/picture.h"
 #include "render/timing.h"
@@ -85,6 +88,9 @@ double millisecondsSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// One line on stderr, of bounded length whatever a file held (io/messages.h).
+void printLine(const std::string& message) { std::fprintf(stderr, "gimbal-lab: %s\n", oneLine(message).c_str()); }
+
 // gimbal-lab-20250101-123456.png in the current folder, never over an
 // existing file.
 std::string screenshotName() {
@@ -142,6 +148,8 @@ private:
     void note(const std::string& text);
     void error(const std::string& text);
     Result<bool> writeScreenshot(const std::string& path);
+    // The files this window read, which no screenshot or dump may replace.
+    std::vector<FileIdentity> inputFiles() const;
     void setTitle();
 
     // GLFW callbacks, forwarded to ImGui's GLFW backend first.
@@ -217,15 +225,14 @@ bool LectureWindow::loadScript() {
     if (options_.scriptPath.empty()) return true;
     auto parsed = readScriptFile(options_.scriptPath);
     if (!parsed) {
-        std::fprintf(stderr, "gimbal-lab: %s\n", parsed.error().c_str());
+        printLine(parsed.error());
         exitStatus_ = 2;
         return false;
     }
     script_ = parsed.value();
     for (const Command& command : script_) {
         if (command.kind == CommandKind::Key && !keyFromName(command.text)) {
-            std::fprintf(stderr, "gimbal-lab: %s: key %s: unknown key name (see docs/window.md)\n",
-                         options_.scriptPath.c_str(), command.text.c_str());
+            printLine(options_.scriptPath + ": key " + command.text + ": unknown key name (see docs/window.md)");
             exitStatus_ = 2;
             return false;
         }
@@ -237,27 +244,32 @@ bool LectureWindow::loadStartFiles() {
     if (!options_.scenePath.empty()) {
         auto loaded = readSceneFile(options_.scenePath);
         if (!loaded) {
-            std::fprintf(stderr, "gimbal-lab: %s\n", loaded.error().c_str());
+            printLine(loaded.error());
             exitStatus_ = 1;
             return false;
         }
         for (const std::string& warning : loaded.value().warnings)
-            std::fprintf(stderr, "gimbal-lab: warning: %s\n", warning.c_str());
+            printLine("warning: " + warning);
         if (!loaded.value().warnings.empty()) startNote_ = loaded.value().warnings.front();
         scene_ = loaded.value().scene;
         scenePath_ = options_.scenePath;
         panel_.filePath = options_.scenePath;
     }
     homeCamera_ = scene_.camera;
+    // --model is the user's own choice; a scene's model must lie in its folder.
     std::string model = options_.modelPath;
-    if (model.empty() && !scene_.model.empty()) {
-        const fs::path relative(scene_.model);
-        model = relative.is_absolute() ? scene_.model
-                                       : (fs::path(options_.scenePath).parent_path() / relative).string();
+    if (model.empty()) {
+        auto inScene = sceneModelPath(options_.scenePath, scene_);
+        if (!inScene) {
+            printLine(inScene.error());
+            exitStatus_ = 1;
+            return false;
+        }
+        model = inScene.value();
     }
     auto body = model.empty() ? loadBuiltinSword() : loadModel(model);
     if (!body) {
-        std::fprintf(stderr, "gimbal-lab: %s\n", body.error().c_str());
+        printLine(body.error());
         exitStatus_ = 1;
         return false;
     }
@@ -271,7 +283,7 @@ bool LectureWindow::loadStartFiles() {
 bool LectureWindow::openWindow() {
     auto window = Window::create(options_.windowWidth, options_.windowHeight, kTitle);
     if (!window) {
-        std::fprintf(stderr, "gimbal-lab: %s\n", window.error().c_str());
+        printLine(window.error());
         exitStatus_ = 1;
         return false;
     }
@@ -282,7 +294,7 @@ bool LectureWindow::openWindow() {
 
     auto renderer = Renderer::create(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress));
     if (!renderer) {
-        std::fprintf(stderr, "gimbal-lab: %s\n", renderer.error().c_str());
+        printLine(renderer.error());
         exitStatus_ = 1;
         return false;
     }
@@ -325,7 +337,7 @@ void LectureWindow::rebuildUi(float scale) {
     // Our own callbacks forward to the backend (install_callbacks = false),
     // so the order of the two is ours.
     imguiBackend_ = ImGui_ImplGlfw_InitForOpenGL(window_->handle(), false);
-    if (!imguiBackend_) std::fprintf(stderr, "gimbal-lab: the ImGui GLFW backend did not start; the panel takes no input\n");
+    if (!imguiBackend_) printLine("the ImGui GLFW backend did not start; the panel takes no input");
     uploadFonts(*renderer_, *ui_);
     framesToDraw_ = std::max(framesToDraw_, kFramesAfterEvent);
 }
@@ -368,12 +380,12 @@ void LectureWindow::setTitle() {
 
 void LectureWindow::note(const std::string& text) {
     showMessage(panel_, MessageKind::Note, text);
-    std::fprintf(stderr, "gimbal-lab: %s\n", text.c_str());
+    printLine(text);
 }
 
 void LectureWindow::error(const std::string& text) {
     showMessage(panel_, MessageKind::Error, text);
-    std::fprintf(stderr, "gimbal-lab: error: %s\n", text.c_str());
+    printLine("error: " + text);
 }
 
 // ---------------------------------------------------------------- the loop
@@ -488,7 +500,7 @@ int LectureWindow::loop() {
             auto written = writeScreenshot(capture);
             if (!written) {
                 if (lastFrame && !requested) {
-                    std::fprintf(stderr, "gimbal-lab: %s\n", written.error().c_str());
+                    printLine(written.error());
                     return 1;
                 }
                 error(written.error());
@@ -510,9 +522,9 @@ int LectureWindow::loop() {
         }
     }
     if (!options_.dumpPath.empty()) {
-        auto written = dump_.write(options_.dumpPath);
+        auto written = dump_.write(options_.dumpPath, inputFiles());
         if (!written) {
-            std::fprintf(stderr, "gimbal-lab: %s\n", written.error().c_str());
+            printLine(written.error());
             return 1;
         }
     }
@@ -598,7 +610,7 @@ bool LectureWindow::drawFrame(double seconds) {
         renderer_->setInteractive(!options_.automated() && (framesToDraw_ > 1 || scene_.path.playing));
     auto result = drawPicture(*renderer_, *ui_, *shown, picture);
     if (!result) {
-        std::fprintf(stderr, "gimbal-lab: %s\n", result.error().c_str());
+        printLine(result.error());
         exitStatus_ = 1;
         return false;
     }
@@ -647,7 +659,15 @@ Result<bool> LectureWindow::writeScreenshot(const std::string& path) {
     if (!glErrors.empty()) return Result<bool>::failure("screenshot: reading the window failed: " + glErrors);
     flipRows(image);  // GL's rows are bottom-up, PNG's top-down
     for (std::size_t p = 3; p < image.rgba.size(); p += 4) image.rgba[p] = 255;  // opaque, whatever the window's alpha
-    return writePngAtomic(image, path);
+    return writePngAtomic(image, path, inputFiles());
+}
+
+std::vector<FileIdentity> LectureWindow::inputFiles() const {
+    std::vector<FileIdentity> inputs;
+    for (const std::string& path : {scenePath_, modelPath_, options_.scriptPath}) {
+        if (auto identity = identityOf(path)) inputs.push_back(*identity);
+    }
+    return inputs;
 }
 
 int LectureWindow::bench() {
@@ -715,7 +735,8 @@ int LectureWindow::bench() {
     const double median = percentile(total, 0.5);
     double sum = 0.0;
     for (double t : total) sum += t;
-    std::printf(
+    char json[2048];
+    std::snprintf(json, sizeof json,
         "{\"frames\": %zu, \"width\": %d, \"height\": %d, \"ui_scale\": %.3f, \"ms_median\": %.3f, \"ms_p95\": %.3f, "
         "\"fps\": %.1f, \"fps_mean\": %.1f, \"stages_ms_median\": {\"events\": %.3f, \"panel_ui\": %.3f, "
         "\"picture_submit\": %.3f, \"gl_finish\": %.3f, \"swap\": %.3f}, \"ui_vertices\": %d, \"ui_triangles\": %d, "
@@ -728,8 +749,8 @@ int LectureWindow::bench() {
         antiAliasingName(renderer_->antiAliasing()),
         antiAliasingName(renderer_->antiAliasing() == AntiAliasing::Fxaa ? AntiAliasing::None
                                                                           : renderer_->antiAliasing()),
-        jsonEscape(renderer_->info().renderer).c_str());
-    std::fflush(stdout);
+        jsonEscape(cutText(renderer_->info().renderer, 200)).c_str());
+    writeStandardOutput(json);
     return 0;
 }
 
@@ -920,8 +941,12 @@ void LectureWindow::openScene(const std::string& path) {
     std::optional<Model> model;
     std::string modelPath;
     if (!next.model.empty()) {
-        const fs::path relative(next.model);
-        modelPath = relative.is_absolute() ? next.model : (fs::path(path).parent_path() / relative).string();
+        auto inScene = sceneModelPath(path, next);
+        if (!inScene) {
+            error(inScene.error());
+            return;
+        }
+        modelPath = inScene.value();
         auto body = loadModel(modelPath);
         if (!body) {
             error(path + ": model: " + body.error());
@@ -950,7 +975,7 @@ void LectureWindow::openScene(const std::string& path) {
     restartHistory();
     setTitle();
     const auto& warnings = loaded.value().warnings;
-    for (const std::string& warning : warnings) std::fprintf(stderr, "gimbal-lab: warning: %s\n", warning.c_str());
+    for (const std::string& warning : warnings) printLine("warning: " + warning);
     note(warnings.empty() ? "Opened " + path
                           : "Opened " + path + " with " + std::to_string(warnings.size()) + " warning(s): " + warnings.front());
 }
@@ -965,7 +990,7 @@ void LectureWindow::openModel(const std::string& path) {
     std::error_code ec;
     modelPath_ = fs::absolute(path, ec).string();
     std::string text = "Showing " + path + " (" + std::to_string(model.value().triangleCount()) + " triangles)";
-    for (const std::string& warning : model.value().warnings) std::fprintf(stderr, "gimbal-lab: warning: %s\n", warning.c_str());
+    for (const std::string& warning : model.value().warnings) printLine("warning: " + warning);
     if (!model.value().warnings.empty()) text += "; " + model.value().warnings.front();
     note(text);
 }
@@ -1003,14 +1028,20 @@ void LectureWindow::showTourStep(int index) {
 
 void LectureWindow::saveScene(const std::string& path) {
     Scene out = scene_;
+    out.model.clear();
+    std::string without;
     if (!modelPath_.empty()) {
-        // Relative to the saved file's folder, as the format reads it.
+        // Relative to the saved file's folder, as the format reads it; a
+        // scene may only name a model in its own folder or below
+        // (io/paths.h), so one elsewhere is left out, and the note says so.
         std::error_code ec;
         const fs::path folder = fs::absolute(path, ec).parent_path();
         const fs::path relative = fs::relative(modelPath_, folder, ec);
-        out.model = ec || relative.empty() ? modelPath_ : relative.string();
-    } else {
-        out.model.clear();
+        if (!ec && !relative.empty() && relativePathProblem(relative.string()).empty()) {
+            out.model = relative.string();
+        } else {
+            without = " (without the model: " + modelPath_ + " is not in the scene's folder)";
+        }
     }
     auto written = writeSceneFile(out, path);
     if (!written) {
@@ -1019,7 +1050,7 @@ void LectureWindow::saveScene(const std::string& path) {
     }
     scenePath_ = path;
     setTitle();
-    note("Saved " + path);
+    note("Saved " + path + without);
 }
 
 // ------------------------------------------------------------- callbacks

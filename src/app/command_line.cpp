@@ -1,12 +1,9 @@
 #include "app/command_line.h"
 
 #include <cctype>
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "app/tour.h"
+#include "io/numbers.h"
 
 namespace gimbal {
 
@@ -15,32 +12,19 @@ namespace {
 using Parsed = Result<AppOptions>;
 
 bool parseCount(const std::string& text, int maximum, int& out) {
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || errno != 0 || value < 1 || value > maximum) return false;
-    out = static_cast<int>(value);
-    return true;
+    return parseWholeNumber(text, 1, maximum, out) == NumberError::None;
 }
 
 bool parseScale(const std::string& text, float& out) {
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(value) || value < kMinUiScale || value > kMaxUiScale)
+    double value = 0.0;
+    if (parseDecimalNumber(text, value) != NumberError::None || value < kMinUiScale || value > kMaxUiScale)
         return false;
     out = static_cast<float>(value);
     return true;
 }
 
-bool parseSize(const std::string& text, int& width, int& height) {
-    int w = 0;
-    int h = 0;
-    char extra = 0;
-    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &extra) != 2) return false;
-    if (w < kMinWindowSide || h < kMinWindowSide || w > kMaxWindowSide || h > kMaxWindowSide) return false;
-    width = w;
-    height = h;
-    return true;
+bool parseWindowSize(const std::string& text, int& width, int& height) {
+    return parseSize(text, kMinWindowSide, kMaxWindowSide, width, height) == NumberError::None;
 }
 
 }  // namespace
@@ -103,7 +87,7 @@ Result<AppOptions> parseCommandLine(const std::vector<std::string>& args) {
             if (!parseScale(v, options.uiScale))
                 return Parsed::failure("--ui-scale: expected a number from 0.25 to 4, got \"" + v + "\"");
         } else if (arg == "--window-size") {
-            if (!parseSize(v, options.windowWidth, options.windowHeight))
+            if (!parseWindowSize(v, options.windowWidth, options.windowHeight))
                 return Parsed::failure("--window-size: expected WxH from 200x200 to 16384x16384, got \"" + v + "\"");
         } else if (arg == "--frames") {
             if (!parseCount(v, kMaxFrames, options.frames))

@@ -5,22 +5,44 @@
 //   gimbal-lab [SCENE.json] --bench-frames N
 //
 // The command line is parsed here; everything else is runLectureWindow().
+// SIGINT, SIGTERM and SIGHUP remove any half-written screenshot, dump or
+// scene and end the program with 128 + the signal (io/signals.h).
 #include <cstdio>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "app/app.h"
+#include "io/files.h"
+#include "io/messages.h"
+#include "io/signals.h"
+
+namespace {
+
+int printError(int status, const std::string& message) {
+    gimbal::cleanUpNow();
+    std::fprintf(stderr, "gimbal-lab: %s\n", gimbal::oneLine(message).c_str());
+    return status;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+    gimbal::guardStandardStreams();
+    gimbal::installCleanupOnSignals();
     const std::vector<std::string> args(argv + 1, argv + argc);
     auto options = gimbal::parseCommandLine(args);
-    if (!options) {
-        std::fprintf(stderr, "gimbal-lab: %s (see gimbal-lab --help)\n", options.error().c_str());
-        return 2;
-    }
+    if (!options) return printError(2, options.error() + " (see gimbal-lab --help)");
+    int status = 0;
     if (options.value().help) {
-        std::fputs(gimbal::usageText(), stdout);
-        return 0;
+        gimbal::writeStandardOutput(gimbal::usageText());
+    } else {
+        try {
+            status = gimbal::runLectureWindow(options.value());
+        } catch (const std::bad_alloc&) {
+            return printError(1, "out of memory");
+        }
     }
-    return gimbal::runLectureWindow(options.value());
+    if (const std::string problem = gimbal::finishStandardOutput(); !problem.empty()) return printError(1, problem);
+    return status;
 }

@@ -2,17 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-
-#include <unistd.h>
-
 #include "core/angles.h"
 #include "core/axis_angle.h"
 #include "core/matrix.h"
+#include "io/files.h"
 #include "scene/frame.h"
 
 namespace gimbal {
@@ -109,27 +102,9 @@ std::string OrientationDump::toJson() const {
            "\n";
 }
 
-Result<bool> OrientationDump::write(const std::string& path) const {
-    const std::string text = toJson();
-    const std::filesystem::path target(path);
-    const std::string temp =
-        (target.parent_path() / ("." + target.filename().string() + "." + std::to_string(::getpid()) + ".tmp"))
-            .string();
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out) return Result<bool>::failure(path + ": cannot write: " + std::strerror(errno));
-        out << text;
-        out.close();
-        if (!out) {
-            std::remove(temp.c_str());
-            return Result<bool>::failure(path + ": writing failed");
-        }
-    }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        const std::string reason = std::strerror(errno);
-        std::remove(temp.c_str());
-        return Result<bool>::failure(path + ": cannot replace: " + reason);
-    }
+Result<bool> OrientationDump::write(const std::string& path, const std::vector<FileIdentity>& inputs) const {
+    auto written = writeFileAtomic(path, toJson(), inputs);
+    if (!written) return Result<bool>::failure(path + ": cannot write: " + written.error());
     return Result<bool>::success(true);
 }
 

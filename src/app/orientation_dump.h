@@ -25,6 +25,7 @@
 #pragma once
 
 #include "core/result.h"
+#include "io/files.h"
 #include "scene/scene.h"
 
 #include <string>
@@ -55,7 +56,8 @@ public:
     std::string toJson() const;
     // Writes to a temporary file in the same folder and renames it, so a
     // reader never sees half a dump.
-    Result<bool> write(const std::string& path) const;
+    // Atomically (io/files.h); never over one of `inputs`.
+    Result<bool> write(const std::string& path, const std::vector<FileIdentity>& inputs = {}) const;
 
 private:
     std::vector<DumpStep> steps_;

@@ -1,15 +1,13 @@
 #include "app/script.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <sstream>
 
 #include "core/euler.h"
+#include "io/files.h"
+#include "io/numbers.h"
 
 namespace gimbal {
 
@@ -42,10 +40,8 @@ bool tokenize(const std::string& line, std::vector<std::string>& words, std::str
 }
 
 bool parseNumber(const std::string& text, double& out) {
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value) || std::abs(value) > 1e6) return false;
+    double value = 0.0;
+    if (parseDecimalNumber(text, value) != NumberError::None || std::abs(value) > 1e6) return false;
     out = value;
     return true;
 }
@@ -237,6 +233,7 @@ Result<std::vector<Command>> parseScript(std::string_view text, const std::strin
         std::vector<std::string> words;
         std::string error;
         const std::string where = sourceName + ":" + std::to_string(number) + ": ";
+        if (line.find('\0') != std::string::npos) return Parsed::failure(where + "a NUL byte (a script is text)");
         if (!tokenize(body, words, error)) return Parsed::failure(where + error);
         if (words.empty()) continue;
         Command command;
@@ -252,19 +249,12 @@ Result<std::vector<Command>> parseScript(std::string_view text, const std::strin
 }
 
 Result<std::vector<Command>> readScriptFile(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return Parsed::failure(path + ": is a folder, not a script");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Parsed::failure(path + ": cannot open: " + std::strerror(errno));
-    std::string text;
-    char buffer[4096];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-        text.append(buffer, static_cast<std::size_t>(in.gcount()));
-        if (text.size() > kMaxScriptBytes)
-            return Parsed::failure(path + ": scripts are limited to " + std::to_string(kMaxScriptBytes) + " bytes");
-    }
-    if (in.bad()) return Parsed::failure(path + ": read error");
-    return parseScript(text, path, std::filesystem::path(path).parent_path().string());
+    // Non-blocking, regular files only (io/files.h): a FIFO is refused, not waited on.
+    const FileRead file = readRegularFile(path, kMaxScriptBytes);
+    if (file.tooLarge)
+        return Parsed::failure(path + ": scripts are limited to " + std::to_string(kMaxScriptBytes) + " bytes");
+    if (!file.ok()) return Parsed::failure(path + ": " + file.problem);
+    return parseScript(file.bytes, path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace gimbal

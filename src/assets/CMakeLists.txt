@@ -48,5 +48,5 @@ target_include_directories(gimbal_assets PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(gimbal_assets PRIVATE ${GIMBAL_TINYGLTF_DEFINITIONS})
 target_link_libraries(gimbal_assets
   PUBLIC glm::glm
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE gimbal_io nlohmann_json::nlohmann_json)
 gimbal_warnings(gimbal_assets)

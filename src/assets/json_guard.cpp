@@ -2,7 +2,10 @@
 #include "assets/json_guard.h"
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
+
+#include "io/messages.h"
 
 namespace gimbal {
 namespace detail {
@@ -120,10 +123,24 @@ std::string withoutExceptionTag(const std::string& what) {
 }  // namespace
 
 std::string parseJson(const char* text, std::size_t size, nlohmann::json& out) {
+    // nlohmann's lexer takes a NUL byte for the end of the input and ignores
+    // the rest; strict JSON means the whole text. The NUL is reported unless
+    // an error comes before it.
+    const void* nulAt = std::memchr(text, 0, size);
+    const std::size_t nul = nulAt ? static_cast<std::size_t>(static_cast<const char*>(nulAt) - text) : size;
+    const std::string nulProblem =
+        "JSON error: byte " + std::to_string(nul) + " is a NUL byte, which JSON text may not hold";
     try {
         out = json::parse(text, text + size);
+        if (nul < size) {
+            out = nlohmann::json();
+            return nulProblem;
+        }
         return {};
-    } catch (const json::exception&) {
+    } catch (const json::exception& ex) {
+        // ex.byte counts from 1 and points just past the offending character.
+        const auto* parseError = dynamic_cast<const json::parse_error*>(&ex);
+        if (nul < size && parseError != nullptr && parseError->byte >= nul + 1) return nulProblem;
         // Parse again, only to learn the path; the input is small enough
         // (capped) that this costs nothing worth saving.
         PathTracker tracker;
@@ -134,50 +151,7 @@ std::string parseJson(const char* text, std::size_t size, nlohmann::json& out) {
     }
 }
 
-std::string printable(const std::string& text, std::size_t maxChars) {
-    static const char kHex[] = "0123456789abcdef";
-    std::string out;
-    std::size_t chars = 0;
-    std::size_t i = 0;
-    while (i < text.size()) {
-        if (chars == maxChars) {
-            out += "...";
-            break;
-        }
-        const auto c = static_cast<unsigned char>(text[i]);
-        // Length of a well-formed UTF-8 sequence starting here, 0 if none.
-        std::size_t n = 0;
-        if (c >= 0x20 && c < 0x7f) {
-            n = 1;
-        } else if (c >= 0xc2 && c <= 0xf4) {
-            const std::size_t want = c < 0xe0 ? 2 : c < 0xf0 ? 3 : 4;
-            if (i + want <= text.size()) {
-                n = want;
-                for (std::size_t k = 1; k < want; ++k) {
-                    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) n = 0;
-                }
-                // No overlong forms, surrogates or code points past U+10FFFF,
-                // which a strict JSON writer (nlohmann's dump) would refuse.
-                const auto c1 = static_cast<unsigned char>(text[i + 1]);
-                if (n != 0 && ((c == 0xe0 && c1 < 0xa0) || (c == 0xed && c1 >= 0xa0) ||
-                               (c == 0xf0 && c1 < 0x90) || (c == 0xf4 && c1 >= 0x90))) {
-                    n = 0;
-                }
-            }
-        }
-        if (n == 0) {
-            out += "\\x";
-            out += kHex[c >> 4];
-            out += kHex[c & 0xf];
-            i += 1;
-        } else {
-            out.append(text, i, n);
-            i += n;
-        }
-        ++chars;
-    }
-    return out;
-}
+std::string printable(const std::string& text, std::size_t maxChars) { return gimbal::printable(text, maxChars); }
 
 std::string printableJson(const nlohmann::json& value) {
     return printable(value.dump(-1, ' ', false, json::error_handler_t::replace), 40);

@@ -25,8 +25,7 @@ std::string checkJsonDepth(const char* text, std::size_t size, std::size_t maxDe
 // Parses the text into `out`. Returns "" on success, else the problem.
 std::string parseJson(const char* text, std::size_t size, nlohmann::json& out);
 
-// `text` made safe for a one-line message: control bytes and invalid UTF-8
-// become \xNN, and anything past maxChars is cut off with "...".
+// gimbal::printable (io/messages.h), for the loader's messages.
 std::string printable(const std::string& text, std::size_t maxChars = 80);
 
 // A JSON value as it would be written, shortened, for "got ..." messages.

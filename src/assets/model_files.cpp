@@ -1,8 +1,9 @@
 // model_files.cpp — URI confinement, disk and in-memory model folders.
 #include "assets/model_files.h"
 
-#include <fstream>
 #include <system_error>
+
+#include "io/files.h"
 
 namespace gimbal {
 namespace detail {
@@ -27,18 +28,6 @@ std::size_t schemeLength(const std::string& uri) {
         if (!(isAlpha(c) || (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.')) return 0;
     }
     return 0;
-}
-
-std::string readStream(std::ifstream& in, std::uint64_t size, std::vector<std::uint8_t>& out) {
-    out.resize(static_cast<std::size_t>(size));
-    if (size > 0) {
-        in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(size));
-        if (static_cast<std::uint64_t>(in.gcount()) != size) {
-            out.clear();
-            return "could not be read completely";
-        }
-    }
-    return {};
 }
 
 }  // namespace
@@ -137,9 +126,13 @@ std::string DiskFolder::read(const std::string& relPath, std::uint64_t size,
                              std::vector<std::uint8_t>& out) const {
     std::filesystem::path full;
     if (resolve(relPath, full) != FileState::Found) return "leaves the model's folder";
-    std::ifstream in(full, std::ios::binary);
-    if (!in) return "could not be opened";
-    return readStream(in, size, out);
+    // Non-blocking, regular files only (io/files.h): the file may have been
+    // swapped for a FIFO since stat().
+    const FileRead file = readRegularFile(full.string(), size);
+    if (file.tooLarge || (file.ok() && file.bytes.size() != size)) return "changed while it was read";
+    if (!file.ok()) return file.problem;
+    out.assign(file.bytes.begin(), file.bytes.end());
+    return {};
 }
 
 FileStat MemoryFolder::stat(const std::string& relPath) const {
@@ -162,19 +155,14 @@ std::string MemoryFolder::read(const std::string& relPath, std::uint64_t size,
 
 std::string readFileCapped(const std::filesystem::path& path, std::uint64_t maxBytes,
                            std::vector<std::uint8_t>& out) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) return "file not found";
-    if (!std::filesystem::is_regular_file(status)) return "not a regular file";
-    const std::uint64_t size = std::filesystem::file_size(path, ec);
-    if (ec) return "file size unknown: " + ec.message();
-    if (size > maxBytes) {
-        return "file is " + byteCount(size) + ", over the limit of " + byteCount(maxBytes);
+    const FileRead file = readRegularFile(path.string(), maxBytes);
+    if (file.tooLarge) {
+        return "file is " + (file.size > 0 ? byteCount(file.size) : "more than " + byteCount(maxBytes)) +
+               ", over the limit of " + byteCount(maxBytes);
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return "file could not be opened";
-    const std::string problem = readStream(in, size, out);
-    return problem.empty() ? problem : "file " + problem;
+    if (!file.ok()) return file.problem;
+    out.assign(file.bytes.begin(), file.bytes.end());
+    return {};
 }
 
 std::string byteCount(std::uint64_t bytes) {

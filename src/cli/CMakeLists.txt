@@ -9,9 +9,9 @@ add_library(gimbal_convert_lib STATIC
   optimise.cpp
   output.cpp)
 target_include_directories(gimbal_convert_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(gimbal_convert_lib PUBLIC gimbal_core nlohmann_json::nlohmann_json)
+target_link_libraries(gimbal_convert_lib PUBLIC gimbal_core gimbal_io nlohmann_json::nlohmann_json)
 gimbal_warnings(gimbal_convert_lib)
 
 add_executable(gimbal-convert main.cpp)
-target_link_libraries(gimbal-convert PRIVATE gimbal_convert_lib)
+target_link_libraries(gimbal-convert PRIVATE gimbal_convert_lib gimbal_io)
 gimbal_warnings(gimbal-convert)

@@ -1,6 +1,8 @@
 // batch.cpp — the --batch line format and its bounded line reader (see batch.h).
 #include "cli/batch.h"
 
+#include "io/messages.h"
+
 #include "cli/batch_scan.h"
 #include "cli/output.h"
 
@@ -254,6 +256,11 @@ bool writeAll(int fd, std::string& buffer, std::string& ioError) {
 }  // namespace
 
 Result<ConversionRequest> parseBatchRequest(std::string_view line) {
+    // nlohmann's lexer (and so the fast scanner, which agrees with it) would
+    // stop at a NUL byte and ignore the rest of the line.
+    if (const std::size_t nul = line.find('\0'); nul != std::string_view::npos)
+        return Result<ConversionRequest>::failure("malformed JSON at column " + std::to_string(nul + 1) +
+                                                  ": a NUL byte, which JSON text may not hold");
     ConversionRequest request;
     if (scanBatchRequest(line, request)) return Result<ConversionRequest>::success(std::move(request));
     return parseBatchRequestJson(line);
@@ -292,7 +299,9 @@ Result<ConversionRequest> parseBatchRequestJson(std::string_view line) {
 }
 
 void appendLineError(std::uint64_t lineNumber, std::string_view message, std::string& out) {
-    appendErrorJson("line " + std::to_string(lineNumber) + ": " + std::string(message), out);
+    // One bounded line, whatever the input held (a 3 MB string, a number of
+    // a million digits): io/messages.h.
+    appendErrorJson(oneLine("line " + std::to_string(lineNumber) + ": " + std::string(message)), out);
     out += '\n';
 }
 

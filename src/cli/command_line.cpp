@@ -1,9 +1,7 @@
 // command_line.cpp — flag parsing and help for gimbal-convert (see command_line.h).
 #include "cli/command_line.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include "io/numbers.h"
 
 namespace gimbal {
 
@@ -27,30 +25,15 @@ constexpr InputFlag kInputFlags[] = {
 
 bool isFlagLike(const std::string& arg) { return arg.size() >= 2 && arg[0] == '-' && arg[1] == '-'; }
 
-// A plain decimal number. std::strtod alone would also read "nan", "inf",
-// "infinity" and hexadecimal floats, none of which is an angle or a
-// coordinate anyone types on purpose.
+// A plain decimal number (io/numbers.h: no "nan", "inf" or hexadecimal).
 Problem parseDecimal(const std::string& text, const std::string& field, double& out) {
-    const std::string notNumber = field + ": " + quoteForMessage(text) + " is not a decimal number";
-    bool hasDigit = false;
-    for (char letter : text) {
-        if (letter >= '0' && letter <= '9') {
-            hasDigit = true;
-        } else if (letter != '+' && letter != '-' && letter != '.' && letter != 'e' && letter != 'E') {
-            return notNumber;
-        }
+    switch (parseDecimalNumber(text, out)) {
+        case NumberError::None: return std::nullopt;
+        case NumberError::OutOfRange:
+            return field + ": " + quoteForMessage(text) + " overflows a double (not a finite number)";
+        case NumberError::NotANumber: break;
     }
-    if (!hasDigit) return notNumber;
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size()) return notNumber;
-    // ERANGE also flags underflow (1e-400), which is a harmless 0; only
-    // overflow loses the number.
-    if (errno == ERANGE && std::isinf(value))
-        return field + ": " + quoteForMessage(text) + " overflows a double (not a finite number)";
-    out = value;
-    return std::nullopt;
+    return field + ": " + quoteForMessage(text) + " is not a decimal number";
 }
 
 // The values after flag, checked for count; the caller parses them.
@@ -119,17 +102,9 @@ Problem takeValue(const std::vector<std::string>& args, std::size_t& next, const
 }
 
 Problem parseIterationCount(const std::string& text, int& out) {
-    const std::string problem = "--max-iter: " + quoteForMessage(text) + " is not a whole number from 1 to " +
-                                std::to_string(kMaxOptimiseIterations);
-    if (text.empty() || text.size() > 7) return problem;
-    int value = 0;
-    for (char letter : text) {
-        if (letter < '0' || letter > '9') return problem;
-        value = 10 * value + (letter - '0');
-    }
-    if (value < 1 || value > kMaxOptimiseIterations) return problem;
-    out = value;
-    return std::nullopt;
+    if (parseWholeNumber(text, 1, kMaxOptimiseIterations, out) == NumberError::None) return std::nullopt;
+    return "--max-iter: " + quoteForMessage(text) + " is not a whole number from 1 to " +
+           std::to_string(kMaxOptimiseIterations);
 }
 
 constexpr InputFlag kFromDegFlag = {"--from-deg", "A1 A2 A3", 3};

@@ -1,49 +1,56 @@
 // main.cpp — gimbal-convert: one rotation from flags, --batch JSON lines, or
 // the optimiser lab (optimise).
 // The work is in gimbal_convert_lib; this file only wires it to the streams.
+// Every message is one bounded line (io/messages.h), and output that does not
+// reach standard output (a full disk, a closed descriptor) is an error.
 #include "cli/batch.h"
 #include "cli/command_line.h"
 #include "cli/output.h"
+#include "io/files.h"
+#include "io/messages.h"
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
-int main(int argc, char** argv) {
-    const std::vector<std::string> args(argv + 1, argv + argc);
+namespace {
+
+int printError(int status, const std::string& message) {
+    std::fprintf(stderr, "gimbal-convert: %s\n", gimbal::oneLine(message).c_str());
+    return status;
+}
+
+// What the program printed must have arrived; else one line and exit 1.
+int finish(int status) {
+    const std::string problem = gimbal::finishStandardOutput();
+    return problem.empty() ? status : printError(gimbal::kExitBadInput, problem);
+}
+
+int run(const std::vector<std::string>& args) {
     const auto commandLine = gimbal::parseCommandLine(args);
-    if (!commandLine) {
-        std::fprintf(stderr, "gimbal-convert: %s; see gimbal-convert --help\n", commandLine.error().c_str());
-        return gimbal::kExitUsage;
-    }
+    if (!commandLine) return printError(gimbal::kExitUsage, commandLine.error() + "; see gimbal-convert --help");
     switch (commandLine.value().mode) {
         case gimbal::CliMode::Help:
-            std::fputs(gimbal::helpText(), stdout);
-            return gimbal::kExitOk;
+            gimbal::writeStandardOutput(gimbal::helpText());
+            return finish(gimbal::kExitOk);
         case gimbal::CliMode::Batch: {
+            // Straight to descriptor 1, checked write by write; a standard
+            // output closed from the start is reported before any work.
+            if (!gimbal::writeStandardOutput("")) return finish(gimbal::kExitBadInput);
             const gimbal::BatchSummary summary = gimbal::runBatch(0, 1);
-            if (!summary.ioError.empty()) {
-                std::fprintf(stderr, "gimbal-convert: %s\n", summary.ioError.c_str());
-                return gimbal::kExitBadInput;
-            }
-            return summary.badLines > 0 ? gimbal::kExitBadInput : gimbal::kExitOk;
+            if (!summary.ioError.empty()) return printError(gimbal::kExitBadInput, summary.ioError);
+            return finish(summary.badLines > 0 ? gimbal::kExitBadInput : gimbal::kExitOk);
         }
         case gimbal::CliMode::Optimise: {
             const auto json = gimbal::runOptimise(commandLine.value().optimise);
-            if (!json) {
-                std::fprintf(stderr, "gimbal-convert: %s\n", json.error().c_str());
-                return gimbal::kExitBadInput;
-            }
-            std::fputs(json.value().c_str(), stdout);
-            return std::fflush(stdout) == 0 ? gimbal::kExitOk : gimbal::kExitBadInput;
+            if (!json) return printError(gimbal::kExitBadInput, json.error());
+            gimbal::writeStandardOutput(json.value());
+            return finish(gimbal::kExitOk);
         }
         case gimbal::CliMode::Convert: break;
     }
     const auto conversion = gimbal::convert(commandLine.value().request);
-    if (!conversion) {
-        std::fprintf(stderr, "gimbal-convert: %s\n", conversion.error().c_str());
-        return gimbal::kExitBadInput;
-    }
+    if (!conversion) return printError(gimbal::kExitBadInput, conversion.error());
     std::string out;
     if (commandLine.value().json) {
         gimbal::appendConversionJson(conversion.value(), out);
@@ -51,6 +58,13 @@ int main(int argc, char** argv) {
     } else {
         out = gimbal::formatConversionText(conversion.value());
     }
-    std::fputs(out.c_str(), stdout);
-    return std::fflush(stdout) == 0 ? gimbal::kExitOk : gimbal::kExitBadInput;
+    gimbal::writeStandardOutput(out);
+    return finish(gimbal::kExitOk);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    gimbal::guardStandardStreams();
+    return run(std::vector<std::string>(argv + 1, argv + argc));
 }

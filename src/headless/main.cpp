@@ -5,10 +5,15 @@
 //   gimbal-render [SCENE.json] --bench N [--size WxH] [--ui]   (timing, no files)
 //   gimbal-render SCENE.json --video OUT.mp4|OUT.gif [--frames N]  (a clip, through ffmpeg)
 //
-// Exit status 0 on success, 1 for a failure, 2 for a bad command line; one
-// line on stderr either way. PNGs are written to a temporary name and
-// renamed, so no partial or corrupt file is ever left behind.
+// Exit status 0 on success, 1 for a failure, 2 for a bad command line, 128 +
+// the signal after SIGINT, SIGTERM or SIGHUP; one line on stderr either way.
+// Every output goes through the one atomic writer (io/files.h): no partial
+// or corrupt file is ever left behind, not even on a signal, and nothing is
+// written over a device, a FIFO, a link or one of the inputs.
 #include <glad/gl.h>
+
+#include <limits.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,13 +21,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <new>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "assets/gltf_loader.h"
 #include "headless/osmesa_context.h"
 #include "headless/video.h"
+#include "io/files.h"
+#include "io/messages.h"
+#include "io/numbers.h"
+#include "io/signals.h"
 #include "render/image.h"
 #include "render/picture.h"
 #include "render/timing.h"
@@ -47,6 +58,7 @@ struct Options {
     std::string videoPath;
     AntiAliasing antiAliasing = AntiAliasing::Auto;
     bool glInfo = false;
+    bool help = false;
 };
 
 const char* kUsage =
@@ -64,9 +76,16 @@ const char* kUsage =
     "  --aa MODE      anti-aliasing (auto: edge strips on software GL, 4x MSAA on hardware)\n"
     "  --gl-info      print the OpenGL vendor, renderer and version, then exit\n";
 
+// Every message: one line of bounded length (io/messages.h). Temporaries and
+// ffmpeg go first, since exit() does not unwind.
 [[noreturn]] void fail(int status, const std::string& message) {
-    std::fprintf(stderr, "gimbal-render: %s\n", message.c_str());
+    cleanUpNow();
+    std::fprintf(stderr, "gimbal-render: %s\n", oneLine(message).c_str());
     std::exit(status);
+}
+
+void warn(const std::string& message) {
+    std::fprintf(stderr, "gimbal-render: warning: %s\n", oneLine(message).c_str());
 }
 
 [[noreturn]] void usageError(const std::string& message) {
@@ -74,30 +93,21 @@ const char* kUsage =
 }
 
 int parseCount(const std::string& flag, const std::string& text, int maximum) {
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || errno != 0 || value < 1 || value > maximum)
+    int value = 0;
+    if (parseWholeNumber(text, 1, maximum, value) != NumberError::None)
         usageError(flag + ": expected a whole number from 1 to " + std::to_string(maximum) + ", got \"" + text + "\"");
-    return static_cast<int>(value);
+    return value;
 }
 
-void parseSize(const std::string& text, Options& options) {
-    int w = 0;
-    int h = 0;
-    char extra = 0;
-    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &extra) != 2)
-        usageError("--size: expected WxH such as 1280x720, got \"" + text + "\"");
-    if (w < kMinSize || h < kMinSize || w > kMaxSize || h > kMaxSize)
-        usageError("--size: " + text + " is outside 16x16 to 8192x8192");
-    options.width = w;
-    options.height = h;
+void parseSizeOption(const std::string& text, Options& options) {
+    const NumberError error = parseSize(text, kMinSize, kMaxSize, options.width, options.height);
+    if (error == NumberError::NotANumber) usageError("--size: expected WxH such as 1280x720, got \"" + text + "\"");
+    if (error == NumberError::OutOfRange) usageError("--size: " + text + " is outside 16x16 to 8192x8192");
 }
 
 double parseT(const std::string& text) {
-    char* end = nullptr;
-    const double t = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(t) || t < 0.0 || t > 1.0)
+    double t = 0.0;
+    if (parseDecimalNumber(text, t) != NumberError::None || t < 0.0 || t > 1.0)
         usageError("--t: expected a number in [0, 1], got \"" + text + "\"");
     return t;
 }
@@ -130,12 +140,12 @@ Options parseArguments(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "-h" || arg == "--help") {
-            std::fputs(kUsage, stdout);
-            std::exit(0);
+            options.help = true;
+            return options;
         } else if (arg == "-o" || arg == "--output") {
             options.outPath = value(i, arg);
         } else if (arg == "--size") {
-            parseSize(value(i, arg), options);
+            parseSizeOption(value(i, arg), options);
         } else if (arg == "--t") {
             options.t = parseT(value(i, arg));
         } else if (arg == "--gl-info") {
@@ -187,25 +197,40 @@ Scene loadScene(const Options& options) {
     if (options.scenePath.empty()) return Scene{};
     auto loaded = readSceneFile(options.scenePath);
     if (!loaded) fail(1, loaded.error());
-    for (const std::string& warning : loaded.value().warnings)
-        std::fprintf(stderr, "gimbal-render: warning: %s\n", warning.c_str());
+    for (const std::string& warning : loaded.value().warnings) warn(warning);
     return loaded.value().scene;
 }
 
-// The model to show: --model, else the scene's model (relative to the scene
-// file), else the built-in sword. `fit` is true for anything but the sword.
-Model loadBody(const Options& options, const Scene& scene, bool& fit) {
-    std::string path = options.modelPath;
-    if (path.empty() && !scene.model.empty()) {
-        const std::filesystem::path modelPath(scene.model);
-        path = modelPath.is_absolute()
-                   ? scene.model
-                   : (std::filesystem::path(options.scenePath).parent_path() / modelPath).string();
-    }
+// The model file to show: --model (anywhere: the user's own choice), else
+// the scene's model (inside the scene's folder only), else "" for the sword.
+std::string bodyPath(const Options& options, const Scene& scene) {
+    if (!options.modelPath.empty()) return options.modelPath;
+    auto path = sceneModelPath(options.scenePath, scene);
+    if (!path) fail(1, path.error());
+    return path.value();
+}
+
+// `fit` is true for anything but the built-in sword.
+Model loadBody(const std::string& path, bool& fit) {
     fit = !path.empty();
     auto model = path.empty() ? loadBuiltinSword() : loadModel(path);
     if (!model) fail(1, model.error());
     return model.value();
+}
+
+// The files the run reads, which no output may replace.
+std::vector<FileIdentity> inputsOf(const Options& options, const std::string& modelPath) {
+    std::vector<FileIdentity> inputs;
+    for (const std::string& path : {options.scenePath, modelPath}) {
+        if (auto identity = identityOf(path)) inputs.push_back(*identity);
+    }
+    return inputs;
+}
+
+// Fails unless `path` may be written (io/files.h), before anything is drawn.
+void checkOutput(const std::string& path, const std::vector<FileIdentity>& inputs) {
+    auto usable = checkOutputPath(path, inputs);
+    if (!usable) fail(1, path + ": cannot write: " + usable.error());
 }
 
 Image readBack(const OsMesaContext& context) {
@@ -219,10 +244,62 @@ Image readBack(const OsMesaContext& context) {
     return image;
 }
 
+// The name of frame `index`, in full: a name that does not fit the file
+// system's limits is an error, never a shortened one.
 std::string framePath(const std::string& pattern, int index) {
-    std::vector<char> buffer(pattern.size() + 32);
+    const int length = std::snprintf(nullptr, 0, pattern.c_str(), index);
+    if (length < 0) usageError("-o: the pattern " + pattern + " cannot be formatted");
+    std::vector<char> buffer(static_cast<std::size_t>(length) + 1);
     std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), index);
-    return buffer.data();
+    std::string path(buffer.data(), static_cast<std::size_t>(length));
+    const std::string name = std::filesystem::path(path).filename().string();
+    if (name.size() > NAME_MAX)
+        usageError("-o: the pattern gives frame " + std::to_string(index) + " a name of " + std::to_string(name.size()) +
+                   " bytes; a file name may have at most " + std::to_string(NAME_MAX));
+    if (path.size() >= PATH_MAX)
+        usageError("-o: frame " + std::to_string(index) + " would have a path of " + std::to_string(path.size()) +
+                   " bytes; at most " + std::to_string(PATH_MAX - 1) + " are possible");
+    return path;
+}
+
+// Every frame's name, each distinct and each writable, before the first
+// frame is drawn.
+std::vector<std::string> framePaths(const std::string& pattern, int frames, const std::vector<FileIdentity>& inputs) {
+    std::vector<std::string> paths;
+    std::set<std::string> seen;
+    for (int i = 0; i < frames; ++i) {
+        paths.push_back(framePath(pattern, i));
+        if (!seen.insert(paths.back()).second)
+            usageError("-o: frames " + std::to_string(i) + " and an earlier one would both be " + paths.back());
+        checkOutput(paths.back(), inputs);
+    }
+    return paths;
+}
+
+// What a render of this size needs at least, in bytes: our frame buffer, the
+// read-back image and the encoded PNG (4 bytes a pixel each), Mesa's own
+// colour and depth buffers (8), and the fonts and code around them.
+std::uint64_t memoryNeeded(const Options& options) {
+    const std::uint64_t pixels = static_cast<std::uint64_t>(options.width) * static_cast<std::uint64_t>(options.height);
+    return 20 * pixels + (160u << 20);
+}
+
+std::string mebibytes(std::uint64_t bytes) { return std::to_string((bytes + (1u << 19)) >> 20) + " MiB"; }
+
+std::string outOfMemory(const Options& options) {
+    return "out of memory: a " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+           " render needs about " + mebibytes(memoryNeeded(options)) + "; choose a smaller --size or allow more memory";
+}
+
+// Refuses at once a size that cannot fit under the address-space limit
+// (ulimit -v), rather than failing somewhere inside Mesa.
+void checkMemoryLimit(const Options& options) {
+    struct rlimit limit {};
+    if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return;
+    const std::uint64_t needed = memoryNeeded(options);
+    if (needed > limit.rlim_cur)
+        fail(1, "--size " + std::to_string(options.width) + "x" + std::to_string(options.height) + ": needs about " +
+                    mebibytes(needed) + " of memory, and the limit (ulimit -v) is " + mebibytes(limit.rlim_cur));
 }
 
 // The resident set size in KiB (VmRSS of /proc/self/status), or -1 where
@@ -283,7 +360,8 @@ void runBench(const Options& options, Renderer& renderer, UiContext& ui, const S
     const long rssEndKib = residentKib();
     const double median = percentile(frameMs, 0.5);
     const double baseline = percentile(baselineMs, 0.5);
-    std::printf(
+    char json[1024];
+    std::snprintf(json, sizeof json,
         "{\"frames\": %d, \"width\": %d, \"height\": %d, \"ui\": %s, \"ms_median\": %.3f, \"ms_p95\": %.3f, "
         "\"fps\": %.1f, \"baseline_clear_readback_ms_median\": %.3f, \"ratio_to_baseline\": %.2f, "
         "\"rss_kib_after_first_frame\": %ld, \"rss_kib_after_last_frame\": %ld, "
@@ -291,7 +369,8 @@ void runBench(const Options& options, Renderer& renderer, UiContext& ui, const S
         options.bench, options.width, options.height, options.ui ? "true" : "false", median,
         percentile(frameMs, 0.95), 1000.0 / median, baseline, median / baseline,
         rssStartKib, rssEndKib, antiAliasingName(renderer.antiAliasing()),
-        jsonEscape(renderer.info().renderer).c_str());
+        jsonEscape(cutText(renderer.info().renderer, 200)).c_str());
+    writeStandardOutput(json);
 }
 
 // The path from t = 0 to 1 as a clip (--video).
@@ -299,10 +378,11 @@ constexpr int kVideoFrames = 60;
 constexpr int kVideoFps = 30;
 
 void writeVideo(const Options& options, const std::string& ffmpeg, Renderer& renderer, UiContext& ui,
-                const OsMesaContext& context, Scene scene, const PictureOptions& picture) {
+                const OsMesaContext& context, Scene scene, const PictureOptions& picture,
+                const std::vector<FileIdentity>& inputs) {
     const int frames = options.frames > 0 ? options.frames : kVideoFrames;
     auto opened = VideoWriter::open(ffmpeg, options.videoPath, videoFormatOf(options.videoPath).value(),
-                                    options.width, options.height, kVideoFps);
+                                    options.width, options.height, kVideoFps, inputs);
     if (!opened) fail(1, opened.error());
     std::unique_ptr<VideoWriter> video = opened.take();
     // fail() exits without unwinding: the writer is closed first, so that
@@ -327,12 +407,16 @@ void printGlInfo() {
     if (!context) fail(1, context.error());
     auto info = loadGl(OsMesaContext::loader());
     if (!info) fail(1, info.error());
-    std::printf("GL_VENDOR: %s\nGL_RENDERER: %s\nGL_VERSION: %s\n", info.value().vendor.c_str(),
-                info.value().renderer.c_str(), info.value().version.c_str());
+    writeStandardOutput("GL_VENDOR: " + info.value().vendor + "\nGL_RENDERER: " + info.value().renderer +
+                        "\nGL_VERSION: " + info.value().version + "\n");
 }
 
-int run(int argc, char** argv) {
-    const Options options = parseArguments(argc, argv);
+// The command line's work; a status to return from main.
+int render(const Options& options) {
+    if (options.help) {
+        writeStandardOutput(kUsage);
+        return 0;
+    }
     if (options.glInfo) {
         printGlInfo();
         return 0;
@@ -343,6 +427,19 @@ int run(int argc, char** argv) {
             usageError(std::string(options.t ? "--t" : !options.videoPath.empty() ? "--video" : "--frames") +
                        ": the scene has no path (path.enabled is false)");
     }
+    const std::string modelPath = bodyPath(options, scene);
+    // Every output is checked before anything is drawn: a run that cannot
+    // write its last frame writes none.
+    const std::vector<FileIdentity> inputs = inputsOf(options, modelPath);
+    std::vector<std::string> outputs;
+    if (!options.videoPath.empty()) {
+        checkOutput(options.videoPath, inputs);
+    } else if (options.frames > 0) {
+        outputs = framePaths(options.outPath, options.frames, inputs);
+    } else if (options.bench == 0) {
+        checkOutput(options.outPath, inputs);
+        outputs.push_back(options.outPath);
+    }
     // Before anything is rendered: without ffmpeg there is no clip.
     const std::string ffmpeg = options.videoPath.empty() ? "" : findFfmpeg();
     if (!options.videoPath.empty() && ffmpeg.empty())
@@ -350,7 +447,8 @@ int run(int argc, char** argv) {
                 "'frame_%03d.png'");
     if (options.t) scene.path.t = *options.t;
     bool fit = false;
-    const Model body = loadBody(options, scene, fit);
+    const Model body = loadBody(modelPath, fit);
+    checkMemoryLimit(options);
 
     auto context = OsMesaContext::create(options.width, options.height);
     if (!context) fail(1, context.error());
@@ -376,7 +474,7 @@ int run(int argc, char** argv) {
     picture.height = options.height;
     picture.showPanel = options.ui;
     if (!options.videoPath.empty()) {
-        writeVideo(options, ffmpeg, *renderer, ui, *context.value(), scene, picture);
+        writeVideo(options, ffmpeg, *renderer, ui, *context.value(), scene, picture, inputs);
         return 0;
     }
     const int frames = std::max(options.frames, 1);
@@ -384,11 +482,27 @@ int run(int argc, char** argv) {
         if (options.frames > 0) scene.path.t = frames == 1 ? 0.0 : static_cast<double>(i) / (frames - 1);
         auto drawn = drawPicture(*renderer, ui, scene, picture);
         if (!drawn) fail(1, drawn.error());
-        const std::string path = options.frames > 0 ? framePath(options.outPath, i) : options.outPath;
-        auto written = writePngAtomic(readBack(*context.value()), path);
+        if (const GLenum error = glGetError(); error == GL_OUT_OF_MEMORY) fail(1, outOfMemory(options));
+        auto written = writePngAtomic(readBack(*context.value()), outputs[static_cast<std::size_t>(i)], inputs);
         if (!written) fail(1, written.error());
     }
     return 0;
+}
+
+int run(int argc, char** argv) {
+    // First: no file may take the number of a closed standard stream, and a
+    // signal from now on removes what is half written.
+    guardStandardStreams();
+    installCleanupOnSignals();
+    const Options options = parseArguments(argc, argv);
+    int status = 0;
+    try {
+        status = render(options);
+    } catch (const std::bad_alloc&) {
+        fail(1, outOfMemory(options));
+    }
+    if (const std::string problem = finishStandardOutput(); !problem.empty()) fail(1, problem);
+    return status;
 }
 
 }  // namespace

@@ -2,16 +2,20 @@
 // piped into ffmpeg, which encodes them as MP4 (H.264 where ffmpeg has it)
 // or GIF. ffmpeg is optional: it is looked up on PATH, never installed.
 //
-// The clip is written to a hidden temporary file in the target's folder and
-// renamed over the target only when ffmpeg succeeded, so a failed encode
-// leaves no file behind (and an old file untouched).
+// The clip is written to a temporary file of our own in the target's folder
+// (io/files.h), which ffmpeg receives as an open descriptor, and renamed
+// over the target only when ffmpeg succeeded: a failed encode or a signal
+// leaves no file behind (and an old file untouched), and a signal stops
+// ffmpeg too.
 #pragma once
 
 #include "core/result.h"
+#include "io/files.h"
 #include "render/image.h"
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace gimbal {
 
@@ -27,7 +31,8 @@ class VideoWriter {
 public:
     // Starts ffmpeg for frames of width × height at `fps`.
     static Result<std::unique_ptr<VideoWriter>> open(const std::string& ffmpeg, const std::string& path,
-                                                     VideoFormat format, int width, int height, int fps);
+                                                     VideoFormat format, int width, int height, int fps,
+                                                     const std::vector<FileIdentity>& inputs = {});
     ~VideoWriter();
     VideoWriter(const VideoWriter&) = delete;
     VideoWriter& operator=(const VideoWriter&) = delete;
@@ -37,13 +42,13 @@ public:
     Result<bool> finish();
 
 private:
-    VideoWriter() = default;
-    std::string path_;
-    std::string temporary_;
+    explicit VideoWriter(AtomicFile file);
+    AtomicFile file_;  // the clip's temporary, renamed into place by finish()
     int width_ = 0;
     int height_ = 0;
     int pipe_ = -1;
     int pid_ = -1;
+    int childSlot_ = -1;  // in the signal cleanup table (io/signals.h)
 };
 
 }  // namespace gimbal

@@ -1,5 +1,7 @@
 #include "render/image.h"
 
+#include "io/files.h"
+
 #include <png.h>
 
 #include <algorithm>
@@ -9,8 +11,6 @@
 #include <cstring>
 #include <filesystem>
 
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace gimbal {
 
@@ -26,7 +26,7 @@ void flipRows(Image& image) {
     }
 }
 
-Result<bool> writePngAtomic(const Image& image, const std::string& path) {
+Result<bool> writePngAtomic(const Image& image, const std::string& path, const std::vector<FileIdentity>& inputs) {
     png_image png;
     std::memset(&png, 0, sizeof png);
     png.version = PNG_IMAGE_VERSION;
@@ -40,37 +40,19 @@ Result<bool> writePngAtomic(const Image& image, const std::string& path) {
     if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgba.data(), 0, nullptr))
         return Result<bool>::failure(path + ": cannot encode PNG: " + png.message);
 
-    // Same folder as the target, so rename() is atomic.
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) return Result<bool>::failure(path + ": cannot write: " + std::strerror(errno));
-    std::size_t written = 0;
-    bool ok = true;
-    while (written < size) {
-        const ssize_t n = ::write(fd, bytes.data() + written, size - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            ok = false;
-            break;
-        }
-        written += static_cast<std::size_t>(n);
-    }
-    const int writeErrno = errno;
-    ok = ok && ::fsync(fd) == 0;
-    ok = (::close(fd) == 0) && ok;
-    if (!ok || std::rename(temporary.c_str(), path.c_str()) != 0) {
-        const int savedErrno = ok ? errno : writeErrno;
-        std::remove(temporary.c_str());
-        return Result<bool>::failure(path + ": cannot write: " + std::strerror(savedErrno));
-    }
+    auto written = writeFileAtomic(
+        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), static_cast<std::size_t>(size)), inputs);
+    if (!written) return Result<bool>::failure(path + ": cannot write: " + written.error());
     return Result<bool>::success(true);
 }
 
 Result<Image> readPng(const std::string& path) {
+    const FileRead file = readRegularFile(path, kMaxPngBytes);
+    if (!file.ok()) return Result<Image>::failure(path + ": cannot read PNG: " + file.problem);
     png_image png;
     std::memset(&png, 0, sizeof png);
     png.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&png, path.c_str()))
+    if (!png_image_begin_read_from_memory(&png, file.bytes.data(), file.bytes.size()))
         return Result<Image>::failure(path + ": cannot read PNG: " + png.message);
     png.format = PNG_FORMAT_RGBA;
     Image image;

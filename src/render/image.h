@@ -8,6 +8,7 @@
 #pragma once
 
 #include "core/result.h"
+#include "io/files.h"
 
 #include <cstdint>
 #include <string>
@@ -23,7 +24,11 @@ struct Image {
 
 void flipRows(Image& image);
 
-Result<bool> writePngAtomic(const Image& image, const std::string& path);
+// Encodes and writes through the one atomic writer (io/files.h): refused
+// when `path` is not a regular file or is one of `inputs`.
+Result<bool> writePngAtomic(const Image& image, const std::string& path, const std::vector<FileIdentity>& inputs = {});
+// PNGs larger than this are not read (the goldens are well under 1 MiB).
+inline constexpr std::uint64_t kMaxPngBytes = 256u * 1024u * 1024u;
 Result<Image> readPng(const std::string& path);
 
 struct ImageComparison {

@@ -9,5 +9,5 @@ add_library(gimbal_scene STATIC
   scene_edit.cpp
   scene_json.cpp)
 target_include_directories(gimbal_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(gimbal_scene PUBLIC gimbal_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(gimbal_scene PUBLIC gimbal_core gimbal_io PRIVATE nlohmann_json::nlohmann_json)
 gimbal_warnings(gimbal_scene)

@@ -10,6 +10,8 @@
 #include "core/angles.h"
 #include "core/axis_angle.h"
 #include "core/matrix.h"
+#include "io/messages.h"
+#include "scene/scene_json.h"
 #include "scene/optimiser_frame.h"
 #include "scene/path.h"
 
@@ -310,8 +312,10 @@ FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) 
     FrameDescription frame;
     frame.width = options.width;
     frame.height = options.height;
-    frame.title = scene.title;
-    frame.caption = scene.caption;
+    // Bounded whatever the Scene holds (a file is checked on reading, a Scene
+    // made in code is not): text costs the renderer in proportion to its length.
+    frame.title = cutText(scene.title, kMaxSceneTitleBytes);
+    frame.caption = cutText(scene.caption, kMaxSceneCaptionBytes);
     frame.background = {0.105f, 0.122f, 0.160f, 1.0f};
     frame.panelBackground = panelColor();
     layOut(options, frame);

@@ -3,37 +3,35 @@
 // Sections, in order:
 // - messages: JSON paths ("path.a_deg[1]"), type names, quoting;
 // - StructureCheck: a SAX pass over the text that finds what nlohmann's DOM
-//   hides or cannot survive (duplicate keys, deep nesting) and turns parse
+//   hides or cannot survive (duplicate keys, deep nesting, strings past
+//   kMaxSceneStringBytes, a NUL byte that nlohmann takes for the end) and turns parse
 //   errors into one line (nlohmann's line and column; for a number too large
 //   for a double, its JSON path);
 // - SceneReader: field-by-field validation of the parsed document;
 // - writing: sceneToJson and its small pretty printer;
-// - files: readSceneFile and the atomic writeSceneFile (POSIX calls, for
-//   fsync and for errno texts that name the real cause).
+// - files: readSceneFile and writeSceneFile, through the one safe reader and
+//   the one atomic writer (io/files.h).
 // Nothing here recurses over the input: the SAX pass keeps its own stack,
 // and the reader only descends into the few objects the format defines.
 
 #include "scene/scene_json.h"
 
+#include "io/files.h"
+#include "io/paths.h"
+
 #include "core/optimiser.h"
 
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cassert>
 #include <cctype>
-#include <cerrno>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <initializer_list>
 #include <set>
-#include <system_error>
 #include <utility>
 
 namespace gimbal {
@@ -61,8 +59,6 @@ constexpr double kMaxAngleDeg = 1e6;
 constexpr std::size_t kMaxQuotedBytes = 40;
 
 // ---------------------------------------------------------------- messages
-
-std::string errnoText(int error) { return std::generic_category().message(error); }
 
 // JSON string syntax, so that control characters and quotes stay visible and
 // the message stays on one line.
@@ -144,7 +140,15 @@ public:
     bool number_integer(number_integer_t) override { return scalar(); }
     bool number_unsigned(number_unsigned_t) override { return scalar(); }
     bool number_float(number_float_t, const string_t&) override { return scalar(); }
-    bool string(string_t&) override { return scalar(); }
+    bool string(string_t& text) override {
+        if (text.size() > kMaxSceneStringBytes) {
+            errorPath_ = pathOf(frames_.size());
+            problem_ = "a string of " + std::to_string(text.size()) + " bytes; strings in a scene are limited to " +
+                       std::to_string(kMaxSceneStringBytes) + " bytes";
+            return false;
+        }
+        return scalar();
+    }
     bool binary(binary_t&) override { return scalar(); }
 
     bool start_object(std::size_t) override { return open(true); }
@@ -154,6 +158,12 @@ public:
 
     bool key(string_t& name) override {
         Frame& frame = frames_.back();
+        if (name.size() > kMaxSceneStringBytes) {
+            errorPath_ = withKey(pathOf(frames_.size() - 1), name);
+            problem_ = "a key of " + std::to_string(name.size()) + " bytes; keys in a scene are limited to " +
+                       std::to_string(kMaxSceneStringBytes) + " bytes";
+            return false;
+        }
         if (!frame.keys.insert(name).second) {
             errorPath_ = withKey(pathOf(frames_.size() - 1), name);
             problem_ = "duplicate key (a key may appear only once in an object)";
@@ -164,7 +174,12 @@ public:
         return true;
     }
 
-    bool parse_error(std::size_t, const std::string& lastToken, const Json::exception& ex) override {
+    // Where the parser stopped: the byte just past the offending character
+    // (nlohmann counts from 1), or where the last value ended.
+    std::size_t errorByte() const { return errorByte_; }
+
+    bool parse_error(std::size_t position, const std::string& lastToken, const Json::exception& ex) override {
+        errorByte_ = position > 0 ? position - 1 : 0;
         if (ex.id == 406) {
             // nlohmann refuses numbers that overflow a double ("1e999"); the
             // number is the value at the current path.
@@ -230,6 +245,7 @@ private:
     }
 
     std::vector<Frame> frames_;
+    std::size_t errorByte_ = 0;  // 0 unless the parser failed (a check of ours stops earlier)
     std::string errorPath_;
     std::string problem_;
 };
@@ -320,11 +336,12 @@ public:
         warnUnknownKeys(root, "",
                         {kVersionKey, "title", "caption", "euler", "quaternion", "slider_axes", "camera",
                          "view", "path", "lesson", "model"});
-        return readString(root, "", "title", scene.title) && readString(root, "", "caption", scene.caption) &&
+        return readString(root, "", "title", scene.title, kMaxSceneTitleBytes) &&
+               readString(root, "", "caption", scene.caption, kMaxSceneCaptionBytes) &&
                readEuler(root, scene) && readQuaternion(root, scene.quatState) &&
                readSliderAxes(root, scene.sliderAxes) && readCamera(root, scene.camera) &&
                readView(root, scene.view) && readPath(root, scene.path) && readLesson(root, scene.lesson) &&
-               readString(root, "", "model", scene.model);
+               readString(root, "", "model", scene.model) && checkModelPath(scene.model);
     }
 
 private:
@@ -377,12 +394,25 @@ private:
         return true;
     }
 
-    bool readString(const Json& object, const std::string& path, const char* key, std::string& out) {
+    bool readString(const Json& object, const std::string& path, const char* key, std::string& out,
+                    std::size_t maxBytes = kMaxSceneStringBytes) {
         const Json* value = member(object, key);
         if (value == nullptr) return true;
         if (!value->is_string()) return fail(withKey(path, key), "expected a string, got " + describe(*value));
-        out = value->get<std::string>();
+        const auto& text = value->get_ref<const std::string&>();
+        if (text.size() > maxBytes)
+            return fail(withKey(path, key), "a string of " + std::to_string(text.size()) + " bytes, longer than the " +
+                                                std::to_string(maxBytes) + " bytes allowed here");
+        out = text;
         return true;
+    }
+
+    // A scene names its model relative to its own folder, and only there
+    // (paths.h): a scene someone sends cannot make the program read any file.
+    bool checkModelPath(const std::string& model) {
+        if (model.empty()) return true;
+        const std::string problem = relativePathProblem(model);
+        return problem.empty() || fail("model", quoted(model) + " " + problem);
     }
 
     bool readBool(const Json& object, const std::string& path, const char* key, bool& out) {
@@ -640,43 +670,9 @@ OrderedJson anglesJson(const glm::dvec3& deg) { return OrderedJson::array({deg.x
 
 // ------------------------------------------------------------------- files
 
-// Closes a POSIX file descriptor when it goes out of scope.
-class FileDescriptor {
-public:
-    explicit FileDescriptor(int fd) : fd_(fd) {}
-    FileDescriptor(const FileDescriptor&) = delete;
-    FileDescriptor& operator=(const FileDescriptor&) = delete;
-    ~FileDescriptor() {
-        if (fd_ >= 0) ::close(fd_);
-    }
-    int get() const { return fd_; }
-    // Closes now and reports the result: a failed close can be a failed write.
-    int close() {
-        const int result = ::close(fd_);
-        fd_ = -1;
-        return result;
-    }
-
-private:
-    int fd_;
-};
-
 std::string sizeLimitProblem(const std::string& size) {
     return "the file is " + size + " bytes; scene files are limited to " + std::to_string(kMaxSceneBytes) +
            " bytes (4 MiB)";
-}
-
-bool writeAll(int fd, const std::string& text) {
-    std::size_t done = 0;
-    while (done < text.size()) {
-        const ssize_t written = ::write(fd, text.data() + done, text.size() - done);
-        if (written < 0) {
-            if (errno == EINTR) continue;
-            return false;
-        }
-        done += static_cast<std::size_t>(written);
-    }
-    return true;
 }
 
 }  // namespace
@@ -687,6 +683,14 @@ Result<SceneLoad> parseScene(std::string_view jsonText, const std::string& sourc
             located(sourceName, "", "the scene text is " + std::to_string(jsonText.size()) +
                                         " bytes; scenes are limited to " + std::to_string(kMaxSceneBytes) +
                                         " bytes (4 MiB)"));
+    // nlohmann's lexer takes a NUL byte for the end of the input and would
+    // ignore whatever follows it; strict JSON means the whole text. The NUL
+    // is reported unless an error comes before it.
+    const std::size_t nul = jsonText.find('\0');
+    const auto nulFailure = [&] {
+        return Result<SceneLoad>::failure(located(
+            sourceName, "", "invalid JSON: byte " + std::to_string(nul) + " is a NUL byte, which JSON text may not hold"));
+    };
     StructureCheck check;
     bool structureOk = false;
     try {
@@ -694,6 +698,7 @@ Result<SceneLoad> parseScene(std::string_view jsonText, const std::string& sourc
     } catch (const Json::exception& ex) {
         return Result<SceneLoad>::failure(located(sourceName, "", "invalid JSON: " + withoutExceptionTag(ex.what())));
     }
+    if (nul != std::string_view::npos && (structureOk || check.errorByte() >= nul)) return nulFailure();
     if (!structureOk) return Result<SceneLoad>::failure(located(sourceName, check.path(), check.problem()));
 
     // The text is known to be well-formed, shallow and free of duplicates.
@@ -713,40 +718,22 @@ Result<SceneLoad> parseScene(std::string_view jsonText, const std::string& sourc
 }
 
 Result<SceneLoad> readSceneFile(const std::string& path) {
-    auto failure = [&path](const std::string& problem) {
-        return Result<SceneLoad>::failure(located(path, "", problem));
-    };
-    FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-    if (file.get() < 0) {
-        const int error = errno;
-        return failure("cannot open: " + errnoText(error));
-    }
-    struct stat info {};
-    if (::fstat(file.get(), &info) != 0) {
-        const int error = errno;
-        return failure("cannot read: " + errnoText(error));
-    }
-    if (S_ISDIR(info.st_mode)) return failure("is a folder, not a scene file");
-    if (S_ISREG(info.st_mode) && static_cast<std::uint64_t>(info.st_size) > kMaxSceneBytes)
-        return failure(sizeLimitProblem(std::to_string(info.st_size)));
+    // Non-blocking and regular files only: a FIFO or a device named as the
+    // scene is refused at once instead of hanging or reading forever.
+    const FileRead file = readRegularFile(path, kMaxSceneBytes);
+    if (file.tooLarge)
+        return Result<SceneLoad>::failure(located(
+            path, "", sizeLimitProblem(file.size > 0 ? std::to_string(file.size)
+                                                     : "more than " + std::to_string(kMaxSceneBytes))));
+    if (!file.ok()) return Result<SceneLoad>::failure(located(path, "", file.problem));
+    return parseScene(file.bytes, path);
+}
 
-    // Read at most one byte past the cap: a file that grows, or a device or
-    // pipe without a size, is refused the same way without reading it all.
-    std::string text;
-    char buffer[65536];
-    while (text.size() <= kMaxSceneBytes) {
-        const std::size_t wanted = std::min(sizeof buffer, kMaxSceneBytes + 1 - text.size());
-        const ssize_t got = ::read(file.get(), buffer, wanted);
-        if (got < 0) {
-            const int error = errno;
-            if (error == EINTR) continue;
-            return failure("cannot read: " + errnoText(error));
-        }
-        if (got == 0) break;
-        text.append(buffer, static_cast<std::size_t>(got));
-    }
-    if (text.size() > kMaxSceneBytes) return failure(sizeLimitProblem("more than " + std::to_string(kMaxSceneBytes)));
-    return parseScene(text, path);
+Result<std::string> sceneModelPath(const std::string& scenePath, const Scene& scene) {
+    if (scene.model.empty()) return Result<std::string>::success("");
+    auto resolved = resolveInsideFolder(std::filesystem::path(scenePath).parent_path().string(), scene.model);
+    if (!resolved) return Result<std::string>::failure(located(scenePath, "model", quoted(scene.model) + " " + resolved.error()));
+    return resolved;
 }
 
 std::string sceneToJson(const Scene& scene) {
@@ -817,58 +804,12 @@ Result<bool> writeSceneFile(const Scene& scene, const std::string& path) {
     auto failure = [&path](const std::string& problem) {
         return Result<bool>::failure(located(path, "", "not saved: " + problem));
     };
-
     const std::string text = sceneToJson(scene);
     // Never write a file that would not load back (NaN, a pitch of 95°, ...).
     const auto check = parseScene(text, "");
     if (!check) return failure("the scene would not load back: " + check.error());
-
-    const std::filesystem::path target(path);
-    const std::string name = target.filename().string();
-    if (name.empty() || name == "." || name == "..") return failure("the path does not name a file");
-    struct stat targetInfo {};
-    const bool targetExists = ::stat(path.c_str(), &targetInfo) == 0;
-    if (targetExists && S_ISDIR(targetInfo.st_mode)) return failure("it is a folder");
-    const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-
-    // The temporary file lives in the target's folder so that rename() is
-    // atomic (same file system). O_EXCL never reuses a stranger's file; the
-    // attempt number steps past leftovers and concurrent saves.
-    std::string tempPath;
-    int fd = -1;
-    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-        tempPath = (folder / ("." + name + "." + std::to_string(::getpid()) + "-" + std::to_string(attempt) + ".tmp"))
-                       .string();
-        fd = ::open(tempPath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        const int error = errno;
-        if (fd < 0 && error != EEXIST)
-            return failure("cannot create a temporary file in " + quotedInFull(folder.string()) + ": " +
-                           errnoText(error));
-    }
-    if (fd < 0)
-        return failure("cannot create a temporary file in " + quotedInFull(folder.string()) + ": all names taken");
-    FileDescriptor temp(fd);
-
-    // Called right after the failing call; errno is read before anything
-    // else can change it.
-    auto abandon = [&](const char* step) {
-        const int error = errno;
-        if (temp.get() >= 0) temp.close();
-        ::unlink(tempPath.c_str());
-        return failure(std::string(step) + ": " + errnoText(error));
-    };
-    // Keep the permissions of the file being replaced (best effort: a file
-    // that is not ours may refuse, and the save is still correct without).
-    if (targetExists) (void)::fchmod(temp.get(), targetInfo.st_mode & 07777);
-    if (!writeAll(temp.get(), text)) return abandon("writing the temporary file failed");
-    if (::fsync(temp.get()) != 0) return abandon("flushing the temporary file to disk failed");
-    if (temp.close() != 0) return abandon("closing the temporary file failed");
-    if (::rename(tempPath.c_str(), path.c_str()) != 0) return abandon("cannot replace the file");
-
-    // Make the rename itself durable. The new file is already in place, so a
-    // failure here is not reported as a failed save.
-    FileDescriptor dir(::open(folder.string().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
-    if (dir.get() >= 0) (void)::fsync(dir.get());
+    auto written = writeFileAtomic(path, text);
+    if (!written) return failure(written.error());
     return Result<bool>::success(true);
 }
 

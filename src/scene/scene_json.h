@@ -17,10 +17,10 @@
 // "scenes/lock.json: euler.deg[1]: expected a finite number ...".
 //
 // Writing is exact: parseScene(sceneToJson(s)) gives back s field for field,
-// doubles included. writeSceneFile replaces a file atomically (temporary file
-// in the same folder, fsync, rename), so a failed save never damages the old
-// file.
-// Depends on the core, nlohmann::json and POSIX file calls.
+// doubles included. writeSceneFile replaces a file through the one atomic
+// writer (io/files.h), so a failed save never damages the old file.
+// A scene's model lies in the scene's folder or below (sceneModelPath).
+// Depends on the core, gimbal_io and nlohmann::json.
 #pragma once
 
 #include "core/result.h"
@@ -39,6 +39,13 @@ inline constexpr std::size_t kMaxSceneBytes = 4u * 1024u * 1024u;
 // The format itself nests three levels deep; 32 leaves room for unknown keys
 // from later revisions while keeping hostile nesting harmless.
 inline constexpr int kMaxSceneDepth = 32;
+// Text a scene may carry, in bytes of UTF-8: a title is one line, a caption
+// a few sentences; every other string (and every key, known or not) is a
+// name or a path. Far above what the lecture's scenes use (41, 289 and 60
+// bytes), far below what would cost the renderer anything.
+inline constexpr std::size_t kMaxSceneTitleBytes = 160;
+inline constexpr std::size_t kMaxSceneCaptionBytes = 1000;
+inline constexpr std::size_t kMaxSceneStringBytes = 1024;
 // At most this many warnings are listed one by one; the rest are counted in
 // one final line, so a file full of unknown keys cannot flood the terminal.
 inline constexpr std::size_t kMaxSceneWarnings = 20;
@@ -55,6 +62,11 @@ Result<SceneLoad> parseScene(std::string_view jsonText, const std::string& sourc
 // Reads and parses a scene file. Files over kMaxSceneBytes, folders and
 // unreadable paths are errors naming the path.
 Result<SceneLoad> readSceneFile(const std::string& path);
+
+// The file the scene's `model` names, inside the scene file's folder (with
+// every symbolic link followed: paths.h), "" when the scene names none; an
+// error "SCENE: model: ..." when it would lie outside.
+Result<std::string> sceneModelPath(const std::string& scenePath, const Scene& scene);
 
 // The scene as pretty JSON (two-space indent, keys in the documented order,
 // doubles in the shortest form that reads back to the same bits), ending in a

@@ -11,6 +11,7 @@
 #include "core/angles.h"
 #include "core/axis_angle.h"
 #include "core/matrix.h"
+#include "io/messages.h"
 #include "ui/lesson_view.h"
 #include "ui/path_panel.h"
 
@@ -542,7 +543,8 @@ PanelDrawn drawControlPanel(Scene& scene, PanelState& state, const PanelInputs& 
 }
 
 void showMessage(PanelState& state, MessageKind kind, std::string text) {
-    state.message = std::move(text);
+    // One line of bounded length, whatever a file name or a file held.
+    state.message = oneLine(text);
     state.messageKind = kind;
     state.messageSeconds = kind == MessageKind::Note ? kNoteSeconds : 0.0;
 }

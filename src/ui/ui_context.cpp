@@ -5,6 +5,8 @@
 #include "scene/frame.h"
 
 #include <cassert>
+#include <cstdlib>
+#include <new>
 #include <string_view>
 
 namespace gimbal {
@@ -39,10 +41,23 @@ ImFont* addFont(const char* fileName, float pixels, bool merge = false) {
                                                        pixels, &config, kGlyphRanges);
 }
 
+// ImGui's default allocator returns null when memory runs out, and ImGui
+// writes through it (a segfault in GetTexDataAsRGBA32 for a font atlas at
+// --size 8192x8192 under a 1 GiB limit). This one throws std::bad_alloc, which
+// the shells turn into one line and a non-zero exit.
+void* allocateOrThrow(std::size_t bytes, void*) {
+    void* memory = std::malloc(bytes);
+    if (memory == nullptr && bytes != 0) throw std::bad_alloc();
+    return memory;
+}
+
+void release(void* memory, void*) { std::free(memory); }
+
 }  // namespace
 
 UiContext::UiContext(float uiScale) : uiScale_(uiScale) {
     IMGUI_CHECKVERSION();
+    ImGui::SetAllocatorFunctions(allocateOrThrow, release, nullptr);
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini next to wherever the program runs

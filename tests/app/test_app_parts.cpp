@@ -200,7 +200,7 @@ TEST(Script, ErrorsNameTheLine) {
 TEST(Script, MissingFile) {
     const auto parsed = readScriptFile("/nonexistent/moves.txt");
     ASSERT_FALSE(parsed.ok());
-    EXPECT_EQ(parsed.error(), "/nonexistent/moves.txt: cannot open: No such file or directory");
+    EXPECT_EQ(parsed.error(), "/nonexistent/moves.txt: file not found");
 }
 
 TEST(Keys, Names) {

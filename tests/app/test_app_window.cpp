@@ -101,6 +101,10 @@ protected:
     RunResult run(std::vector<std::string> args, const RunOptions& options = {}) {
         std::vector<std::string> argv;
         if (options.underXvfb) argv = {GIMBAL_XVFB_RUN, "-a", "-s", kXvfbScreen};
+        // Under Xvfb the limit is the program's alone: the X server writes
+        // its compiled keymap, larger than the smallest limits used here.
+        const bool limitThroughPrlimit = options.underXvfb && options.fileSizeLimit > 0;
+        if (limitThroughPrlimit) argv.insert(argv.end(), {"/usr/bin/prlimit", "--fsize=" + std::to_string(options.fileSizeLimit)});
         argv.push_back(GIMBAL_LAB);
         argv.insert(argv.end(), args.begin(), args.end());
         const fs::path outFile = folder_ / "stdout.txt";
@@ -121,7 +125,7 @@ protected:
                 // fail with EFBIG instead of killing the program.
                 std::signal(SIGXFSZ, SIG_IGN);
                 rlimit limit{static_cast<rlim_t>(options.fileSizeLimit), static_cast<rlim_t>(options.fileSizeLimit)};
-                ::setrlimit(RLIMIT_FSIZE, &limit);
+                if (!limitThroughPrlimit) ::setrlimit(RLIMIT_FSIZE, &limit);
             }
             std::vector<char*> raw;
             for (std::string& a : argv) raw.push_back(a.data());
@@ -384,19 +388,18 @@ TEST_F(AppWindow, ASaveThatFailsLeavesTheOldFileAndNoTemporary) {
     const fs::path target = saves / "lecture.json";
     fs::copy_file(scenePath("lock_xyz.json"), target);
     const std::string before = readWhole(target);
-    // A scene whose caption makes its JSON larger than the file size limit
-    // the program runs under: the write of the temporary file fails midway.
-    writeWhole(folder_ / "long.json",
-               R"({"gimbal_lab_scene": 1, "caption": ")" + std::string(200000, 'a') + R"(", "euler": {"deg": [5, 6, 7]}})");
-    RunResult r;
-    const json steps = runScript(target.string(), "open " + (folder_ / "long.json").string() + "\nsave " +
-                                                      target.string() + "\nset gamma 9\n",
-                                 &r, sizeLimited(100000));
-    ASSERT_EQ(steps.size(), 4u);
-    EXPECT_EQ(steps[2]["message_kind"], "error");
-    EXPECT_EQ(steps[2]["error_banner_drawn"], true);
-    EXPECT_NE(steps[2]["message"].get<std::string>().find("lecture.json"), std::string::npos);
-    EXPECT_EQ(steps[3]["euler_deg"][2], 9.0);  // still running
+    // The program runs under a file size limit smaller than the scene it
+    // saves (about 1,000 bytes: scene text is bounded, so the limit is
+    // small): the write of the temporary file fails midway. No dump: it
+    // would not fit either.
+    const fs::path script = folder_ / "moves.txt";
+    writeWhole(script, "set gamma 9\nsave " + target.string() + "\nset gamma 10\n");
+    const RunResult r = run({target.string(), "--window-size", kWindowSize, "--frames", "1", "--script", script.string()},
+                            sizeLimited(600));
+    EXPECT_EQ(r.status, 0) << "the window goes on after a failed save: " << r.err;
+    EXPECT_NE(r.err.find("gimbal-lab: error: " + target.string() + ": not saved: writing failed: File too large"),
+              std::string::npos)
+        << r.err;
     EXPECT_EQ(readWhole(target), before);
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(saves)) names.push_back(entry.path().filename().string());

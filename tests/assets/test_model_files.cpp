@@ -115,7 +115,7 @@ TEST_F(DiskModel, DirectoryIsNotAFile) {
 
 TEST_F(DiskModel, ModelFileProblems) {
     EXPECT_EQ(loadModel(root_ + "/nothing.glb").error(), root_ + "/nothing.glb: file not found");
-    EXPECT_EQ(loadModel(root_ + "/model").error(), root_ + "/model: not a regular file");
+    EXPECT_EQ(loadModel(root_ + "/model").error(), root_ + "/model: is a folder, not a file");
     writeFile(root_ + "/empty.glb", {});
     EXPECT_EQ(loadModel(root_ + "/empty.glb").error(), root_ + "/empty.glb: the file is empty");
     LoadLimits limits;

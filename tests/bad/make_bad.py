@@ -13,6 +13,9 @@ message it must give; run_bad.py runs one case.
   OUTDIR/scenes/   for gimbal-render FILE
   OUTDIR/convert/  *.jsonl for gimbal-convert --batch (stdin), *.args for
                    gimbal-convert (one argument per line)
+
+A file's data may also be FIFO (a named pipe is made) or Link(target) (a
+symbolic link).
 """
 import json
 import os
@@ -23,6 +26,14 @@ import sys
 sys.dont_write_bytecode = True  # nothing written into the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "models"))
 from make_fixtures import floats, pad4  # noqa: E402  (the good fixtures' helpers)
+
+
+class Link:
+    def __init__(self, target):
+        self.target = target
+
+
+FIFO = object()
 
 
 # The triangle of tests/assets/gltf_builder.cpp: positions (bytes 0-35),
@@ -115,6 +126,10 @@ def models(out):
     deep = '{"asset": {"version": "2.0"}, "extras": ' + "[" * 100000 + "]" * 100000 + "}"
     files["deep_extras.gltf"] = deep
     files["deep_extras.glb"] = glb(deep, None)
+    files["fifo.glb"] = FIFO
+    files["fifo.bin"] = FIFO
+    files["fifo_buffer.gltf"] = external("fifo.bin")
+    files["nul_after_json.gltf"] = json.dumps(triangle()[0]) + "\0 junk {{{{"
     overflow = json.dumps(triangle()[0]).replace('{"mesh": 0}', '{"mesh": 0, "translation": [1e400, 0, 0]}')
     files["overflowing_transform.glb"] = glb(overflow, binary)
     return files
@@ -146,6 +161,20 @@ def scenes():
     files["ten_megabyte_string.json"] = scene_with(title="x" * (10 * 1024 * 1024))
     files["deep_nesting.json"] = '{"gimbal_lab_scene": 1, "later": ' + "[" * 100000 + "]" * 100000 + "}"
     files["not_an_object.json"] = "[1, 2, 3]"
+    # Data after a NUL byte, which nlohmann's lexer takes for the end.
+    files["nul_after_end.json"] = '{"gimbal_lab_scene": 1}\0 junk {{{{'
+    # Text under the file's size limit that cost the renderer 1.6 GB.
+    files["four_megabyte_title.json"] = scene_with(title="t" * (4 * 1024 * 1024 - 200))
+    files["long_caption.json"] = scene_with(caption="c" * 1001)
+    # Messages must stay short whatever they quote.
+    files["unterminated_string.json"] = '{"gimbal_lab_scene": 1, "title": "' + "u" * (3 * 1024 * 1024)
+    files["million_digits.json"] = '{"gimbal_lab_scene": 1, "euler": {"deg": [' + "9" * 1000000 + ', 0, 0]}}'
+    # A scene names its model inside its own folder only.
+    files["model_dotdot.json"] = scene_with(model="../secret.bin")
+    files["model_absolute.json"] = scene_with(model="/etc/shadow")
+    files["outside_link.glb"] = Link("../secret.bin")
+    files["model_through_link.json"] = scene_with(model="outside_link.glb")
+    files["fifo.json"] = FIFO
     return files
 
 
@@ -165,6 +194,9 @@ def convert():
         "batch_deep": "[" * 100000 + "]" * 100000,
         "batch_empty_line": "",
         "batch_not_json": "\x80\xff garbage",
+        "batch_nul": '{"quat": [1, 0, 0, 0]}\0garbage',
+        "batch_unterminated": '{"quat": "' + "u" * 900000,
+        "batch_million_digits": '{"quat": [' + "9" * 900000 + ', 0, 0, 0]}',
     }
     # Each bad line sits between two good ones: the answer must be on line 2
     # and the third line must still be converted.
@@ -180,6 +212,7 @@ def convert():
         "args_two_inputs": ["--quat", "1", "0", "0", "0", "--rotvec", "0", "0", "0"],
         "args_not_unit": ["--quat", "0", "0", "0", "0"],
         "args_none": [],
+        "args_million_digits": ["--quat", "9" * 100000, "0", "0", "0"],
     }
     for name, values in args.items():
         files[name + ".args"] = "".join(v + "\n" for v in values)
@@ -189,6 +222,15 @@ def convert():
 def write(folder, files):
     os.makedirs(folder, exist_ok=True)
     for name, data in files.items():
+        path = os.path.join(folder, name)
+        if isinstance(data, Link) or data is FIFO:
+            if os.path.lexists(path):
+                os.remove(path)
+            if data is FIFO:
+                os.mkfifo(path)
+            else:
+                os.symlink(data.target, path)
+            continue
         if isinstance(data, str):
             data = data.encode("utf-8", "surrogateescape")
         with open(os.path.join(folder, name), "wb") as f:

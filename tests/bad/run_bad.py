@@ -22,6 +22,10 @@ import tempfile
 import time
 
 
+# 400 bytes of message and the program's name, the path and the batch JSON.
+MAX_LINE_BYTES = 512
+
+
 def load_case(manifest, name):
     with open(manifest, encoding="utf-8") as f:
         for line in f:
@@ -104,6 +108,12 @@ def main():
         failures.append("sanitizer report on stderr")
     if left:
         failures.append("left files behind: %s" % ", ".join(left))
+    # Messages quote at most an excerpt of what a file held (io/messages.h).
+    for stream, text in (("stderr", run.stderr), ("stdout", run.stdout)):
+        for line in text.splitlines():
+            if len(line) > MAX_LINE_BYTES:
+                failures.append("a %s line of %d bytes (at most %d): %r..." %
+                                (stream, len(line), MAX_LINE_BYTES, line[:200]))
     if kind == "batch":
         lines = stdout.splitlines()
         if len(lines) != 3:

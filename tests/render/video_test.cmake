@@ -31,7 +31,7 @@ execute_process(
   COMMAND ${CMAKE_COMMAND} -E env "PATH=${path}"
           "${RENDER}" "${SCENE}" --video "${OUT}" --size ${size} --frames ${frames}
   RESULT_VARIABLE status ERROR_VARIABLE errors)
-file(GLOB left "${folder}/.*.tmp")
+file(GLOB left "${folder}/.*")
 
 if(MODE STREQUAL "no_ffmpeg" OR MODE STREQUAL "failing")
   if(NOT status EQUAL 1)

@@ -103,9 +103,52 @@ TEST(SceneErrors, Sequence) {
 }
 
 TEST(SceneErrors, LongValuesAreCutInMessages) {
-    const std::string error = errorOf(scene(R"("euler": {"seq": ")" + std::string(100000, 'A') + "\"}"));
+    const std::string error = errorOf(scene(R"("euler": {"seq": ")" + std::string(1000, 'A') + "\"}"));
     EXPECT_EQ(error, "s.json: euler.seq: unknown sequence \"" + std::string(40, 'A') +
-                         "\"... (100000 bytes) (expected one of " + kSequenceList + ")");
+                         "\"... (1000 bytes) (expected one of " + kSequenceList + ")");
+}
+
+// A 4 MiB title under the file's size limit took gimbal-render to 1.6 GB:
+// text is bounded by field, and every string (or key) anywhere by one limit.
+TEST(SceneErrors, TextIsLimitedByField) {
+    EXPECT_EQ(errorOf(scene(R"("title": ")" + std::string(kMaxSceneTitleBytes + 1, 't') + "\"")),
+              "s.json: title: a string of 161 bytes, longer than the 160 bytes allowed here");
+    EXPECT_EQ(errorOf(scene(R"("caption": ")" + std::string(kMaxSceneCaptionBytes + 1, 'c') + "\"")),
+              "s.json: caption: a string of 1001 bytes, longer than the 1000 bytes allowed here");
+    const std::string longNote(kMaxSceneBytes - 200, 'n');
+    EXPECT_EQ(errorOf(scene(R"("later": {"notes": [")" + longNote + "\"]}")),
+              "s.json: later.notes[0]: a string of 4194104 bytes; strings in a scene are limited to 1024 bytes");
+    const std::string longKey(2000, 'k');
+    EXPECT_EQ(errorOf(scene("\"" + longKey + R"(": 1)")),
+              "s.json: [\"" + std::string(40, 'k') +
+                  "\"... (2000 bytes)]: a key of 2000 bytes; keys in a scene are limited to 1024 bytes");
+    // The limits themselves load.
+    EXPECT_TRUE(parseScene(scene(R"("title": ")" + std::string(kMaxSceneTitleBytes, 't') + R"(", "caption": ")" +
+                                 std::string(kMaxSceneCaptionBytes, 'c') + "\""),
+                           "s.json")
+                    .ok());
+}
+
+// nlohmann's lexer stops at a NUL byte; the scene reader does not.
+TEST(SceneErrors, ANulByteIsAnErrorWhereverItIs) {
+    const std::string afterTheEnd = std::string(R"({"gimbal_lab_scene": 1})") + '\0' + " junk {{{{";
+    EXPECT_EQ(errorOf(afterTheEnd), "s.json: invalid JSON: byte 23 is a NUL byte, which JSON text may not hold");
+    const std::string inAString = std::string(R"({"gimbal_lab_scene": 1, "title": "a)") + '\0' + "b\"}";
+    EXPECT_EQ(errorOf(inAString), "s.json: invalid JSON: byte 35 is a NUL byte, which JSON text may not hold");
+    // An error before the NUL is the one reported.
+    const std::string earlier = std::string(R"({"gimbal_lab_scene": 1,, "title": "a)") + '\0';
+    EXPECT_EQ(errorOf(earlier).rfind("s.json: invalid JSON: parse error at line 1, column 24", 0), 0u) << errorOf(earlier);
+}
+
+// A scene names its model inside its own folder only.
+TEST(SceneErrors, AModelOutsideTheScenesFolderIsRefused) {
+    EXPECT_EQ(errorOf(scene(R"("model": "../secret.glb")")),
+              "s.json: model: \"../secret.glb\" leaves the scene's folder (\"..\")");
+    EXPECT_EQ(errorOf(scene(R"("model": "models/../../x.glb")")),
+              "s.json: model: \"models/../../x.glb\" leaves the scene's folder (\"..\")");
+    EXPECT_EQ(errorOf(scene(R"("model": "/etc/shadow")")),
+              "s.json: model: \"/etc/shadow\" is an absolute path; a scene may only name files in its own folder");
+    EXPECT_TRUE(parseScene(scene(R"("model": "models/sword.glb")"), "s.json").ok());
 }
 
 TEST(SceneErrors, Quaternion) {

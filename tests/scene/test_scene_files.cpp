@@ -8,6 +8,7 @@
 
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/types.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -40,13 +41,13 @@ TEST_F(SceneFiles, MissingFile) {
     const std::string path = (folder_ / "missing.json").string();
     const auto load = readSceneFile(path);
     ASSERT_FALSE(load.ok());
-    EXPECT_EQ(load.error(), path + ": cannot open: No such file or directory");
+    EXPECT_EQ(load.error(), path + ": file not found");
 }
 
 TEST_F(SceneFiles, FolderIsNotAScene) {
     const auto load = readSceneFile(folder_.string());
     ASSERT_FALSE(load.ok());
-    EXPECT_EQ(load.error(), folder_.string() + ": is a folder, not a scene file");
+    EXPECT_EQ(load.error(), folder_.string() + ": is a folder, not a file");
 }
 
 TEST_F(SceneFiles, TenMegabyteFileIsRefusedBeforeParsing) {
@@ -68,12 +69,18 @@ TEST_F(SceneFiles, FileOfExactlyTheCapLoads) {
     EXPECT_TRUE(load.ok()) << load.error();
 }
 
-TEST_F(SceneFiles, EndlessStreamIsCutAtTheCap) {
+// Devices and FIFOs are refused before a byte is read: /dev/zero would be
+// endless, a FIFO with no writer would block open() forever.
+TEST_F(SceneFiles, DevicesAndFifosAreRefusedWithoutReading) {
     if (!fs::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
     const auto load = readSceneFile("/dev/zero");
     ASSERT_FALSE(load.ok());
-    EXPECT_EQ(load.error(), "/dev/zero: the file is more than 4194304 bytes; scene files are limited to 4194304 "
-                            "bytes (4 MiB)");
+    EXPECT_EQ(load.error(), "/dev/zero: is a character device, not a regular file");
+    const fs::path fifo = folder_ / "fifo.json";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const auto fromFifo = readSceneFile(fifo.string());
+    ASSERT_FALSE(fromFifo.ok());
+    EXPECT_EQ(fromFifo.error(), fifo.string() + ": is a FIFO (named pipe), not a regular file");
 }
 
 TEST_F(SceneFiles, SaveCreatesAFileThatLoadsBack) {
@@ -117,7 +124,7 @@ TEST_F(SceneFiles, SaveOverAFolderFailsAndLeavesItAlone) {
     test::writeWholeFile(target / "inside.txt", "keep me");
     const auto saved = writeSceneFile(Scene{}, target.string());
     ASSERT_FALSE(saved.ok());
-    EXPECT_EQ(saved.error(), target.string() + ": not saved: it is a folder");
+    EXPECT_EQ(saved.error(), target.string() + ": not saved: is a folder, not a file; it is not replaced");
     EXPECT_EQ(test::readWholeFile(target / "inside.txt"), "keep me");
     EXPECT_EQ(names(), (std::vector<std::string>{"scene.json"}));
 }
@@ -126,8 +133,8 @@ TEST_F(SceneFiles, SaveIntoAMissingFolderFails) {
     const fs::path target = folder_ / "no such folder" / "scene.json";
     const auto saved = writeSceneFile(Scene{}, target.string());
     ASSERT_FALSE(saved.ok());
-    EXPECT_EQ(saved.error(), target.string() + ": not saved: cannot create a temporary file in \"" +
-                                 (folder_ / "no such folder").string() + "\": No such file or directory");
+    EXPECT_EQ(saved.error(), target.string() + ": not saved: cannot create a temporary file in " +
+                                 (folder_ / "no such folder").string() + ": No such file or directory");
     EXPECT_TRUE(names().empty());
 }
 
@@ -167,7 +174,7 @@ TEST_F(SceneFiles, FailureWhileWritingLeavesTheOldFileAndNoTemporary) {
     std::signal(SIGXFSZ, oldHandler);
 
     ASSERT_FALSE(result.ok());
-    EXPECT_EQ(result.error(), file.string() + ": not saved: writing the temporary file failed: File too large");
+    EXPECT_EQ(result.error(), file.string() + ": not saved: writing failed: File too large");
     EXPECT_EQ(test::readWholeFile(file), "old contents");
     EXPECT_EQ(names(), (std::vector<std::string>{"scene.json"}));
 }
@@ -196,7 +203,7 @@ TEST_F(SceneFiles, SceneThatWouldNotLoadBackIsNotSaved) {
 TEST_F(SceneFiles, SaveNeedsAFileName) {
     const auto saved = writeSceneFile(Scene{}, folder_.string() + "/");
     ASSERT_FALSE(saved.ok());
-    EXPECT_EQ(saved.error(), folder_.string() + "/: not saved: the path does not name a file");
+    EXPECT_EQ(saved.error(), folder_.string() + "/: not saved: does not name a file");
 }
 
 TEST_F(SceneFiles, LeftoverTemporaryFilesDoNotBlockASave) {

@@ -1,0 +1,34 @@
+# What the programs promise about files (docs/robustness.md), end to end
+# through the real binaries: run_files.py runs one case in a fresh folder and
+# compares the folder before and after. One test a case, labelled `files`;
+# a case that cannot run here (no root for a device node, no xvfb-run, an
+# AddressSanitizer build for the memory limit) exits 77 and is reported
+# skipped. The cases that start gimbal-lab share the X display lock.
+set(GIMBAL_FILES_CASES
+  output_device output_not_regular frames_checked_first planted_temporaries output_is_input
+  frame_patterns memory_limit signals_frames signals_video signals_window fifo_inputs
+  standard_output checked_numbers names scene_model_outside)
+set(GIMBAL_FILES_WINDOW_CASES planted_temporaries output_is_input signals_window fifo_inputs
+  scene_model_outside)
+
+set(GIMBAL_FILES_OPTIONS)
+if(GIMBAL_SANITIZE)
+  list(APPEND GIMBAL_FILES_OPTIONS --sanitized)
+endif()
+find_program(GIMBAL_FILES_XVFB_RUN xvfb-run)
+if(GIMBAL_FILES_XVFB_RUN)
+  list(APPEND GIMBAL_FILES_OPTIONS --xvfb-run ${GIMBAL_FILES_XVFB_RUN})
+endif()
+
+foreach(case IN LISTS GIMBAL_FILES_CASES)
+  add_test(NAME files.${case}
+    COMMAND ${GIMBAL_BAD_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_files.py
+      --render $<TARGET_FILE:gimbal-render> --lab $<TARGET_FILE:gimbal-lab>
+      --convert $<TARGET_FILE:gimbal-convert>
+      --scenes ${PROJECT_SOURCE_DIR}/assets/scenes --model ${PROJECT_SOURCE_DIR}/assets/sword.glb
+      ${GIMBAL_FILES_OPTIONS} ${case})
+  set_tests_properties(files.${case} PROPERTIES LABELS files TIMEOUT 180 SKIP_RETURN_CODE 77)
+  if(case IN_LIST GIMBAL_FILES_WINDOW_CASES)
+    set_tests_properties(files.${case} PROPERTIES RESOURCE_LOCK xvfb)
+  endif()
+endforeach()
