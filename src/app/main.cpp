@@ -8,7 +8,6 @@
 // SIGINT, SIGTERM and SIGHUP remove any half-written screenshot, dump or
 // scene and end the program with 128 + the signal (io/signals.h).
 #include <cstdio>
-#include <new>
 #include <string>
 #include <vector>
 
@@ -30,6 +29,7 @@ int printError(int status, const std::string& message) {
 int main(int argc, char** argv) {
     gimbal::guardStandardStreams();
     gimbal::installCleanupOnSignals();
+    gimbal::exitWhenMemoryRunsOut("gimbal-lab: out of memory");
     const std::vector<std::string> args(argv + 1, argv + argc);
     auto options = gimbal::parseCommandLine(args);
     if (!options) return printError(2, options.error() + " (see gimbal-lab --help)");
@@ -37,11 +37,7 @@ int main(int argc, char** argv) {
     if (options.value().help) {
         gimbal::writeStandardOutput(gimbal::usageText());
     } else {
-        try {
-            status = gimbal::runLectureWindow(options.value());
-        } catch (const std::bad_alloc&) {
-            return printError(1, "out of memory");
-        }
+        status = gimbal::runLectureWindow(options.value());
     }
     if (const std::string problem = gimbal::finishStandardOutput(); !problem.empty()) return printError(1, problem);
     return status;

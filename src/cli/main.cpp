@@ -8,6 +8,7 @@
 #include "cli/output.h"
 #include "io/files.h"
 #include "io/messages.h"
+#include "io/signals.h"
 
 #include <cstdio>
 #include <string>
@@ -66,5 +67,6 @@ int run(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
     gimbal::guardStandardStreams();
+    gimbal::exitWhenMemoryRunsOut("gimbal-convert: out of memory");
     return run(std::vector<std::string>(argv + 1, argv + argc));
 }

@@ -21,7 +21,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <new>
 #include <optional>
 #include <set>
 #include <string>
@@ -276,12 +275,14 @@ std::vector<std::string> framePaths(const std::string& pattern, int frames, cons
     return paths;
 }
 
-// What a render of this size needs at least, in bytes: our frame buffer, the
-// read-back image and the encoded PNG (4 bytes a pixel each), Mesa's own
-// colour and depth buffers (8), and the fonts and code around them.
+// The address space a render of this size needs, in bytes: our frame buffer,
+// the read-back image and the encoded PNG (4 bytes a pixel each), Mesa's own
+// colour and depth buffers (8), the font atlas, and 640 MiB for the libraries
+// (LLVM) and llvmpipe's threads. Measured as VmPeak: 588 MiB at 64x64,
+// 918 MiB at 4096x4096, 1910 MiB at 8192x8192 (docs/robustness.md).
 std::uint64_t memoryNeeded(const Options& options) {
     const std::uint64_t pixels = static_cast<std::uint64_t>(options.width) * static_cast<std::uint64_t>(options.height);
-    return 20 * pixels + (160u << 20);
+    return 21 * pixels + (640u << 20);
 }
 
 std::string mebibytes(std::uint64_t bytes) { return std::to_string((bytes + (1u << 19)) >> 20) + " MiB"; }
@@ -495,12 +496,8 @@ int run(int argc, char** argv) {
     guardStandardStreams();
     installCleanupOnSignals();
     const Options options = parseArguments(argc, argv);
-    int status = 0;
-    try {
-        status = render(options);
-    } catch (const std::bad_alloc&) {
-        fail(1, outOfMemory(options));
-    }
+    exitWhenMemoryRunsOut(("gimbal-render: " + outOfMemory(options)).c_str());
+    const int status = render(options);
     if (const std::string problem = finishStandardOutput(); !problem.empty()) fail(1, problem);
     return status;
 }

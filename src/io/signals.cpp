@@ -1,9 +1,11 @@
 // signals.cpp — the cleanup table and its signal handler (see signals.h).
 #include "io/signals.h"
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstring>
+#include <new>
 
 #include <limits.h>
 #include <signal.h>
@@ -24,6 +26,14 @@ struct TemporarySlot {
 TemporarySlot gTemporaries[kTemporarySlots];
 std::atomic<pid_t> gChildren[kChildSlots];
 std::atomic<bool> gInstalled{false};
+char gOutOfMemoryLine[512] = "out of memory\n";
+
+void onOutOfMemory() {
+    const std::size_t length = std::strlen(gOutOfMemoryLine);
+    (void)!write(2, gOutOfMemoryLine, length);
+    cleanUpNow();
+    _exit(1);
+}
 
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
@@ -60,6 +70,14 @@ SignalsHeld::SignalsHeld() {
 }
 
 SignalsHeld::~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
+
+void exitWhenMemoryRunsOut(const char* line) {
+    const std::size_t length = std::min(std::strlen(line), sizeof gOutOfMemoryLine - 2);
+    std::memcpy(gOutOfMemoryLine, line, length);
+    gOutOfMemoryLine[length] = '\n';
+    gOutOfMemoryLine[length + 1] = '\0';
+    std::set_new_handler(onOutOfMemory);
+}
 
 int registerTemporaryFile(const char* path) {
     const std::size_t length = std::strlen(path);

@@ -44,6 +44,13 @@ void unregisterTemporaryFile(int slot);
 int registerChildProcess(pid_t pid);
 void unregisterChildProcess(int slot);
 
+// When memory runs out (operator new, or ImGui's allocator, which calls the
+// same handler): writes `line` and a newline to stderr, cleans up as for a
+// signal, and exits with status 1, without unwinding: destroying a GL
+// context that has just failed to allocate crashes inside Mesa. Call again
+// to change the line (a shell that learns the image size says what it needs).
+void exitWhenMemoryRunsOut(const char* line);
+
 // What the handler does, callable without a signal (fatal errors that end the
 // program without unwinding): removes the temporaries, stops the children.
 void cleanUpNow();

@@ -1,6 +1,7 @@
 #include "render/gl.h"
 
 #include <cstdio>
+#include <new>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -76,6 +77,11 @@ std::string takeGlErrors() {
 #ifndef NDEBUG
 void reportGlError(const char* call, const char* file, int line) {
     const std::string errors = takeGlErrors();
+    // Out of memory in GL is out of memory: the shell's one line and exit
+    // (io/signals.h), as for operator new, not a debugging note.
+    if (errors.find("GL_OUT_OF_MEMORY") != std::string::npos) {
+        if (const std::new_handler handler = std::get_new_handler()) handler();
+    }
     if (!errors.empty()) std::fprintf(stderr, "%s:%d: %s: %s\n", file, line, call, errors.c_str());
 }
 #endif

@@ -43,11 +43,14 @@ ImFont* addFont(const char* fileName, float pixels, bool merge = false) {
 
 // ImGui's default allocator returns null when memory runs out, and ImGui
 // writes through it (a segfault in GetTexDataAsRGBA32 for a font atlas at
-// --size 8192x8192 under a 1 GiB limit). This one throws std::bad_alloc, which
-// the shells turn into one line and a non-zero exit.
+// --size 8192x8192 under a 1 GiB limit). This one does what operator new does:
+// the shell's new handler (one line, exit 1: io/signals.h), else bad_alloc.
 void* allocateOrThrow(std::size_t bytes, void*) {
     void* memory = std::malloc(bytes);
-    if (memory == nullptr && bytes != 0) throw std::bad_alloc();
+    if (memory == nullptr && bytes != 0) {
+        if (const std::new_handler handler = std::get_new_handler()) handler();
+        throw std::bad_alloc();
+    }
     return memory;
 }
 

@@ -217,7 +217,7 @@ def case_frame_patterns(w):
 
 
 def case_memory_limit(w):
-    """Under ulimit -v 1 GiB an 8192x8192 render says what it needs instead of crashing."""
+    """Under ulimit -v 1 GiB, or a heap limit, an 8192x8192 render says what it needs instead of crashing."""
     if A.sanitized:
         return SKIP  # AddressSanitizer's shadow memory needs terabytes of address space
     gib = 1 << 30
@@ -226,9 +226,21 @@ def case_memory_limit(w):
         import resource
         resource.setrlimit(resource.RLIMIT_AS, (gib, gib))
     expect([A.render, scene(LOCK), "-o", "big.png", "--size", "8192x8192"], w, 1,
-           RENDER + "--size 8192x8192: needs about 1440 MiB of memory, and the limit (ulimit -v) is 1024 MiB",
+           RENDER + "--size 8192x8192: needs about 1984 MiB of memory, and the limit (ulimit -v) is 1024 MiB",
            preexec=limit)
     check(os.listdir(w) == [], "left %s" % os.listdir(w))
+
+    # The heap limit (ulimit -d) is not known in advance: allocations fail
+    # midway (operator new, ImGui's font atlas, GL buffers), and each ends in
+    # the same one line, with no crash while Mesa is torn down.
+    for mib in (300, 600, 900):
+        def heap(mib=mib):
+            import resource
+            resource.setrlimit(resource.RLIMIT_DATA, (mib << 20, mib << 20))
+        expect([A.render, scene(LOCK), "-o", "big.png", "--size", "8192x8192"], w, 1,
+               RENDER + "out of memory: a 8192x8192 render needs about 1984 MiB; choose a smaller --size or allow "
+               "more memory", preexec=heap)
+        check(os.listdir(w) == [], "ulimit -d %d MiB left %s" % (mib, os.listdir(w)))
 
 
 def wait_for(predicate, seconds):
