@@ -19,7 +19,7 @@ target_include_directories(gimbal_tools_tinygltf SYSTEM
 target_link_libraries(gimbal_tools_tinygltf PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(make-sword make_sword.cpp sword_geometry.cpp)
-target_link_libraries(make-sword PRIVATE gimbal_tools_tinygltf glm::glm)
+target_link_libraries(make-sword PRIVATE gimbal_tools_tinygltf gimbal_io glm::glm)
 # Same bytes on every machine: no fused multiply-add where the target has one.
 target_compile_options(make-sword PRIVATE -ffp-contract=off)
 gimbal_warnings(make-sword)

@@ -12,6 +12,8 @@
 // Geometry conventions and the materials' reasoning: docs/sword.md.
 #include "sword_geometry.h"
 
+#include "io/files.h"
+
 #include <glm/common.hpp>
 #include <tiny_gltf.h>
 
@@ -20,6 +22,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -195,10 +198,16 @@ int run(int argc, char** argv) {
 
     const tinygltf::Model model = toGltf(parts);
     tinygltf::TinyGLTF writer;
-    if (!writer.WriteGltfSceneToFile(&model, path, /*embedImages=*/false,
-                                     /*embedBuffers=*/true, /*prettyPrint=*/false,
-                                     /*writeBinary=*/true)) {
-        std::cerr << "make-sword: " << path << ": could not be written\n";
+    // Into memory, then through the one atomic writer (io/files.h): tinygltf's
+    // own file writer opens the path as it is, links and devices included.
+    std::ostringstream glb;
+    if (!writer.WriteGltfSceneToStream(&model, glb, /*prettyPrint=*/false, /*writeBinary=*/true)) {
+        std::cerr << "make-sword: " << path << ": could not be encoded\n";
+        return 1;
+    }
+    const auto saved = gimbal::writeFileAtomic(path, glb.str());
+    if (!saved) {
+        std::cerr << "make-sword: " << path << ": cannot write: " << saved.error() << "\n";
         return 1;
     }
     const std::string written = checkWritten(path, model);

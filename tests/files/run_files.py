@@ -52,7 +52,18 @@ def snapshot(folder):
     return seen
 
 
+def lab_env(cmd, env):
+    """gimbal-lab under AddressSanitizer runs without LeakSanitizer, as in
+    scripts/test: Mesa's GLX driver leaks where it cannot be suppressed."""
+    if not A.sanitized or A.lab not in cmd:
+        return env
+    env = dict(env or os.environ)
+    env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
+    return env
+
+
 def run(cmd, cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, timeout=30, preexec=None, env=None):
+    env = lab_env(cmd, env)
     try:
         p = subprocess.run(cmd, cwd=cwd, stdin=stdin, stdout=stdout, stderr=subprocess.PIPE, timeout=timeout,
                            preexec_fn=preexec, env=env)
@@ -308,7 +319,7 @@ def case_signals_window(w):
         p = subprocess.Popen([A.xvfb_run, "-a", "-s", "-screen 0 1280x800x24", "sh", "-c",
                               'echo $$ > lab.pid; exec "$0" "$@"', A.lab, scene(LOCK), "--window-size", "640x400",
                               "--frames", "1000000", "--dump-orientations", "dump.json"],
-                             cwd=w, stdin=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                             cwd=w, stdin=subprocess.DEVNULL, stderr=subprocess.PIPE, env=lab_env([A.lab], None))
         pidfile = os.path.join(w, "lab.pid")
         wait_for(lambda: os.path.exists(pidfile) and open(pidfile).read().endswith("\n"), 30)
         time.sleep(2.0)  # drawing frames by now
