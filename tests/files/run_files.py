@@ -230,7 +230,10 @@ def case_frame_patterns(w):
 def case_memory_limit(w):
     """Under ulimit -v 1 GiB, or a heap limit, an 8192x8192 render says what it needs instead of crashing."""
     if A.sanitized:
-        return SKIP  # AddressSanitizer's shadow memory needs terabytes of address space
+        # AddressSanitizer's shadow memory needs terabytes of address space
+        # (no ulimit -v or -d), and its operator new reports running out
+        # itself instead of calling the new handler.
+        return SKIP
     gib = 1 << 30
 
     def limit():

@@ -4,6 +4,7 @@
 // lock flag and sentence, the rings' colours, the lost-direction arrow).
 
 #include "scene/frame.h"
+#include "scene/scene_json.h"
 
 #include <gtest/gtest.h>
 
@@ -260,3 +261,16 @@ TEST(FrameEulerView, AtTheExtrinsicLockGammaDrivesTheOuterRing) {
 
 }  // namespace
 }  // namespace gimbal
+
+// A Scene made in code is not checked like a file: the frame bounds the text
+// it hands the renderer, whose cost grows with every character.
+TEST(FrameText, TitleAndCaptionAreBoundedWhateverTheSceneHolds) {
+    Scene scene;
+    scene.title = std::string(4u << 20, 't');
+    scene.caption = std::string(4u << 20, 'c');
+    const FrameDescription frame = describeFrame(scene, options(1280, 720));
+    EXPECT_EQ(frame.title, std::string(kMaxSceneTitleBytes - 3, 't') + "...");
+    EXPECT_EQ(frame.caption, std::string(kMaxSceneCaptionBytes - 3, 'c') + "...");
+    scene.title = "Gimbal lock in XYZ";
+    EXPECT_EQ(describeFrame(scene, options(1280, 720)).title, "Gimbal lock in XYZ");
+}
