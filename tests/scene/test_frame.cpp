@@ -259,9 +259,6 @@ TEST(FrameEulerView, AtTheExtrinsicLockGammaDrivesTheOuterRing) {
     EXPECT_NE(gamma, std::string::npos) << sentence;
 }
 
-}  // namespace
-}  // namespace gimbal
-
 // A Scene made in code is not checked like a file: the frame bounds the text
 // it hands the renderer, whose cost grows with every character.
 TEST(FrameText, TitleAndCaptionAreBoundedWhateverTheSceneHolds) {
@@ -274,3 +271,6 @@ TEST(FrameText, TitleAndCaptionAreBoundedWhateverTheSceneHolds) {
     scene.title = "Gimbal lock in XYZ";
     EXPECT_EQ(describeFrame(scene, options(1280, 720)).title, "Gimbal lock in XYZ");
 }
+
+}  // namespace
+}  // namespace gimbal
