@@ -5,11 +5,13 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 
 namespace gimbal {
@@ -66,32 +68,104 @@ Result<Image> readPng(const std::string& path) {
     return Result<Image>::success(std::move(image));
 }
 
-Result<ImageComparison> compareImages(const Image& a, const Image& b, int channelTolerance) {
+Result<ImageComparison> compareImages(const Image& a, const Image& b, const GoldenRule& rule) {
     if (a.width != b.width || a.height != b.height) {
         return Result<ImageComparison>::failure("sizes differ: " + std::to_string(a.width) + "x" +
                                                 std::to_string(a.height) + " against " + std::to_string(b.width) +
                                                 "x" + std::to_string(b.height));
     }
+    assert(rule.tile > 0 && rule.blocks > 0);
     ImageComparison result;
     result.diff = a;
-    const std::size_t pixels = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height);
-    for (std::size_t p = 0; p < pixels; ++p) {
-        int delta = 0;
-        for (std::size_t c = 0; c < 4; ++c) delta = std::max(delta, std::abs(int(a.rgba[4 * p + c]) - int(b.rgba[4 * p + c])));
-        result.maxChannelDelta = std::max(result.maxChannelDelta, delta);
-        std::uint8_t* out = &result.diff.rgba[4 * p];
-        if (delta > channelTolerance) {
-            ++result.pixelsOverTolerance;
-            out[0] = 255;
-            out[1] = out[2] = 0;
-        } else {
-            const auto grey = static_cast<std::uint8_t>((out[0] + out[1] + out[2]) / 6);
-            out[0] = out[1] = out[2] = grey;
+    const int tilesX = (a.width + rule.tile - 1) / rule.tile;
+    const int tilesY = (a.height + rule.tile - 1) / rule.tile;
+    std::vector<int> tileCounts(static_cast<std::size_t>(tilesX) * static_cast<std::size_t>(tilesY), 0);
+    // Per block and channel: the sum of |a − b|, and the pixel count.
+    const std::size_t blockCount = static_cast<std::size_t>(rule.blocks) * static_cast<std::size_t>(rule.blocks);
+    std::vector<double> blockSums(blockCount * 3, 0.0);
+    std::vector<std::size_t> blockPixels(blockCount, 0);
+    for (int y = 0; y < a.height; ++y) {
+        const std::size_t blockRow = static_cast<std::size_t>(y * rule.blocks / a.height);
+        for (int x = 0; x < a.width; ++x) {
+            const std::size_t p = static_cast<std::size_t>(y) * static_cast<std::size_t>(a.width) + static_cast<std::size_t>(x);
+            const std::size_t block = blockRow * static_cast<std::size_t>(rule.blocks) +
+                                      static_cast<std::size_t>(x * rule.blocks / a.width);
+            int delta = 0;
+            for (std::size_t c = 0; c < 4; ++c) {
+                const int d = std::abs(int(a.rgba[4 * p + c]) - int(b.rgba[4 * p + c]));
+                delta = std::max(delta, d);
+                if (c < 3) blockSums[3 * block + c] += d;
+            }
+            ++blockPixels[block];
+            result.maxChannelDelta = std::max(result.maxChannelDelta, delta);
+            std::uint8_t* out = &result.diff.rgba[4 * p];
+            if (delta > rule.channelTolerance) {
+                ++result.pixelsOverTolerance;
+                ++tileCounts[static_cast<std::size_t>(y / rule.tile) * static_cast<std::size_t>(tilesX) +
+                             static_cast<std::size_t>(x / rule.tile)];
+                out[0] = 255;
+                out[1] = out[2] = 0;
+            } else {
+                const auto grey = static_cast<std::uint8_t>((out[0] + out[1] + out[2]) / 6);
+                out[0] = out[1] = out[2] = grey;
+            }
+            out[3] = 255;
         }
-        out[3] = 255;
     }
+    const std::size_t pixels = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height);
     result.fractionOverTolerance = pixels ? static_cast<double>(result.pixelsOverTolerance) / static_cast<double>(pixels) : 0.0;
+    for (int ty = 0; ty < tilesY; ++ty) {
+        for (int tx = 0; tx < tilesX; ++tx) {
+            const int count = tileCounts[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tilesX) + static_cast<std::size_t>(tx)];
+            if (count > result.worstTilePixels) {
+                result.worstTilePixels = count;
+                result.worstTileX = tx * rule.tile;
+                result.worstTileY = ty * rule.tile;
+            }
+        }
+    }
+    for (std::size_t block = 0; block < blockCount; ++block) {
+        if (blockPixels[block] == 0) continue;
+        for (std::size_t c = 0; c < 3; ++c)
+            result.worstBlockMeanDelta = std::max(result.worstBlockMeanDelta,
+                                                  blockSums[3 * block + c] / static_cast<double>(blockPixels[block]));
+    }
+    // The worst tile outlined in yellow in the diff, where a local change is.
+    if (result.worstTilePixels > 0) {
+        for (int i = 0; i < rule.tile; ++i) {
+            for (const auto& [x, y] : {std::pair{result.worstTileX + i, result.worstTileY},
+                                      std::pair{result.worstTileX + i, result.worstTileY + rule.tile - 1},
+                                      std::pair{result.worstTileX, result.worstTileY + i},
+                                      std::pair{result.worstTileX + rule.tile - 1, result.worstTileY + i}}) {
+                if (x < 0 || y < 0 || x >= a.width || y >= a.height) continue;
+                std::uint8_t* out = &result.diff.rgba[4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(a.width) +
+                                                           static_cast<std::size_t>(x))];
+                out[0] = out[1] = 255;
+                out[2] = 0;
+            }
+        }
+    }
     return Result<ImageComparison>::success(std::move(result));
+}
+
+bool ImageComparison::passes(const GoldenRule& rule) const {
+    return fractionOverTolerance <= rule.maxFraction && worstTilePixels <= rule.maxPixelsPerTile &&
+           worstBlockMeanDelta <= rule.maxBlockMeanDelta;
+}
+
+std::string ImageComparison::summary(const GoldenRule& rule) const {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "max channel difference %d; %zu pixels (%.4f%%) over %d (allowed %.4f%%); worst %dx%d tile at "
+                  "(%d, %d): %d pixels over (allowed %d); worst block mean difference %.4f (allowed %.4f)",
+                  maxChannelDelta, pixelsOverTolerance, 100.0 * fractionOverTolerance, rule.channelTolerance,
+                  100.0 * rule.maxFraction, rule.tile, rule.tile, worstTileX, worstTileY, worstTilePixels,
+                  rule.maxPixelsPerTile, worstBlockMeanDelta, rule.maxBlockMeanDelta);
+    std::string text = line;
+    if (fractionOverTolerance > rule.maxFraction) text += "; FAILS: too many pixels differ";
+    if (worstTilePixels > rule.maxPixelsPerTile) text += "; FAILS: a local change";
+    if (worstBlockMeanDelta > rule.maxBlockMeanDelta) text += "; FAILS: a shift shared by a whole region";
+    return text;
 }
 
 }  // namespace gimbal

@@ -31,15 +31,45 @@ Result<bool> writePngAtomic(const Image& image, const std::string& path, const s
 inline constexpr std::uint64_t kMaxPngBytes = 256u * 1024u * 1024u;
 Result<Image> readPng(const std::string& path);
 
+// The golden rule: when a render counts as the same picture as its golden.
+// Tested by mutation in tests/render/test_golden_rule.cpp and stated with its
+// reasons in docs/rendering.md. Each bound answers one kind of regression:
+// - a pixel differs when a channel differs by more than `channelTolerance`
+//   (llvmpipe on another CPU rounds lighting and edges by a level or two);
+// - at most `maxFraction` of all pixels may differ (a moved ring, a new
+//   picture);
+// - at most `maxPixelsPerTile` of the pixels of any tile of `tile`×`tile` may
+//   differ (a 12×12 block, a removed label or marker, a changed digit: all
+//   local, all far under the image-wide fraction);
+// - the mean |difference| of each channel over each of the blocks of a
+//   `blocks`×`blocks` grid may not exceed `maxBlockMeanDelta` (a ring's
+//   colour moved by 6 levels, the whole image 2 % darker: changes under the
+//   channel tolerance that every pixel of a region shares).
+struct GoldenRule {
+    int channelTolerance = 8;
+    double maxFraction = 0.001;
+    int tile = 32;
+    int maxPixelsPerTile = 16;
+    int blocks = 4;
+    double maxBlockMeanDelta = 0.05;
+};
+
 struct ImageComparison {
     int maxChannelDelta = 0;          // largest |a − b| over all channels
     std::size_t pixelsOverTolerance = 0;
     double fractionOverTolerance = 0.0;
-    Image diff;                       // grey copy of a, differing pixels in red
+    int worstTilePixels = 0;          // differing pixels in the worst tile
+    int worstTileX = 0;               // its top-left corner
+    int worstTileY = 0;
+    double worstBlockMeanDelta = 0.0; // largest mean |a − b| of one channel over one block
+    Image diff;                       // grey copy of a, differing pixels in red, the worst tile outlined
+
+    bool passes(const GoldenRule& rule) const;
+    // The figures and, when it fails, which bound: one line.
+    std::string summary(const GoldenRule& rule) const;
 };
 
-// Compares two images of the same size; a pixel differs when any channel
-// differs by more than `channelTolerance`.
-Result<ImageComparison> compareImages(const Image& a, const Image& b, int channelTolerance);
+// Compares two images of the same size under `rule`.
+Result<ImageComparison> compareImages(const Image& a, const Image& b, const GoldenRule& rule = {});
 
 }  // namespace gimbal

@@ -6,12 +6,12 @@
 #
 # gimbal_app_window_tests: the built gimbal-lab under Xvfb, started by the
 # test itself through xvfb-run: its screenshot against tests/golden/app_*.png
-# (tolerance as for the render goldens: 8 of 255 per channel, at most 0.1% of
-# the pixels over that), the lock behaviour through scripted input and the
+# (under the golden rule of the render goldens, GoldenRule in
+# src/render/image.h), the lock behaviour through scripted input and the
 # orientation dump, broken files, atomic saving, and no display. They share
 # one lock so that parallel ctest runs never race for an X display number.
 # Without xvfb-run the tests that need it are reported skipped, not passed.
-# Update the golden with: GIMBAL_UPDATE_GOLDENS=1 ctest -L app -R Golden
+# Update the golden with scripts/update-goldens (a test run never writes one).
 add_executable(gimbal_app_tests test_scene_edit.cpp test_app_parts.cpp)
 target_link_libraries(gimbal_app_tests PRIVATE gimbal_app_lib gimbal_ui nlohmann_json::nlohmann_json GTest::gtest_main)
 gimbal_warnings(gimbal_app_tests)

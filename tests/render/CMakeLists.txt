@@ -2,15 +2,16 @@
 # assets/lecture rendered headless, with and without the panel, and compared
 # with tests/golden/<name>[_ui].png (lecture_<name>[_ui].png for the tour).
 #
-# Tolerance: a pixel may differ by up to 8 in any channel (of 255), and at most
-# 0.1% of the pixels may exceed that. llvmpipe gave byte-identical images for
-# every thread count on one machine; the slack covers llvmpipe code generated
-# for another CPU (AVX2 vs AVX-512 rounding in the FXAA and lighting maths),
-# while a moved ring, a changed colour or a missing label changes far more
-# than 0.1% of the pixels. Regenerate with scripts/update-goldens.
+# The golden rule (GoldenRule in src/render/image.h, compiled into
+# golden_check; reasons in docs/rendering.md): a pixel differs when a channel
+# differs by more than 8 of 255; at most 0.1 % of the pixels may differ, at
+# most 16 of any 32×32 tile (a 12×12 block or a removed label fails), and
+# the mean difference of each channel over each block of a 4×4 grid is at
+# most 0.05 (a ring's colour moved by 6 levels, or the image 2 % darker,
+# fails). test_golden_rule.cpp proves each of these by mutation; renders at
+# 1, 2 and 8 llvmpipe threads are byte-identical here (golden.thread_counts).
+# Goldens are written only by scripts/update-goldens.
 set(GIMBAL_GOLDEN_SIZE 960x540)
-set(GIMBAL_GOLDEN_CHANNEL_TOLERANCE 8)
-set(GIMBAL_GOLDEN_MAX_FRACTION 0.001)
 
 add_executable(golden_check golden_check.cpp)
 target_link_libraries(golden_check PRIVATE gimbal_render)
@@ -38,7 +39,6 @@ foreach(scene IN LISTS scenes)
         -DSCENE=${scene} -DSIZE=${GIMBAL_GOLDEN_SIZE} -DEXTRA_ARGS=${extra}
         -DACTUAL=${out}/${name}${variant}.png -DDIFF=${out}/${name}${variant}.diff.png
         -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden/${name}${variant}.png
-        -DCHANNEL_TOLERANCE=${GIMBAL_GOLDEN_CHANNEL_TOLERANCE} -DMAX_FRACTION=${GIMBAL_GOLDEN_MAX_FRACTION}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
     set_tests_properties(golden.${name}${variant} PROPERTIES LABELS render)
   endforeach()
@@ -46,13 +46,12 @@ endforeach()
 
 # gimbal-render --video (video_test.cmake): without ffmpeg a one-line error
 # and no file; frames piped to a stand-in ffmpeg; a failing ffmpeg leaves
-# nothing; and a real clip when ffmpeg was found at configure time.
+# nothing; and a real clip from the ffmpeg found at configure time.
 set(video_scene ${PROJECT_SOURCE_DIR}/assets/scenes/path_euler_vs_slerp.json)
+# video.real is always registered: without ffmpeg (scripts/test installs
+# it) it fails and says so, rather than vanish from the run.
 find_program(GIMBAL_FFMPEG ffmpeg)
-set(video_modes no_ffmpeg piped failing)
-if(GIMBAL_FFMPEG)
-  list(APPEND video_modes real)
-endif()
+set(video_modes no_ffmpeg piped failing real)
 foreach(mode IN LISTS video_modes)
   set(ext mp4)
   if(mode STREQUAL "piped")
@@ -64,6 +63,20 @@ foreach(mode IN LISTS video_modes)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/video_test.cmake)
   set_tests_properties(video.${mode} PROPERTIES LABELS render)
 endforeach()
+
+# The same picture at every llvmpipe thread count, and a one-digit change of
+# a caption caught in a real render.
+add_test(NAME golden.thread_counts
+  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:gimbal-render> -DCHECK=$<TARGET_FILE:golden_check>
+    -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/path_matrix_lerp.json -DSIZE=${GIMBAL_GOLDEN_SIZE} -DEXTRA_ARGS=--ui
+    -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden/path_matrix_lerp_ui.png -DOUT=${out}/thread_counts
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_threads_test.cmake)
+add_test(NAME golden.caption_change_fails
+  COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:gimbal-render> -DCHECK=$<TARGET_FILE:golden_check>
+    -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/general.json -DSIZE=${GIMBAL_GOLDEN_SIZE} -DEXTRA_ARGS=
+    -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden/general.png -DOUT=${out}/caption_change
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_caption_test.cmake)
+set_tests_properties(golden.thread_counts golden.caption_change_fails PROPERTIES LABELS render)
 
 # A missing golden is its own failure (see missing_golden_test.cmake).
 add_test(NAME golden.missing_golden_is_a_failure
@@ -81,7 +94,9 @@ add_test(NAME golden.mismatch_writes_a_diff
     -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_mismatch_test.cmake)
 
 # Edge anti-aliasing's silhouettes, on the CPU (no GL context needed).
-add_executable(gimbal_render_tests test_silhouette.cpp)
+# The golden rule proven by mutation of real renders (test_golden_rule.cpp).
+add_executable(gimbal_render_tests test_silhouette.cpp test_golden_rule.cpp)
 target_link_libraries(gimbal_render_tests PRIVATE gimbal_render GTest::gtest_main)
+target_compile_definitions(gimbal_render_tests PRIVATE GIMBAL_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gimbal_warnings(gimbal_render_tests)
 gtest_discover_tests(gimbal_render_tests TEST_PREFIX "render." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)

@@ -1,27 +1,27 @@
-// golden_check — compares a rendered PNG with its golden image.
+// golden_check — compares a rendered PNG with its golden image under the
+// golden rule (GoldenRule in src/render/image.h, docs/rendering.md).
 //
-//   golden_check ACTUAL.png GOLDEN.png DIFF.png CHANNEL_TOLERANCE MAX_FRACTION
+//   golden_check ACTUAL.png GOLDEN.png DIFF.png
 //
-// A pixel differs when any channel differs by more than CHANNEL_TOLERANCE;
-// the test fails when more than MAX_FRACTION of the pixels differ, or when
-// the sizes differ. On failure the diff image (differing pixels in red over
-// a grey copy) is written to DIFF.png and both paths are printed.
+// Prints the figures of the comparison. On failure (or when the sizes
+// differ) the diff image (differing pixels in red over a grey copy, the
+// worst tile outlined in yellow) is written to DIFF.png, the bound that
+// failed is named, and the paths are printed. The rule is compiled in: one
+// rule for every golden, in the render tests and the window test alike.
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "render/image.h"
 
 int main(int argc, char** argv) {
-    if (argc != 6) {
-        std::fprintf(stderr, "usage: golden_check ACTUAL.png GOLDEN.png DIFF.png CHANNEL_TOLERANCE MAX_FRACTION\n");
+    if (argc != 4) {
+        std::fprintf(stderr, "usage: golden_check ACTUAL.png GOLDEN.png DIFF.png\n");
         return 2;
     }
     const std::string actualPath = argv[1];
     const std::string goldenPath = argv[2];
     const std::string diffPath = argv[3];
-    const int tolerance = std::atoi(argv[4]);
-    const double maxFraction = std::atof(argv[5]);
+    const gimbal::GoldenRule rule;
 
     auto golden = gimbal::readPng(goldenPath);
     if (!golden) {
@@ -34,20 +34,18 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s\n", actual.error().c_str());
         return 1;
     }
-    auto comparison = gimbal::compareImages(actual.value(), golden.value(), tolerance);
+    auto comparison = gimbal::compareImages(actual.value(), golden.value(), rule);
     if (!comparison) {
         std::fprintf(stderr, "%s against %s: %s\n", actualPath.c_str(), goldenPath.c_str(),
                      comparison.error().c_str());
         return 1;
     }
     const auto& c = comparison.value();
-    std::printf("%s: max channel difference %d, %zu pixels (%.4f%%) over %d (allowed %.4f%%)\n", actualPath.c_str(),
-                c.maxChannelDelta, c.pixelsOverTolerance, 100.0 * c.fractionOverTolerance, tolerance,
-                100.0 * maxFraction);
-    if (c.fractionOverTolerance > maxFraction) {
+    std::printf("%s: %s\n", actualPath.c_str(), c.summary(rule).c_str());
+    if (!c.passes(rule)) {
         auto written = gimbal::writePngAtomic(c.diff, diffPath);
-        std::fprintf(stderr, "image differs from its golden\n  actual: %s\n  golden: %s\n  diff:   %s%s\n",
-                     actualPath.c_str(), goldenPath.c_str(), diffPath.c_str(),
+        std::fprintf(stderr, "image differs from its golden: %s\n  actual: %s\n  golden: %s\n  diff:   %s%s\n",
+                     c.summary(rule).c_str(), actualPath.c_str(), goldenPath.c_str(), diffPath.c_str(),
                      written ? "" : (" (not written: " + written.error() + ")").c_str());
         return 1;
     }

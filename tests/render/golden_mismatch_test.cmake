@@ -3,7 +3,7 @@
 # (CHECK) on two different scenes' goldens (ACTUAL, GOLDEN).
 file(REMOVE "${DIFF}")
 execute_process(
-  COMMAND "${CHECK}" "${ACTUAL}" "${GOLDEN}" "${DIFF}" 8 0.001
+  COMMAND "${CHECK}" "${ACTUAL}" "${GOLDEN}" "${DIFF}"
   RESULT_VARIABLE status ERROR_VARIABLE errors)
 if(status EQUAL 0)
   message(FATAL_ERROR "golden_check passed for two different pictures")

@@ -1,6 +1,14 @@
 # One golden-image test, run by ctest as `cmake -P golden_test.cmake`:
 # renders SCENE with RENDER (gimbal-render) and EXTRA_ARGS into ACTUAL, then
-# compares it with GOLDEN through CHECK (golden_check), writing DIFF on failure.
+# compares it with GOLDEN through CHECK (golden_check, which holds the golden
+# rule), writing DIFF on failure.
+# A test never writes a golden: scripts/update-goldens does, from the images
+# a normal run leaves in ACTUAL. A run with the old update variable set fails
+# rather than pass while it overwrites what it should check.
+if(DEFINED ENV{GIMBAL_UPDATE_GOLDENS})
+  message(FATAL_ERROR "GIMBAL_UPDATE_GOLDENS is set: a test run compares, it never updates goldens; "
+                      "unset it, and update them with scripts/update-goldens")
+endif()
 separate_arguments(extra UNIX_COMMAND "${EXTRA_ARGS}")
 file(REMOVE "${ACTUAL}" "${DIFF}")
 execute_process(
@@ -9,14 +17,8 @@ execute_process(
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "gimbal-render failed (${status}) for ${SCENE}: ${errors}")
 endif()
-if(DEFINED ENV{GIMBAL_UPDATE_GOLDENS})
-  # scripts/update-goldens: the rendered image becomes the golden.
-  file(COPY_FILE "${ACTUAL}" "${GOLDEN}")
-  message(STATUS "updated ${GOLDEN}")
-  return()
-endif()
 execute_process(
-  COMMAND "${CHECK}" "${ACTUAL}" "${GOLDEN}" "${DIFF}" ${CHANNEL_TOLERANCE} ${MAX_FRACTION}
+  COMMAND "${CHECK}" "${ACTUAL}" "${GOLDEN}" "${DIFF}"
   RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "golden comparison failed for ${SCENE}")

@@ -2,7 +2,7 @@
 # is missing and how to make it: runs golden_check (CHECK) on a real image
 # (IMAGE) against a golden path that does not exist.
 execute_process(
-  COMMAND "${CHECK}" "${IMAGE}" "${MISSING}" "${MISSING}.diff.png" 8 0.001
+  COMMAND "${CHECK}" "${IMAGE}" "${MISSING}" "${MISSING}.diff.png"
   RESULT_VARIABLE status ERROR_VARIABLE errors)
 if(status EQUAL 0)
   message(FATAL_ERROR "golden_check passed although the golden ${MISSING} does not exist")
