@@ -42,11 +42,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// The golden comparison of tests/render (see its CMakeLists.txt for the
-// reasoning): a channel may differ by 8 of 255, and at most 0.1% of the
-// pixels may exceed that.
-constexpr int kChannelTolerance = 8;
-constexpr double kMaxFraction = 0.001;
 // Large enough for every window the tests open, and the same on every run.
 constexpr const char* kXvfbScreen = "-screen 0 1600x1000x24";
 constexpr const char* kWindowSize = "1280x720";
@@ -207,24 +202,25 @@ TEST_F(AppWindow, StartsAndItsScreenshotMatchesTheGolden) {
                             options);
     ASSERT_EQ(r.status, 0) << r.err;
     const fs::path golden = fs::path(GIMBAL_GOLDEN_DIR) / "app_lock_xyz.png";
-    if (std::getenv("GIMBAL_UPDATE_GOLDENS") != nullptr) {
-        fs::copy_file(actual, golden, fs::copy_options::overwrite_existing);
-        GTEST_SKIP() << "updated " << golden;
-    }
+    // A test run never writes a golden (scripts/update-goldens copies this
+    // test's actual image); the old update variable is an error, not a pass.
+    ASSERT_EQ(std::getenv("GIMBAL_UPDATE_GOLDENS"), nullptr)
+        << "GIMBAL_UPDATE_GOLDENS is set: update goldens with scripts/update-goldens";
     const auto expected = readPng(golden.string());
-    ASSERT_TRUE(expected.ok()) << "golden missing: " << golden
-                               << " (GIMBAL_UPDATE_GOLDENS=1 ctest -L app -R Golden makes it)";
+    ASSERT_TRUE(expected.ok()) << "golden missing: " << golden << " (scripts/update-goldens makes it)";
     const auto shot = readPng(actual.string());
     ASSERT_TRUE(shot.ok()) << shot.error();
     EXPECT_EQ(shot.value().width, 1280);
     EXPECT_EQ(shot.value().height, 720);
-    const auto comparison = compareImages(shot.value(), expected.value(), kChannelTolerance);
+    // The golden rule of the render tests (GoldenRule, src/render/image.h).
+    const GoldenRule rule;
+    const auto comparison = compareImages(shot.value(), expected.value(), rule);
     ASSERT_TRUE(comparison.ok()) << comparison.error();
-    if (comparison.value().fractionOverTolerance > kMaxFraction) {
+    if (!comparison.value().passes(rule)) {
         const fs::path diff = folder_ / "app_lock_xyz.diff.png";
         (void)writePngAtomic(comparison.value().diff, diff.string());
-        FAIL() << comparison.value().pixelsOverTolerance << " pixels differ by more than " << kChannelTolerance
-               << "\n  actual: " << actual << "\n  golden: " << golden << "\n  diff:   " << diff;
+        FAIL() << comparison.value().summary(rule) << "\n  actual: " << actual << "\n  golden: " << golden
+               << "\n  diff:   " << diff;
     }
 }
 
@@ -255,6 +251,45 @@ TEST_F(AppWindow, AtTheLockAlphaAndGammaTurnTheLeftSwordAboutOneAxisButNotTheRig
     EXPECT_EQ(gamma["history_jump"], true);
     EXPECT_EQ(gamma["jump_highlight_drawn"], true);
     EXPECT_EQ(alpha["history_jump"], false);
+}
+
+// How many pixels of `image` are within `tolerance` of `rgb` in every channel.
+std::size_t pixelsNear(const Image& image, int r, int g, int b, int tolerance) {
+    std::size_t count = 0;
+    for (std::size_t p = 0; p < image.rgba.size(); p += 4) {
+        if (std::abs(image.rgba[p] - r) <= tolerance && std::abs(image.rgba[p + 1] - g) <= tolerance &&
+            std::abs(image.rgba[p + 2] - b) <= tolerance)
+            ++count;
+    }
+    return count;
+}
+
+// What the dump says was drawn is in the pixels: the jump highlight's box
+// (175, 38, 28) behind the right view's Euler angles, and the error banner's
+// dark red (0.45, 0.08, 0.07 at 97 %) until Escape dismisses it.
+TEST_F(AppWindow, TheJumpHighlightAndTheErrorBannerAreInTheScreenshot) {
+    REQUIRE_XVFB();
+    const json steps = runScript(scenePath("identity.json"),
+                                 "set beta 90\nmove alpha 10\nscreenshot calm.png\nmove gamma 10\n"
+                                 "screenshot jump.png\nopen missing.json\nscreenshot error.png\nkey Escape\n"
+                                 "screenshot dismissed.png\n");
+    ASSERT_EQ(steps.size(), 10u);
+    const auto shot = [&](const char* name) {
+        auto image = readPng((folder_ / name).string());
+        EXPECT_TRUE(image.ok()) << image.error();
+        return image.ok() ? image.value() : Image{};
+    };
+    const Image calm = shot("calm.png");
+    const Image jump = shot("jump.png");
+    const Image error = shot("error.png");
+    const Image dismissed = shot("dismissed.png");
+    EXPECT_EQ(steps[5]["jump_highlight_drawn"], true);
+    EXPECT_EQ(pixelsNear(calm, 175, 38, 28, 6), 0u) << "a highlight with no jump";
+    EXPECT_GT(pixelsNear(jump, 175, 38, 28, 6), 400u) << "the jump highlight is not in the picture";
+    EXPECT_EQ(steps[7]["error_banner_drawn"], true);
+    EXPECT_GT(pixelsNear(error, 112, 20, 18, 10), 5000u) << "the error banner is not in the picture";
+    EXPECT_LT(pixelsNear(jump, 112, 20, 18, 10), 50u);
+    EXPECT_LT(pixelsNear(dismissed, 112, 20, 18, 10), 50u) << "the banner stayed after Escape";
 }
 
 TEST_F(AppWindow, APathIsBuiltFromKeyframesAndFollowedInBothViews) {

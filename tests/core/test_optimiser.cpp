@@ -208,15 +208,28 @@ TEST(OptimiserTangent, OneStepReducesTheError) {
     }
 }
 
+// Step counts are deterministic (double arithmetic, no randomness); they are
+// held within 20 % of the figures docs/optimiser.md gives, so a change that
+// slows or speeds either descent noticeably fails here and the docs get
+// their new figures.
+::testing::AssertionResult within20Percent(int actual, int documented) {
+    const int low = static_cast<int>(std::floor(0.8 * documented));
+    const int high = static_cast<int>(std::ceil(1.2 * documented));
+    if (actual >= low && actual <= high) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << actual << " steps, documented " << documented << " (allowed " << low
+                                         << " to " << high << ")";
+}
+
 TEST(OptimiserPresets, HarmlessPresetConvergesAboutEquallyInBothParameterisations) {
     for (OptimiserMethod method : {OptimiserMethod::GradientDescent, OptimiserMethod::GaussNewton}) {
         const OptimiserComparison runs = compareOptimisers(preset("harmless"), settingsFor(method));
         ASSERT_TRUE(runs.euler.converged) << runs.euler.finalErrorRad;
         ASSERT_TRUE(runs.tangent.converged) << runs.tangent.finalErrorRad;
-        // Measured: gradient descent 32 (Euler) and 26 (tangent) steps,
-        // Gauss–Newton 4 and 3.
-        EXPECT_LE(runs.euler.iterations, 2 * runs.tangent.iterations);
-        EXPECT_LE(runs.tangent.iterations, 2 * runs.euler.iterations);
+        // docs/optimiser.md: gradient descent 32 (Euler) and 26 (tangent)
+        // steps, Gauss–Newton 4 and 3.
+        const bool gd = method == OptimiserMethod::GradientDescent;
+        EXPECT_TRUE(within20Percent(runs.euler.iterations, gd ? 32 : 4));
+        EXPECT_TRUE(within20Percent(runs.tangent.iterations, gd ? 26 : 3));
         EXPECT_GT(runs.euler.trace.front().singularValues.z, 0.9);
     }
 }
@@ -225,9 +238,9 @@ TEST(OptimiserPresets, EulerGradientDescentStallsOnTheLockPreset) {
     const OptimiserComparison runs = compareOptimisers(preset("lock"), settingsFor(OptimiserMethod::GradientDescent));
     ASSERT_TRUE(runs.euler.converged) << runs.euler.finalErrorRad;
     ASSERT_TRUE(runs.tangent.converged) << runs.tangent.finalErrorRad;
-    // Measured: 671 Euler steps against 26 in the tangent space, 25.8×.
-    EXPECT_GE(runs.euler.iterations, 5 * runs.tangent.iterations)
-        << runs.euler.iterations << " Euler steps, " << runs.tangent.iterations << " tangent steps";
+    // docs/optimiser.md: 671 Euler steps against 26 in the tangent space, 25.8×.
+    EXPECT_TRUE(within20Percent(runs.euler.iterations, 671));
+    EXPECT_TRUE(within20Percent(runs.tangent.iterations, 26));
     // The stall is at the start, where the Jacobian is nearly singular: after
     // 40 steps the Euler descent has removed about 1% of the error, the
     // tangent-space one all of it.
@@ -241,9 +254,11 @@ TEST(OptimiserPresets, EulerGaussNewtonNeedsMoreStepsOnTheLockPreset) {
     const OptimiserComparison runs = compareOptimisers(preset("lock"), settingsFor(OptimiserMethod::GaussNewton));
     ASSERT_TRUE(runs.euler.converged) << runs.euler.finalErrorRad;
     ASSERT_TRUE(runs.tangent.converged) << runs.tangent.finalErrorRad;
-    // Measured: 10 against 3. The damping λ = 1e-3 exceeds σ_min² = 1.5e-4 at
-    // the start, so the first steps barely turn about the lost direction.
-    EXPECT_GE(runs.euler.iterations, 2 * runs.tangent.iterations);
+    // docs/optimiser.md: 10 against 3. The damping λ = 1e-3 exceeds σ_min² =
+    // 1.5e-4 at the start, so the first steps barely turn about the lost
+    // direction.
+    EXPECT_TRUE(within20Percent(runs.euler.iterations, 10));
+    EXPECT_TRUE(within20Percent(runs.tangent.iterations, 3));
 }
 
 TEST(OptimiserRuns, QuaternionsStayUnitAndRecordsAgree) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -169,6 +170,38 @@ TEST_F(GimbalRender, FramesWriteAnAnimationOverT) {
     EXPECT_FALSE(fs::exists(path("f_03.png")));
     EXPECT_NE(first.value().rgba, last.value().rgba) << "t = 0 and t = 1 drew the same picture";
     EXPECT_NE(first.value().rgba, middle.value().rgba);
+}
+
+// Each frame shows the pose of the path at its t, checked against a scene
+// without a path that is simply posed there: β = 90·t on the left, and on the
+// right the rotation of 90·t° about y, written as its quaternion.
+TEST_F(GimbalRender, EachFrameShowsThePoseAtItsT) {
+    {
+        std::ofstream(path("path.json")) << R"({"gimbal_lab_scene": 1, "view": {"trail": false},
+            "path": {"enabled": true, "a_deg": [0, 0, 0], "b_deg": [0, 90, 0]}})";
+    }
+    ASSERT_EQ(run(quote(path("path.json")) + " --frames 3 --size 320x180 -o " + quote(path("f_%d.png"))).status, 0);
+    const gimbal::GoldenRule rule;
+    for (int i = 0; i < 3; ++i) {
+        const double betaDeg = 45.0 * i;
+        const double half = betaDeg * M_PI / 360.0;
+        std::ofstream(path("posed.json")) << R"({"gimbal_lab_scene": 1, "view": {"trail": false},
+            "euler": {"seq": "XYZ", "deg": [0, )" << betaDeg << R"(, 0]},
+            "quaternion": [)" << std::cos(half) << ", 0, " << std::sin(half) << ", 0]}";
+        ASSERT_EQ(run(quote(path("posed.json")) + " --size 320x180 -o " + quote(path("posed.png"))).status, 0);
+        const auto frame = gimbal::readPng(path("f_" + std::to_string(i) + ".png"));
+        const auto posed = gimbal::readPng(path("posed.png"));
+        ASSERT_TRUE(frame.ok() && posed.ok());
+        const auto same = gimbal::compareImages(frame.value(), posed.value(), rule);
+        ASSERT_TRUE(same.ok());
+        EXPECT_TRUE(same.value().passes(rule)) << "frame " << i << " against β = " << betaDeg << ": "
+                                               << same.value().summary(rule);
+        if (i > 0) {
+            const auto first = gimbal::readPng(path("f_0.png"));
+            const auto other = gimbal::compareImages(first.value(), posed.value(), rule);
+            EXPECT_FALSE(other.value().passes(rule)) << "frame 0 looks like β = " << betaDeg;
+        }
+    }
 }
 
 TEST_F(GimbalRender, BenchPrintsOneJsonLine) {

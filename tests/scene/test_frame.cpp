@@ -28,6 +28,13 @@ inline std::ostream& operator<<(std::ostream& out, const vec4& v) {
 namespace gimbal {
 namespace {
 
+// The palette as numbers, not as the code's own functions: a colour that
+// changes must change here too, on purpose.
+const glm::vec4 kRingX(0.93f, 0.30f, 0.27f, 1.0f);
+const glm::vec4 kRingY(0.38f, 0.80f, 0.33f, 1.0f);
+const glm::vec4 kRingZ(0.30f, 0.52f, 0.96f, 1.0f);
+const glm::vec4 kWarning(1.0f, 0.62f, 0.10f, 1.0f);
+
 FrameOptions options(int width, int height, bool showPanel = false, int panelHeight = 0) {
     FrameOptions o;
     o.width = width;
@@ -198,10 +205,10 @@ TEST(FrameEulerView, AtTheXyzLockTheFrameSaysSoAndNamesAlphaAndGamma) {
 
 TEST(FrameEulerView, AtTheLockTheOuterAndMiddleRingsTakeTheWarningColour) {
     const FrameDescription frame = describeFrame(sceneAt("XYZ", 20.0, 90.0, 30.0), FrameOptions{});
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), warningColor()));
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), warningColor()));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), kWarning));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), kWarning));
     // The inner ring keeps its axis colour (z for XYZ).
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), axisColor(Axis::Z)));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), kRingZ));
 }
 
 TEST(FrameEulerView, NearTheLockTheTintIsPartial) {
@@ -209,8 +216,8 @@ TEST(FrameEulerView, NearTheLockTheTintIsPartial) {
     const FrameDescription frame = describeFrame(sceneAt("XYZ", 0.0, 80.0, 0.0), FrameOptions{});
     EXPECT_FALSE(frame.euler.atLock);
     const glm::vec4 outer = onlyColorOf(frame.euler, MeshKind::RingOuter);
-    EXPECT_FALSE(sameColor(outer, axisColor(Axis::X)));
-    EXPECT_FALSE(sameColor(outer, warningColor()));
+    EXPECT_FALSE(sameColor(outer, kRingX));
+    EXPECT_FALSE(sameColor(outer, kWarning));
     EXPECT_FALSE(frame.euler.lockSentence.empty()) << "15° or closer should be explained";
 }
 
@@ -227,9 +234,9 @@ TEST(FrameEulerView, AtIdentityThereIsNoArrowNoTintAndNoSentence) {
     EXPECT_EQ(countOf(frame.euler, MeshKind::Arrow), 0);
     EXPECT_FALSE(hasLabel(frame.euler, "cannot turn about this axis"));
     EXPECT_EQ(countOf(frame.quat, MeshKind::Arrow), 0) << "no rotation axis for a zero angle";
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), axisColor(Axis::X)));
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), axisColor(Axis::Y)));
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), axisColor(Axis::Z)));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), kRingX));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), kRingY));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), kRingZ));
 }
 
 TEST(FrameEulerView, WithoutTheLockMeterTheRingsAreNotTinted) {
@@ -237,15 +244,15 @@ TEST(FrameEulerView, WithoutTheLockMeterTheRingsAreNotTinted) {
     scene.view.showLockMeter = false;
     const FrameDescription frame = describeFrame(scene, FrameOptions{});
     EXPECT_FALSE(frame.euler.showLockMeter);
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), axisColor(Axis::X)));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), kRingX));
 }
 
 TEST(FrameEulerView, ForAnExtrinsicSequenceTheOuterRingIsTheLastAxis) {
     // Extrinsic xyz is Rz·Ry·Rx: z turns everything, so it is the outer ring.
     const FrameDescription frame = describeFrame(sceneAt("xyz", 0.0, 0.0, 0.0), FrameOptions{});
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), axisColor(Axis::Z)));
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), axisColor(Axis::Y)));
-    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), axisColor(Axis::X)));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), kRingZ));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), kRingY));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), kRingX));
     // And the outer ring's axis label names it.
     EXPECT_TRUE(hasLabel(frame.euler, "Z"));
 }

@@ -41,6 +41,65 @@ TEST(Path, BothViewsStartAtAAndEndAtB) {
     }
 }
 
+// Independent of the code under test: the lecture's basic rotations written
+// out, the intrinsic XYZ product, and the rotation angle from the trace.
+glm::dmat3 rx(double deg) {
+    const double r = deg * M_PI / 180.0, c = std::cos(r), s = std::sin(r);
+    return glm::transpose(glm::dmat3(1, 0, 0, 0, c, -s, 0, s, c));  // rows written, GLM is column-major
+}
+glm::dmat3 ry(double deg) {
+    const double r = deg * M_PI / 180.0, c = std::cos(r), s = std::sin(r);
+    return glm::transpose(glm::dmat3(c, 0, s, 0, 1, 0, -s, 0, c));
+}
+glm::dmat3 rz(double deg) {
+    const double r = deg * M_PI / 180.0, c = std::cos(r), s = std::sin(r);
+    return glm::transpose(glm::dmat3(c, -s, 0, s, c, 0, 0, 0, 1));
+}
+glm::dmat3 xyz(const glm::dvec3& deg) { return rx(deg.x) * ry(deg.y) * rz(deg.z); }
+double turnDeg(const glm::dmat3& a, const glm::dmat3& b) {
+    const glm::dmat3 d = glm::transpose(a) * b;
+    return std::acos(std::clamp((d[0][0] + d[1][1] + d[2][2] - 1.0) / 2.0, -1.0, 1.0)) * 180.0 / M_PI;
+}
+void expectSameRotation(const glm::dmat3& actual, const glm::dmat3& expected, const char* what) {
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) EXPECT_NEAR(actual[c][r], expected[c][r], 1e-12) << what << " [" << r << "][" << c << "]";
+}
+
+TEST(Path, TheEndsAreTheKeyframesThemselves) {
+    const glm::dvec3 a(10, 20, 30);
+    const glm::dvec3 b(90, 45, 90);
+    for (PathInterpolation interpolation : {PathInterpolation::Slerp, PathInterpolation::Nlerp,
+                                            PathInterpolation::QuatLerp, PathInterpolation::MatrixLerp}) {
+        const Scene scene = pathScene(a, b, interpolation);
+        expectSameRotation(eulerPathRotation(scene, 0.0), xyz(a), "left at t = 0");
+        expectSameRotation(eulerPathRotation(scene, 1.0), xyz(b), "left at t = 1");
+        expectSameRotation(rightPathMatrix(scene, 0.0), xyz(a), "right at t = 0");
+        expectSameRotation(rightPathMatrix(scene, 1.0), xyz(b), "right at t = 1");
+    }
+}
+
+// The totals against an integration of our own: 20,000 steps of the
+// explicit product, each step's angle from the trace.
+TEST(Path, TotalsAgreeWithAnIndependentIntegration) {
+    const glm::dvec3 a(0, 0, 0);
+    const glm::dvec3 b(90, 45, 90);
+    const Scene scene = pathScene(a, b, PathInterpolation::Slerp);
+    const PathTotals totals = measurePath(scene);
+    double travelled = 0.0;
+    constexpr int kSteps = 20000;
+    glm::dmat3 previous = xyz(a);
+    for (int i = 1; i <= kSteps; ++i) {
+        const glm::dmat3 next = xyz(a + (b - a) * (static_cast<double>(i) / kSteps));
+        travelled += turnDeg(previous, next);
+        previous = next;
+    }
+    EXPECT_NEAR(totals.eulerTravelledDeg, travelled, 0.01);
+    EXPECT_NEAR(totals.eulerTravelledDeg, 155.4, 0.05);  // docs/lecture.md
+    EXPECT_NEAR(totals.geodesicDeg, turnDeg(xyz(a), xyz(b)), 1e-9);
+    EXPECT_NEAR(totals.geodesicDeg, 148.6, 0.05);
+    EXPECT_NEAR(totals.rightTravelledDeg, turnDeg(xyz(a), xyz(b)), 1e-6);
+}
+
 TEST(Path, SlerpTurnsAtConstantSpeedAlongTheGeodesic) {
     const Scene scene = pathScene({0, 0, 0}, {90, 45, 90}, PathInterpolation::Slerp);
     const PathTotals totals = measurePath(scene);

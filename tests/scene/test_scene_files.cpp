@@ -9,6 +9,7 @@
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/types.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -138,19 +139,40 @@ TEST_F(SceneFiles, SaveIntoAMissingFolderFails) {
     EXPECT_TRUE(names().empty());
 }
 
+// Root may write anywhere, and CI runs as root: then the save runs in a child
+// that has given up root for the user nobody (65534), so the test runs
+// everywhere instead of skipping where it matters most.
 TEST_F(SceneFiles, SaveIntoAReadOnlyFolderFailsAndLeavesTheOldFile) {
     const fs::path file = folder_ / "scene.json";
     test::writeWholeFile(file, "old contents");
-    fs::permissions(folder_, fs::perms::owner_read | fs::perms::owner_exec);
-    if (::access(folder_.c_str(), W_OK) == 0) {
-        fs::permissions(folder_, fs::perms::owner_all);
-        GTEST_SKIP() << "running with permission to write anywhere (root); see the write-failure test";
+    fs::permissions(folder_, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                 fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+    int pipeFds[2];
+    ASSERT_EQ(::pipe(pipeFds), 0);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::close(pipeFds[0]);
+        if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(3);
+        if (::access(folder_.c_str(), W_OK) == 0) ::_exit(4);  // still allowed to write: the test cannot run
+        const auto saved = writeSceneFile(Scene{}, file.string());
+        const std::string message = saved.ok() ? "saved" : saved.error();
+        (void)!::write(pipeFds[1], message.data(), message.size());
+        ::_exit(0);
     }
-    const auto saved = writeSceneFile(Scene{}, file.string());
+    ::close(pipeFds[1]);
+    std::string message;
+    char buffer[512];
+    for (ssize_t n; (n = ::read(pipeFds[0], buffer, sizeof buffer)) > 0;) message.append(buffer, static_cast<std::size_t>(n));
+    ::close(pipeFds[0]);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     fs::permissions(folder_, fs::perms::owner_all);
-    ASSERT_FALSE(saved.ok());
-    EXPECT_EQ(saved.error(), file.string() + ": not saved: cannot create a temporary file in \"" + folder_.string() +
-                                 "\": Permission denied");
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 0) << (WEXITSTATUS(status) == 3 ? "could not become nobody"
+                                                                   : "the folder is still writable");
+    EXPECT_EQ(message, file.string() + ": not saved: cannot create a temporary file in " + folder_.string() +
+                           ": Permission denied");
     EXPECT_EQ(test::readWholeFile(file), "old contents");
     EXPECT_EQ(names(), (std::vector<std::string>{"scene.json"}));
 }
