@@ -22,6 +22,20 @@ GIMBAL_PACKAGES=(
   clang-14 libclang-rt-14-dev   # fuzzers and sanitizers
 )
 
+# Tools the tests need as commands, each with the Debian package that gives
+# it: installed only when the command is missing (node and npm may come from
+# a package of their own elsewhere). node and npm run the glTF validator
+# (tests/validator); ffmpeg makes the real clip of video.real (tests/render).
+GIMBAL_TEST_COMMANDS=(node:nodejs npm:npm ffmpeg:ffmpeg)
+
+# The packages of GIMBAL_TEST_COMMANDS whose command is not on PATH.
+gimbal_missing_command_packages() {
+  local entry
+  for entry in "${GIMBAL_TEST_COMMANDS[@]}"; do
+    command -v "${entry%%:*}" >/dev/null 2>&1 || echo "${entry#*:}"
+  done
+}
+
 # Only bench/ needs these (the gimbal-convert comparison with scipy).
 GIMBAL_BENCH_PACKAGES=(python3 python3-scipy)
 

@@ -10,3 +10,8 @@ add_subdirectory(validator)
 add_subdirectory(app)
 add_subdirectory(bad)
 add_subdirectory(files)
+# The fuzz targets' seed corpora, replayed (a GIMBAL_FUZZ build adds the
+# libFuzzer executables from the top level instead).
+if(NOT GIMBAL_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -7,11 +7,16 @@ vectors entry by entry, and the gimbal-lock flags. Euler angles are checked as
 rotations: each tool's angles, recomposed by scipy, against the rotation
 itself, so a difference says which tool is off (scipy 1.10 loses about 1e-8
 rad in the middle angle at the lock, where ours is exact). Raw angles are
-compared too, for information. Prints a summary; exits 1 if any line
-disagrees as a rotation or in its lock flag.
+compared too, for information only (at the lock the tools may split the
+free angle differently). Prints a summary; exits 1, and says so on its last
+line, if the files differ in length or any line disagrees in its
+quaternion, matrix, axis-angle, rotation vector, Euler angles as a rotation
+or lock flag. Axis-angle and rotation vector at 180° compare up to the
+axis's sign (u and −u are the same half turn).
 
 Usage: compare.py OURS.jsonl SCIPY.jsonl
 """
+import itertools
 import json
 import sys
 
@@ -35,8 +40,11 @@ def main():
     worst = dict(quat=0.0, matrix=0.0, ours_euler=0.0, scipy_euler=0.0)
     bad = []
     with open(ours_path) as ours_file, open(scipy_path) as scipy_file:
-        for number, (ours_line, scipy_line) in enumerate(zip(ours_file, scipy_file), start=1):
+        for number, (ours_line, scipy_line) in enumerate(itertools.zip_longest(ours_file, scipy_file), start=1):
             counts["lines"] += 1
+            if ours_line is None or scipy_line is None:
+                bad.append((number, "missing line", ours_line or "(none)", scipy_line or "(none)"))
+                continue
             ours, theirs = json.loads(ours_line), json.loads(scipy_line)
             if "error" in ours or "error" in theirs:
                 counts["errors"] += 1
@@ -49,9 +57,15 @@ def main():
             dm = abs(np.array(ours["matrix"]) - np.array(theirs["matrix"])).max()
             worst["matrix"] = max(worst["matrix"], dm)
             counts["matrix"] += dm <= TOLERANCE
-            da = abs(np.array(ours["axis_angle"]["axis"]) - np.array(theirs["axis_angle"]["axis"])).max()
-            counts["axis_angle"] += da <= TOLERANCE and abs(ours["axis_angle"]["deg"] - theirs["axis_angle"]["deg"]) <= ANGLE_TOLERANCE
-            counts["rotvec"] += abs(np.array(ours["rotvec"]) - np.array(theirs["rotvec"])).max() <= TOLERANCE
+            u, v = np.array(ours["axis_angle"]["axis"]), np.array(theirs["axis_angle"]["axis"])
+            half_turn = abs(ours["axis_angle"]["deg"] - 180.0) <= ANGLE_TOLERANCE
+            da = min(abs(u - v).max(), abs(u + v).max()) if half_turn else abs(u - v).max()
+            axis_angle_ok = da <= TOLERANCE and abs(ours["axis_angle"]["deg"] - theirs["axis_angle"]["deg"]) <= ANGLE_TOLERANCE
+            counts["axis_angle"] += axis_angle_ok
+            r, s = np.array(ours["rotvec"]), np.array(theirs["rotvec"])
+            dr = min(abs(r - s).max(), abs(r + s).max()) if half_turn else abs(r - s).max()
+            rotvec_ok = dr <= TOLERANCE
+            counts["rotvec"] += rotvec_ok
             e, f = ours["euler"], theirs["euler"]
             rotation = np.array(ours["matrix"])
             errors = [abs(Rotation.from_euler(x["seq"], x["deg"], degrees=True).as_matrix() - rotation).max()
@@ -63,7 +77,8 @@ def main():
             counts["euler_angles"] += wrapped_difference_deg(e["deg"], f["deg"]) <= RAW_ANGLE_TOLERANCE
             counts["lock_flag"] += e["gimbal_lock"] == f["gimbal_lock"]
             counts["locked"] += e["gimbal_lock"]
-            if dq > TOLERANCE or dm > TOLERANCE or not euler_ok or e["gimbal_lock"] != f["gimbal_lock"]:
+            if (dq > TOLERANCE or dm > TOLERANCE or not axis_angle_ok or not rotvec_ok or not euler_ok
+                    or e["gimbal_lock"] != f["gimbal_lock"]):
                 bad.append((number, "rotation", ours_line.strip(), scipy_line.strip()))
 
     n = counts["lines"] - counts["errors"]
@@ -81,7 +96,10 @@ def main():
           % (worst["ours_euler"], worst["scipy_euler"]))
     for item in bad[:5]:
         print("  line %d disagrees (%s):\n    ours:  %s\n    scipy: %s" % item)
-    sys.exit(1 if bad else 0)
+    if bad:
+        print("FAILED: %d of %d lines disagree" % (len(bad), counts["lines"]))
+        sys.exit(1)
+    print("agreement: every line")
 
 
 if __name__ == "__main__":

@@ -7,7 +7,8 @@
 # otherwise), writes N mixed input lines (make_input.py, default 100000),
 # times both tools on them in this one run (the fastest of 5 runs of ours and
 # of 2 of the baseline), prints seconds, lines/s and the ratio, then checks that the two
-# outputs agree (compare.py). Wall-clock ratio is the requirement; the CPU
+# outputs agree (compare.py). Exits 1, saying so on its last line, when the
+# 20x target is not met or the outputs disagree. Wall-clock ratio is the requirement; the CPU
 # (user + sys) ratio is printed too, because other work on a shared machine
 # slows both tools' wall clock unevenly.
 #
@@ -73,5 +74,13 @@ awk -v n="$lines" -v ours="$best_real" -v ours_cpu="$best_cpu" -v py="$scipy_rea
   printf "  %-28s %8.3f s wall %10.0f lines/s   %8.3f s cpu\n", "scipy 1.10.1 (best of 2)", py, n / py, py_cpu
   printf "  ratio: %.1fx wall, %.1fx cpu (required: 20x wall): %s\n", py / ours, py_cpu / ours_cpu, (py / ours >= 20 ? "met" : "NOT MET")
 }'
+met=$(awk -v ours="$best_real" -v py="$scipy_real" 'BEGIN { print (py / ours >= 20) ? 1 : 0 }')
+status=0
 echo "agreement:"
-"$python" "$here/compare.py" "$work/ours.jsonl" "$work/scipy.jsonl"
+"$python" "$here/compare.py" "$work/ours.jsonl" "$work/scipy.jsonl" || status=1
+if [ "$met" != 1 ]; then
+  echo "FAILED: the 20x target is not met"
+  exit 1
+fi
+if [ "$status" != 0 ]; then exit 1; fi
+echo "passed: 20x met and every line agrees"

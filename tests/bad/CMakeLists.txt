@@ -23,12 +23,14 @@ if(GIMBAL_SANITIZE)
 endif()
 
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt)
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt cases REGEX "^[a-z]+\t")
+# Only KIND<TAB>FILE<TAB> of each case is taken, by a regular expression
+# over the whole text: a message may hold ';' (CMake's list separator) or an
+# unbalanced '[' (which joins list items), so the lines are never a list.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/expected.txt manifest)
+string(REGEX MATCHALL "\n[a-z]+\t[^\t\n]+\t" cases "\n${manifest}")
 foreach(case IN LISTS cases)
-  # A message with a ';' splits into more list items; only the item that
-  # starts with KIND<TAB>FILE<TAB> matters here.
-  if(NOT case MATCHES "^([a-z]+)\t([^\t]+)\t")
-    continue()
+  if(NOT case MATCHES "^\n([a-z]+)\t([^\t]+)\t$")
+    message(FATAL_ERROR "tests/bad/expected.txt: cannot read the case ${case}")
   endif()
   set(name "bad.${CMAKE_MATCH_1}.${CMAKE_MATCH_2}")
   add_test(NAME ${name}

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """run_bad.py — runs one case of the bad-input corpus (expected.txt) and
-checks what it must do: a non-zero exit that is not a crash, the expected
-message as the one line of stderr (or line 2 of --batch output), within
---seconds, within --memory-mb, and no file left behind in the folder it ran
-in (no output image, no temporary file, nothing a URI's shell command made).
+checks what it must do: exactly the exit status the manifest gives, the
+expected message as the one line of stderr (or line 2 of --batch output),
+within --seconds, within --memory-mb, and nothing left or changed in the
+folder it ran in, in the corpus folder and in its temporary folder (TMPDIR
+points at an empty folder of its own): no output image, no temporary file,
+nothing a URI's shell command made, no corpus file touched.
 
   run_bad.py --manifest expected.txt --corpus DIR --render gimbal-render
              --convert gimbal-convert --scene GOOD.json --name FILE
@@ -21,6 +23,10 @@ import sys
 import tempfile
 import time
 
+sys.dont_write_bytecode = True  # nothing written into the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "files"))
+from folder_snapshot import snapshot  # noqa: E402
+
 
 # 400 bytes of message and the program's name, the path and the batch JSON.
 MAX_LINE_BYTES = 512
@@ -32,16 +38,10 @@ def load_case(manifest, name):
             line = line.rstrip("\n")
             if not line or line.startswith("#"):
                 continue
-            kind, file, expected = line.split("\t", 2)
+            kind, file, status, expected = line.split("\t", 3)
             if file == name:
-                return kind, expected
+                return kind, int(status), expected
     sys.exit("run_bad.py: no case %r in %s" % (name, manifest))
-
-
-def matches(actual, expected):
-    if expected.endswith("..."):
-        return actual.startswith(expected[:-3])
-    return actual == expected
 
 
 def main():
@@ -52,7 +52,7 @@ def main():
     p.add_argument("--seconds", type=float, default=5.0)
     p.add_argument("--memory-mb", type=int, default=1024)
     a = p.parse_args()
-    kind, expected = load_case(a.manifest, a.name)
+    kind, status, expected = load_case(a.manifest, a.name)
 
     stdin = subprocess.DEVNULL
     if kind == "model":
@@ -75,7 +75,7 @@ def main():
         prefix = "gimbal-convert: "
     else:
         sys.exit("run_bad.py: unknown kind %r" % kind)
-    expected = expected.replace("{path}", path)
+    expected = expected.replace("{path}", path).replace("{corpus}", a.corpus)
 
     env = dict(os.environ)
     limit_bytes = a.memory_mb * 1024 * 1024
@@ -87,7 +87,9 @@ def main():
             resource.setrlimit(resource.RLIMIT_AS, (limit_bytes, limit_bytes))
 
     failures = []
-    with tempfile.TemporaryDirectory(prefix="bad_") as work:
+    corpus_before = snapshot(a.corpus, contents=False)
+    with tempfile.TemporaryDirectory(prefix="bad_") as work, tempfile.TemporaryDirectory(prefix="bad_tmp_") as tmp:
+        env["TMPDIR"] = tmp
         start = time.monotonic()
         try:
             run = subprocess.run(command, cwd=work, stdin=stdin, capture_output=True, env=env,
@@ -97,17 +99,24 @@ def main():
             return 1
         elapsed = time.monotonic() - start
         left = sorted(os.listdir(work))
+        left_in_tmp = sorted(os.listdir(tmp))
+    corpus_after = snapshot(a.corpus, contents=False)
     stdout = run.stdout.decode("utf-8", "replace")
     stderr = run.stderr.decode("utf-8", "replace")
 
-    if run.returncode == 0:
-        failures.append("exit status 0, expected non-zero")
-    elif run.returncode < 0 or run.returncode > 2:
-        failures.append("exit status %d (a crash or a sanitizer report), expected 1 or 2" % run.returncode)
+    if run.returncode != status:
+        failures.append("exit status %d, expected %d%s" % (run.returncode, status,
+                                                           " (a crash or a sanitizer report)"
+                                                           if run.returncode < 0 or run.returncode > 2 else ""))
     if "Sanitizer" in stderr or "runtime error:" in stderr:
         failures.append("sanitizer report on stderr")
     if left:
         failures.append("left files behind: %s" % ", ".join(left))
+    if left_in_tmp:
+        failures.append("left files in TMPDIR: %s" % ", ".join(left_in_tmp))
+    if corpus_after != corpus_before:
+        changed = sorted(set(corpus_after.items()) ^ set(corpus_before.items()))
+        failures.append("changed the corpus folder: %s" % ", ".join(sorted({name for name, _ in changed}))[:500])
     # Messages quote at most an excerpt of what a file held (io/messages.h).
     for stream, text in (("stderr", run.stderr), ("stdout", run.stdout)):
         for line in text.splitlines():
@@ -119,7 +128,7 @@ def main():
         if len(lines) != 3:
             failures.append("expected 3 output lines, got %d" % len(lines))
         else:
-            if not matches(lines[1], expected):
+            if lines[1] != expected:
                 failures.append("line 2 is\n    %s\n  expected\n    %s" % (lines[1], expected))
             for n in (0, 2):
                 if not lines[n].startswith('{"quat":'):
@@ -130,7 +139,7 @@ def main():
         lines = stderr.splitlines()
         if len(lines) != 1:
             failures.append("expected one line on stderr, got %d:\n%s" % (len(lines), stderr[:2000]))
-        elif not lines[0].startswith(prefix) or not matches(lines[0][len(prefix):], expected):
+        elif lines[0] != prefix + expected:
             failures.append("stderr is\n    %s\n  expected\n    %s%s" % (lines[0][:2000], prefix, expected))
 
     if failures:

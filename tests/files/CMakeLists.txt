@@ -14,6 +14,10 @@ set(GIMBAL_FILES_WINDOW_CASES planted_temporaries output_is_input signals_window
 set(GIMBAL_FILES_OPTIONS)
 if(GIMBAL_SANITIZE)
   list(APPEND GIMBAL_FILES_OPTIONS --sanitized)
+  # AddressSanitizer needs terabytes of address space (no ulimit -v or -d)
+  # and its operator new reports running out itself: the memory case runs in
+  # the normal build only.
+  list(REMOVE_ITEM GIMBAL_FILES_CASES memory_limit)
 endif()
 find_program(GIMBAL_FILES_XVFB_RUN xvfb-run)
 if(GIMBAL_FILES_XVFB_RUN)

@@ -13,7 +13,6 @@ output. Exit 0 on success, 1 on failure, 77 when the case cannot run here
 xvfb-run, the memory case a build without AddressSanitizer.
 """
 import argparse
-import hashlib
 import os
 import signal
 import socket
@@ -22,6 +21,10 @@ import subprocess
 import sys
 import tempfile
 import time
+
+sys.dont_write_bytecode = True  # nothing written into the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from folder_snapshot import snapshot  # noqa: E402
 
 SKIP = 77
 A = None  # the parsed arguments
@@ -32,24 +35,6 @@ def check(condition, message):
     if not condition:
         FAILURES.append(message)
     return condition
-
-
-def snapshot(folder):
-    """Every entry below folder: name -> (type, mode, size, digest or link target)."""
-    seen = {}
-    for root, dirs, files in os.walk(folder):
-        for name in dirs + files:
-            path = os.path.join(root, name)
-            info = os.lstat(path)
-            key = os.path.relpath(path, folder)
-            if stat.S_ISLNK(info.st_mode):
-                seen[key] = ("link", os.readlink(path))
-            elif stat.S_ISREG(info.st_mode):
-                with open(path, "rb") as f:
-                    seen[key] = ("file", stat.S_IMODE(info.st_mode), info.st_size, hashlib.sha256(f.read()).hexdigest())
-            else:
-                seen[key] = (stat.S_IFMT(info.st_mode), stat.S_IMODE(info.st_mode), info.st_rdev)
-    return seen
 
 
 def lab_env(cmd, env):
