@@ -56,12 +56,17 @@ pairs = [("EulerToQuat", True), ("QuatToEuler", True), ("QuatToMatrix", True), (
          ("EulerToMatrix", False), ("MatrixToEuler", False), ("MatrixToQuat", False)]
 print("| operation | ours double | GLM double | ours / GLM | (medians) | GLM float | target ≤ 1.5× |")
 print("|---|---:|---:|---:|---:|---:|---|")
+missed = []
 for op, target in pairs:
     ours, glm = f"{op}/ours/double", f"{op}/glm/double"
     if ours not in fastest or glm not in fastest:
+        if target:
+            missed.append(f"{op} (not measured)")
         continue
     ratio = fastest[ours] / fastest[glm]
     verdict = ("met" if ratio <= 1.5 else "MISSED") if target else "(not a target pair)"
+    if target and ratio > 1.5:
+        missed.append(f"{op} ({ratio:.2f}x)")
     print(f"| {op} | {ns(ours)} | {ns(glm)} | {ratio:.2f} | {median[ours] / median[glm]:.2f} "
           f"| {ns(op + '/glm/float')} | {verdict} |")
 
@@ -85,6 +90,10 @@ if calls:
 if cv:
     noisiest = max(cv, key=cv.get)
     print(f"\nLargest coefficient of variation over repetitions: {100 * cv[noisiest]:.0f}% ({noisiest})")
+if missed:
+    print("\nFAILED: over 1.5x of GLM double: " + ", ".join(missed))
+    sys.exit(1)
+print("\npassed: every target pair within 1.5x of GLM double")
 PY
 
 echo
