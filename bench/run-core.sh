@@ -34,7 +34,8 @@ $pin "$build/bench/gimbal_bench_core" \
     --benchmark_out="$json" --benchmark_out_format=json \
     ${BENCH_FILTER:+--benchmark_filter="$BENCH_FILTER"} >/dev/null
 
-python3 - "$json" "$reps" <<'PY'
+status=0
+python3 - "$json" "$reps" <<'PY' || status=1
 import json, sys
 
 with open(sys.argv[1]) as f:
@@ -91,10 +92,15 @@ if cv:
     noisiest = max(cv, key=cv.get)
     print(f"\nLargest coefficient of variation over repetitions: {100 * cv[noisiest]:.0f}% ({noisiest})")
 if missed:
-    print("\nFAILED: over 1.5x of GLM double: " + ", ".join(missed))
+    print("\nover 1.5x of GLM double: " + ", ".join(missed))
     sys.exit(1)
-print("\npassed: every target pair within 1.5x of GLM double")
 PY
 
 echo
 "$build/bench/gimbal_lock_accuracy"
+# The verdict is the last line.
+if [ "$status" != 0 ]; then
+  echo "FAILED: a target pair is over 1.5x of GLM double (see the table)"
+  exit 1
+fi
+echo "passed: every target pair within 1.5x of GLM double"
