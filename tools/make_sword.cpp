@@ -20,7 +20,6 @@
 #include <array>
 #include <cassert>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -160,12 +159,14 @@ tinygltf::Model toGltf(const std::vector<SwordPart>& parts) {
 // written (its stream writes are unchecked), so read the file back and check
 // that it holds what was meant to be written.
 std::string checkWritten(const std::string& path, const tinygltf::Model& expected) {
-    if (!std::ifstream(path, std::ios::binary)) return path + ": could not be written";
+    const gimbal::FileRead file = gimbal::readRegularFile(path, 64u << 20);
+    if (!file.ok()) return path + ": could not be read back: " + file.problem;
     tinygltf::TinyGLTF loader;
     tinygltf::Model loaded;
     std::string err;
     std::string warn;
-    if (!loader.LoadBinaryFromFile(&loaded, &err, &warn, path)) {
+    if (!loader.LoadBinaryFromMemory(&loaded, &err, &warn, reinterpret_cast<const unsigned char*>(file.bytes.data()),
+                                     static_cast<unsigned int>(file.bytes.size()))) {
         return path + ": could not be read back: " + err;
     }
     if (!warn.empty()) return path + ": reading it back warned: " + warn;

@@ -15,6 +15,13 @@ set(GIMBAL_TINYGLTF_DEFINITIONS
   TINYGLTF_NO_EXTERNAL_IMAGE
   TINYGLTF_NO_STB_IMAGE
   TINYGLTF_NO_STB_IMAGE_WRITE)
+# The same configuration for code elsewhere that includes <tiny_gltf.h> and
+# links gimbal_assets, whose object files hold the one implementation
+# (tools/make_sword.cpp).
+add_library(gimbal_tinygltf_config INTERFACE)
+target_compile_definitions(gimbal_tinygltf_config INTERFACE ${GIMBAL_TINYGLTF_DEFINITIONS})
+target_include_directories(gimbal_tinygltf_config SYSTEM INTERFACE ${GIMBAL_STB_INCLUDE_DIRS})
+target_link_libraries(gimbal_tinygltf_config INTERFACE nlohmann_json::nlohmann_json)
 
 # Third-party code (tinygltf, stb_image): built from source so that the
 # sanitizer builds instrument it too, but without our -Werror warning set.
