@@ -1,4 +1,11 @@
 include(GoogleTest)
+# The tests' own code at -O1 in the optimised build: the code under test (the
+# libraries) keeps -O2, and the files of many TEST bodies, whose compile time
+# is mostly -O2's code generation, build in about half the time. The
+# sanitized build keeps its -O0.
+if(NOT GIMBAL_SANITIZE AND CMAKE_BUILD_TYPE MATCHES "Rel")
+  add_compile_options(-O1)
+endif()
 add_subdirectory(io)
 add_subdirectory(core)
 add_subdirectory(cli)

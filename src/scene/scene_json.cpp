@@ -17,6 +17,7 @@
 #include "scene/scene_json.h"
 
 #include "io/files.h"
+#include "io/messages.h"
 #include "io/paths.h"
 
 #include "core/optimiser.h"
@@ -55,8 +56,10 @@ constexpr double kQuatKeepTolerance = 1e-12;
 // bounded: beyond 1e6° a value is surely a mistake.
 constexpr double kMaxAngleDeg = 1e6;
 
-// Values quoted in messages are cut to this many bytes.
+// Values quoted in messages are cut to this many bytes, and nlohmann's parse
+// messages (which quote the last token read) to this many characters.
 constexpr std::size_t kMaxQuotedBytes = 40;
+constexpr std::size_t kMaxParseMessageChars = 200;
 
 // ---------------------------------------------------------------- messages
 
@@ -184,11 +187,15 @@ public:
             // nlohmann refuses numbers that overflow a double ("1e999"); the
             // number is the value at the current path.
             errorPath_ = pathOf(frames_.size());
-            problem_ = "expected a finite number, got " + lastToken + ", which is too large for a double";
+            // The token may be a million digits: quote an excerpt, so that
+            // the message does not depend on where oneLine() would cut it.
+            problem_ = "expected a finite number, got " + printable(lastToken, kMaxQuotedBytes) +
+                       ", which is too large for a double";
         } else {
             // A syntax error has no meaningful path (it may sit between two
             // values); nlohmann's text gives the line and column.
-            problem_ = "invalid JSON: " + withoutExceptionTag(ex.what());
+            // nlohmann quotes the last token read, which may be megabytes.
+            problem_ = "invalid JSON: " + printable(withoutExceptionTag(ex.what()), kMaxParseMessageChars);
         }
         return false;
     }
@@ -696,7 +703,8 @@ Result<SceneLoad> parseScene(std::string_view jsonText, const std::string& sourc
     try {
         structureOk = Json::sax_parse(jsonText.begin(), jsonText.end(), &check);
     } catch (const Json::exception& ex) {
-        return Result<SceneLoad>::failure(located(sourceName, "", "invalid JSON: " + withoutExceptionTag(ex.what())));
+        return Result<SceneLoad>::failure(
+            located(sourceName, "", "invalid JSON: " + printable(withoutExceptionTag(ex.what()), kMaxParseMessageChars)));
     }
     if (nul != std::string_view::npos && (structureOk || check.errorByte() >= nul)) return nulFailure();
     if (!structureOk) return Result<SceneLoad>::failure(located(sourceName, check.path(), check.problem()));
