@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <new>
 #include <optional>
 #include <set>
 #include <string>
@@ -75,13 +76,15 @@ const char* kUsage =
     "  --aa MODE      anti-aliasing (auto: edge strips on software GL, 4x MSAA on hardware)\n"
     "  --gl-info      print the OpenGL vendor, renderer and version, then exit\n";
 
-// Every message: one line of bounded length (io/messages.h). Temporaries and
-// ffmpeg go first, since exit() does not unwind.
-[[noreturn]] void fail(int status, const std::string& message) {
-    cleanUpNow();
-    std::fprintf(stderr, "gimbal-render: %s\n", oneLine(message).c_str());
-    std::exit(status);
-}
+// A failure anywhere ends the run in main, the one place that prints it and
+// exits: thrown, so that destructors close ffmpeg and remove temporaries on
+// the way (io/files.h, headless/video.h).
+struct Failure {
+    int status;
+    std::string message;
+};
+
+[[noreturn]] void fail(int status, const std::string& message) { throw Failure{status, message}; }
 
 void warn(const std::string& message) {
     std::fprintf(stderr, "gimbal-render: warning: %s\n", oneLine(message).c_str());
@@ -385,22 +388,18 @@ void writeVideo(const Options& options, const std::string& ffmpeg, Renderer& ren
     auto opened = VideoWriter::open(ffmpeg, options.videoPath, videoFormatOf(options.videoPath).value(),
                                     options.width, options.height, kVideoFps, inputs);
     if (!opened) fail(1, opened.error());
+    // A failure unwinds through the writer, which stops ffmpeg and removes
+    // its half-written temporary.
     std::unique_ptr<VideoWriter> video = opened.take();
-    // fail() exits without unwinding: the writer is closed first, so that
-    // ffmpeg ends and its half-written temporary file is removed.
-    const auto stop = [&](const std::string& message) {
-        video.reset();
-        fail(1, message);
-    };
     for (int i = 0; i < frames; ++i) {
         scene.path.t = frames == 1 ? 0.0 : static_cast<double>(i) / (frames - 1);
         auto drawn = drawPicture(renderer, ui, scene, picture);
-        if (!drawn) stop(drawn.error());
+        if (!drawn) fail(1, drawn.error());
         auto added = video->add(readBack(context));
-        if (!added) stop(added.error());
+        if (!added) fail(1, added.error());
     }
     auto finished = video->finish();
-    if (!finished) stop(finished.error());
+    if (!finished) fail(1, finished.error());
 }
 
 void printGlInfo() {
@@ -483,7 +482,13 @@ int render(const Options& options) {
         if (options.frames > 0) scene.path.t = frames == 1 ? 0.0 : static_cast<double>(i) / (frames - 1);
         auto drawn = drawPicture(*renderer, ui, scene, picture);
         if (!drawn) fail(1, drawn.error());
-        if (const GLenum error = glGetError(); error == GL_OUT_OF_MEMORY) fail(1, outOfMemory(options));
+        // Out of memory in GL ends like any other (io/signals.h): without
+        // unwinding, since tearing down a context that failed to allocate
+        // crashes inside Mesa.
+        if (glGetError() == GL_OUT_OF_MEMORY) {
+            if (const std::new_handler handler = std::get_new_handler()) handler();
+            fail(1, outOfMemory(options));
+        }
         auto written = writePngAtomic(readBack(*context.value()), outputs[static_cast<std::size_t>(i)], inputs);
         if (!written) fail(1, written.error());
     }
@@ -495,11 +500,17 @@ int run(int argc, char** argv) {
     // signal from now on removes what is half written.
     guardStandardStreams();
     installCleanupOnSignals();
-    const Options options = parseArguments(argc, argv);
-    exitWhenMemoryRunsOut(("gimbal-render: " + outOfMemory(options)).c_str());
-    const int status = render(options);
-    if (const std::string problem = finishStandardOutput(); !problem.empty()) fail(1, problem);
-    return status;
+    try {
+        const Options options = parseArguments(argc, argv);
+        exitWhenMemoryRunsOut(("gimbal-render: " + outOfMemory(options)).c_str());
+        const int status = render(options);
+        if (const std::string problem = finishStandardOutput(); !problem.empty()) fail(1, problem);
+        return status;
+    } catch (const Failure& failure) {
+        // Every message: one line of bounded length (io/messages.h).
+        std::fprintf(stderr, "gimbal-render: %s\n", oneLine(failure.message).c_str());
+        return failure.status;
+    }
 }
 
 }  // namespace
