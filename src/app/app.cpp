@@ -351,6 +351,8 @@ bool LectureWindow::drawFrame(double seconds) {
     picture.showPanel = lab_.panelShown();
     picture.showText = lab_.captionShown();
     picture.deltaSeconds = static_cast<float>(seconds);
+    if (lab_.touring())
+        picture.badge = formatted("Step %d / %d", lab_.tourIndex() + 1, static_cast<int>(tourSteps().size()));
     PanelDrawn drawn;
     // Before the scene is described: what the panel sets is what this frame draws.
     const PanelDrawer panel = [&](Scene& scene, const FrameLayout& layout, const FrameSource& describe) {
@@ -358,7 +360,7 @@ bool LectureWindow::drawFrame(double seconds) {
         lastPanel_ = layout.panel;
         const CommandSink act = [&](const Command& command) { execute(command); };
         // The R² plane takes the pointer before the panel: a drag there turns θ.
-        lessonPointerInput(scene, layout, ui_->uiScale(), act);
+        lessonPointerInput(scene, layout, ui_->fonts(), ui_->uiScale(), act);
         PanelInputs inputs;
         inputs.layout = &layout;
         inputs.describe = describe;
@@ -368,9 +370,6 @@ bool LectureWindow::drawFrame(double seconds) {
         inputs.act = act;
         inputs.afterControls = [&] { lab_.recordHistory(); };
         drawn = drawControlPanel(scene, lab_.panel(), inputs);
-        if (lab_.touring())
-            drawTourBadge(layout, ui_->fonts(), ui_->uiScale(), lab_.tourIndex() + 1,
-                          static_cast<int>(tourSteps().size()));
         lastPanelMs_ = millisecondsSince(panelStart);
     };
     // Frames while something moves skip the software anti-aliasing; the last

@@ -10,9 +10,12 @@
 #include "render/renderer.h"
 #include "scene/frame.h"
 #include "ui/control_panel.h"
+#include "ui/overlay.h"
 #include "ui/ui_context.h"
 
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace gimbal {
 
@@ -25,6 +28,7 @@ struct PictureOptions {
     int panelHeight = 0;
     bool showText = true;  // the scene's title and caption
     float deltaSeconds = 1.0f / 60.0f;
+    std::string badge;  // "Step 3 / 11" while touring; empty: none
 };
 
 // The ImGui windows of a frame that may change the Scene (the control panel,
@@ -33,6 +37,19 @@ struct PictureOptions {
 // draws. `describe` gives the frame description of the Scene as it is then
 // (the panel's readouts); after that call the Scene must not change.
 using PanelDrawer = std::function<void(Scene& scene, const FrameLayout& layout, const FrameSource& describe)>;
+
+// The frame options of a picture of `scene`: its size, the panel's height
+// (its rows at the UI scale) and the caption band's (the caption's lines).
+FrameOptions pictureFrameOptions(const Scene& scene, const PictureOptions& options, const UiContext& ui);
+
+// One picture up to ImGui::Render(), without drawing it: the layout, the
+// frame description and every box the overlay drew.
+struct BuiltPicture {
+    FrameLayout layout;
+    FrameDescription frame;
+    std::vector<OverlayBox> boxes;
+};
+BuiltPicture buildPicture(UiContext& ui, Scene& scene, const PictureOptions& options, const PanelDrawer& panel = {});
 
 // Builds and draws the picture of `scene` into `targetFramebuffer`; returns
 // the frame description drawn.
@@ -46,13 +63,13 @@ PanelDrawer stillControlPanel(const UiContext& ui);
 // Uploads the UI context's font atlas to the renderer.
 void uploadFonts(Renderer& renderer, const UiContext& ui);
 
-// The UI scale for a picture of `width` × `height` pixels, for both shells:
-// the layout is designed at 1280×720 and scale 1, and a portrait picture is
-// measured as the landscape one turned on its side, so every size shows the
-// same layout. `contentScale` (the screen's, 1 headless) keeps text legible
-// in a small window on a high-DPI screen; `userScale` is the lecturer's
-// Ctrl+= / Ctrl+−. Quantised, so that fonts are not rasterised again on
-// every pixel of a resize.
+// The UI scale for a picture of `width` × `height` pixels, one formula for
+// both shells: at userScale 1 the body text's capital height is at least
+// 2.5 % of the shorter side (the height of a landscape picture), whatever
+// the size. `contentScale` (the screen's, 1 headless) keeps text legible in
+// a small window on a high-DPI screen; `userScale` is the lecturer's
+// --ui-scale and Ctrl+= / Ctrl+−. Quantised (rounded up), so that fonts are
+// not rasterised again on every pixel of a resize.
 float uiScaleFor(int width, int height, double contentScale = 1.0, double userScale = 1.0);
 
 }  // namespace gimbal

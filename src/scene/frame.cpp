@@ -64,7 +64,8 @@ FrameLayout layoutFrame(const FrameOptions& options) {
             std::clamp(static_cast<int>(0.36f * static_cast<float>(options.height)),
                        std::min(options.height / 2, static_cast<int>(150 * options.uiScale)), options.height / 2);
     }
-    const int viewHeight = options.height - panelHeight;
+    const int captionHeight = std::clamp(options.captionHeight, 0, (options.height - panelHeight) / 3);
+    const int viewHeight = options.height - panelHeight - captionHeight;
     if (viewHeight > options.width) {
         const int topHeight = viewHeight / 2;
         layout.euler = {0, 0, options.width, topHeight};
@@ -74,7 +75,8 @@ FrameLayout layoutFrame(const FrameOptions& options) {
         layout.euler = {0, 0, leftWidth, viewHeight};
         layout.quat = {leftWidth, 0, options.width - leftWidth, viewHeight};
     }
-    layout.panel = {0, viewHeight, options.width, panelHeight};
+    layout.caption = {0, viewHeight, options.width, captionHeight};
+    layout.panel = {0, viewHeight + captionHeight, options.width, panelHeight};
     return layout;
 }
 
@@ -163,6 +165,15 @@ std::string lockSentence(const EulerSeq& seq, const LockAnalysis& lock, double d
     return {};
 }
 
+// What to try, for a scene with no caption of its own, while the lock is far.
+std::string lockHint(const EulerSeq& seq) {
+    const char* at = seq.isProper() ? "0° or 180°" : "±90°";
+    const char* outerName = seq.isIntrinsic() ? kAngleNames[0] : kAngleNames[2];
+    const char* innerName = seq.isIntrinsic() ? kAngleNames[2] : kAngleNames[0];
+    return std::string("Bring ") + kAngleNames[1] + " to " + at + ": two rings fall into one plane, and " + outerName +
+           " and " + innerName + " turn the sword about the same axis. F1 lists the keys.";
+}
+
 void describeEulerView(const Scene& scene, const glm::dvec3& anglesDeg, ViewDescription& view) {
     const glm::dvec3 anglesRad(degToRad(anglesDeg.x), degToRad(anglesDeg.y), degToRad(anglesDeg.z));
     const LockAnalysis lock = analyseLock(scene.sequence, anglesRad);
@@ -194,6 +205,7 @@ void describeEulerView(const Scene& scene, const glm::dvec3& anglesDeg, ViewDesc
     view.readout.push_back(std::string(kAngleNames[0]) + " " + degrees(anglesDeg.x) + "   " + kAngleNames[1] + " " +
                            degrees(anglesDeg.y) + "   " + kAngleNames[2] + " " + degrees(anglesDeg.z));
     view.lockSentence = lockSentence(scene.sequence, lock, view.lockDistanceDeg, anglesDeg.y);
+    if (scene.view.showLockMeter) view.lockHint = lockHint(scene.sequence);
 }
 
 void describeQuatView(const Scene& scene, const glm::dmat3& rotation, ViewDescription& view) {
@@ -324,6 +336,7 @@ FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) 
     frame.euler.viewport = layout.euler;
     frame.quat.viewport = layout.quat;
     frame.panel = layout.panel;
+    frame.captionBand = layout.caption;
     setCamera(scene.camera, frame.euler);
     setCamera(scene.camera, frame.quat);
 

@@ -87,6 +87,7 @@ struct ViewDescription {
     double lockDistanceDeg = 90.0;  // angle between outer and inner axes' lines
     bool atLock = false;
     std::string lockSentence;  // what the audience should notice
+    std::string lockHint;  // what to try while the lock is far (the caption band shows it when a scene has no caption)
     bool showAxesGizmo = true;  // the small x, y, z axes (not on a flat lesson picture)
 };
 
@@ -100,6 +101,10 @@ struct FrameOptions {
     int panelHeight = 0;
     float uiScale = 1.0f;
     bool showText = true;  // the scene's title and caption (H hides them in the window)
+    // The caption band's height in pixels, between the views and the panel
+    // (0: none). The picture measures the caption's lines to choose it; the
+    // 3D views never reach into it, so a caption cannot cover a sword.
+    int captionHeight = 0;
 };
 
 // Where things go in a picture of a given size: it depends on the options
@@ -110,6 +115,7 @@ struct FrameLayout {
     int height = 0;
     glm::ivec4 euler{0};  // the views' viewports: x, y from the top-left corner, width, height
     glm::ivec4 quat{0};
+    glm::ivec4 caption{0};  // the caption band; zero size when there is none
     glm::ivec4 panel{0};  // zero size when hidden
 };
 
@@ -121,6 +127,7 @@ struct FrameDescription {
     ViewDescription euler;
     ViewDescription quat;
     glm::ivec4 panel{0};  // x, y, width, height; zero size when hidden
+    glm::ivec4 captionBand{0};  // FrameLayout::caption
     std::string title;
     std::string caption;
     glm::vec4 background{0.0f};

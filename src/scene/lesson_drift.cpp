@@ -74,6 +74,7 @@ void adaptDrift(const Scene& scene, const DriftLesson& lesson, FrameDescription&
     view.labels.clear();
     view.showLockMeter = false;
     view.lockSentence.clear();
+    view.lockHint.clear();
     view.bodyRotation = lesson.plainMatrix;
     view.items.push_back({MeshKind::Body, glm::mat4(glm::mat3(lesson.plainMatrix)), glm::vec4(1.0f)});
     view.heading = "Float matrix, " + std::to_string(lesson.steps) + " products";
@@ -81,16 +82,7 @@ void adaptDrift(const Scene& scene, const DriftLesson& lesson, FrameDescription&
     view.readout = {formatted("‖RᵀR − I‖ = %.2e   det %.5f", last.matrixOrthoError, last.matrixDeterminant)};
     if (lesson.roundoffScale > 0.0) view.readout.push_back(formatted("round-off × %.0f", lesson.roundoffScale));
 
-    const glm::ivec4 whole = view.viewport;
-    const int top = static_cast<int>(std::round(kDriftViewShare * whole.w));
-    view.viewport.w = top;
-    frame.lesson.area = {whole.x, whole.y + top, whole.z, whole.w - top};
-    // The same camera for the shorter view (as frame.cpp's setCamera): the
-    // field of view spans the shorter side.
-    const float aspect = static_cast<float>(std::max(1, view.viewport.z)) / static_cast<float>(std::max(1, top));
-    const float tanHalf = std::tan(static_cast<float>(degToRad(scene.camera.fovDeg)) * 0.5f);
-    const float fovY = aspect >= 1.0f ? 2.0f * std::atan(tanHalf) : 2.0f * std::atan(tanHalf / aspect);
-    view.projection = glm::perspective(fovY, aspect, 0.1f, 100.0f);
+    frame.lesson.area = splitViewForPlot(scene, kDriftViewShare, view);
 
     frame.quat.heading = "Normalised float quaternion";
     frame.quat.readout.insert(frame.quat.readout.begin(), formatted("|‖q‖ − 1| = %.1e", last.quatNormError));

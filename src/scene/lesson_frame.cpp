@@ -2,6 +2,13 @@
 
 #include "scene/frame.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/angles.h"
+
 namespace gimbal {
 
 namespace {
@@ -39,6 +46,19 @@ std::optional<LessonPose> lessonEulerPose(const Scene& scene) {
 void applyLesson(const Scene& scene, FrameDescription& frame) {
     frame.lesson = describeLesson(scene);
     if (const LessonModule* module = lessonModule(frame.lesson.kind)) module->adapt(scene, frame);
+}
+
+glm::ivec4 splitViewForPlot(const Scene& scene, double viewShare, ViewDescription& view) {
+    const glm::ivec4 whole = view.viewport;
+    const int top = static_cast<int>(std::round(viewShare * whole.w));
+    view.viewport.w = top;
+    // The same camera for the shorter view (as frame.cpp's setCamera): the
+    // field of view spans the shorter side.
+    const float aspect = static_cast<float>(std::max(1, view.viewport.z)) / static_cast<float>(std::max(1, top));
+    const float tanHalf = std::tan(static_cast<float>(degToRad(scene.camera.fovDeg)) * 0.5f);
+    const float fovY = aspect >= 1.0f ? 2.0f * std::atan(tanHalf) : 2.0f * std::atan(tanHalf / aspect);
+    view.projection = glm::perspective(fovY, aspect, 0.1f, 100.0f);
+    return {whole.x, whole.y + top, whole.z, whole.w - top};
 }
 
 }  // namespace gimbal

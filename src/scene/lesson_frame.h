@@ -33,6 +33,7 @@
 namespace gimbal {
 
 struct FrameDescription;
+struct ViewDescription;
 
 // The axis the drift step's small rotation turns about (docs/scene-format.md).
 inline constexpr glm::dvec3 kDriftAxis{1.0, 2.0, 3.0};
@@ -111,5 +112,10 @@ std::optional<LessonPose> lessonEulerPose(const Scene& scene);
 // describeFrame): for Rotation2D the 3D items give way to the plane, for
 // Drift the sword takes the drifted matrix.
 void applyLesson(const Scene& scene, FrameDescription& frame);
+
+// Gives the lower part of `view` to a lesson's plot: the 3D picture keeps the
+// top `viewShare` of the view (with its camera refitted to the shorter view)
+// and the rest is returned, so no plot is ever drawn over a sword.
+glm::ivec4 splitViewForPlot(const Scene& scene, double viewShare, ViewDescription& view);
 
 }  // namespace gimbal

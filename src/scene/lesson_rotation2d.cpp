@@ -32,6 +32,7 @@ void adaptRotation2D(const Rotation2DLesson& lesson, FrameDescription& frame) {
     view.showLockMeter = false;
     view.showAxesGizmo = false;
     view.lockSentence.clear();
+    view.lockHint.clear();
     view.bodyRotation = rotZ(degToRad(lesson.angleDeg));
     view.heading = "Rotation in R²";
     view.readout = {formatted("θ = %.1f°", lesson.angleDeg),

@@ -37,10 +37,9 @@ std::vector<double> errorsOf(const OptimiserRun& run) {
     return errors;
 }
 
-// Where the error plot goes: the lower part of the right view, whose sword
-// sits in the middle, above the caption.
-constexpr float kPlotTop = 0.52f;
-constexpr float kPlotBottom = 0.84f;
+// The right view's 3D picture keeps its upper part; the error plot takes
+// the rest, so it never covers the sword or the target.
+constexpr double kOptimiserViewShare = 0.56;
 
 }  // namespace
 
@@ -88,7 +87,8 @@ OptimiserLesson describeOptimiserLesson(const LessonState& lesson) {
     return out;
 }
 
-void adaptOptimiser(const LessonState& state, const OptimiserLesson& lesson, FrameDescription& frame) {
+void adaptOptimiser(const Scene& scene, const OptimiserLesson& lesson, FrameDescription& frame) {
+    const LessonState& state = scene.lesson;
     const auto kept = optimiserRuns(state);
     const OptimiserComparison& runs = kept->comparison;
     const OptimiserProblem& problem = optimiserProblem(state);
@@ -115,11 +115,9 @@ void adaptOptimiser(const LessonState& state, const OptimiserLesson& lesson, Fra
     describe(frame.quat, runs.tangent, lesson.tangentShown, lesson.tangentConverged, rightTrailColor(),
              "Steps on the rotation");
 
-    const glm::ivec4& vp = frame.quat.viewport;
-    const int top = static_cast<int>(std::round(kPlotTop * static_cast<float>(vp.w)));
-    const int bottom = static_cast<int>(std::round(kPlotBottom * static_cast<float>(vp.w)));
-    const int margin = std::max(8, vp.z / 40);
-    frame.lesson.area = {vp.x + margin, vp.y + top, vp.z - 2 * margin, bottom - top};
+    const glm::ivec4 below = splitViewForPlot(scene, kOptimiserViewShare, frame.quat);
+    const int margin = std::max(8, below.z / 40);
+    frame.lesson.area = {below.x + margin, below.y, below.z - 2 * margin, below.w - margin};
     frame.quat.showAxesGizmo = false;  // its corner is under the plot
 }
 
@@ -131,9 +129,7 @@ const LessonModule& optimiserLessonModule() {
         [](const Scene& scene) {
             return LessonPose{optimiserProblem(scene.lesson).seq, optimiserEulerDeg(scene.lesson)};
         },
-        [](const Scene& scene, FrameDescription& frame) {
-            adaptOptimiser(scene.lesson, frame.lesson.optimiser, frame);
-        },
+        [](const Scene& scene, FrameDescription& frame) { adaptOptimiser(scene, frame.lesson.optimiser, frame); },
     };
     return module;
 }

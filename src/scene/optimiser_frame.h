@@ -67,6 +67,6 @@ glm::dmat3 optimiserQuatRotation(const LessonState& lesson);
 OptimiserLesson describeOptimiserLesson(const LessonState& lesson);
 // Headings, readouts, tip paths and the target in both views, and the plot's
 // area (called by applyLesson).
-void adaptOptimiser(const LessonState& state, const OptimiserLesson& lesson, FrameDescription& frame);
+void adaptOptimiser(const Scene& scene, const OptimiserLesson& lesson, FrameDescription& frame);
 
 }  // namespace gimbal

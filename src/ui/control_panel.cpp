@@ -13,6 +13,7 @@
 #include "core/matrix.h"
 #include "io/messages.h"
 #include "ui/im_color.h"
+#include "ui/lesson_draw.h"
 #include "ui/lesson_view.h"
 #include "ui/path_panel.h"
 
@@ -26,10 +27,6 @@ constexpr const char* kAngleNames[3] = {"α", "β", "γ"};
 constexpr double kMaxTypedDeg = 1e6;
 constexpr double kPathMin = 0.0;
 constexpr double kPathMax = 1.0;
-// Narrowest columns (at UI scale 1) for the controls and the plot; the
-// readouts take the width of their widest line.
-constexpr float kControlsMinWidth = 370.0f;
-constexpr float kPlotMinWidth = 150.0f;
 // The plot's x step is the box width over at least this many samples.
 constexpr std::size_t kPlotMinSlots = 24;
 
@@ -57,8 +54,10 @@ void rowLabel(const char* text, float labelWidth) {
     ImGui::SameLine(labelWidth);
 }
 
+using draw::roomForRow;
+
 void sliders(const Scene& scene, float s, const CommandSink& act) {
-    for (int i = 0; i < kSliderCount; ++i) {
+    for (int i = 0; i < kSliderCount && roomForRow(); ++i) {
         ImGui::PushID(i);
         const Axis axis = scene.sequence.axis(i);
         ImGui::AlignTextToFramePadding();
@@ -105,15 +104,18 @@ void sequenceRow(const Scene& scene, float s, float labelWidth, const CommandSin
     }
 }
 
-void quaternionRows(const Scene& scene, float labelWidth, const CommandSink& act) {
+void quaternionAxesRow(const Scene& scene, float labelWidth, const CommandSink& act) {
     rowLabel("q turns", labelWidth);
-    if (ImGui::RadioButton("about world axes", scene.sliderAxes == SliderAxes::World) &&
+    if (ImGui::RadioButton("world axes", scene.sliderAxes == SliderAxes::World) &&
         scene.sliderAxes != SliderAxes::World)
         act(cmd::SetSliderAxes{SliderAxes::World});
     ImGui::SameLine();
     if (ImGui::RadioButton("body axes", scene.sliderAxes == SliderAxes::Body) && scene.sliderAxes != SliderAxes::Body)
         act(cmd::SetSliderAxes{SliderAxes::Body});
-    ImGui::SetCursorPosX(labelWidth);
+}
+
+void quaternionButtons(float labelWidth, const CommandSink& act) {
+    rowLabel("Both", labelWidth);
     if (ImGui::Button("q ← Euler")) act(cmd::SyncQuatToEuler{});
     ImGui::SameLine();
     if (ImGui::Button("Reset both")) act(cmd::ResetOrientation{});
@@ -159,15 +161,24 @@ void pathRow(const Scene& scene, float labelWidth, const CommandSink& act) {
     if (ImGui::Checkbox("follow A → B", &on)) act(cmd::FollowPath{on});
 }
 
-void controls(const Scene& scene, PanelState& state, float s, const CommandSink& act) {
-    const float labelWidth = 84.0f * s;
+float labelWidthFor(float s) { return 84.0f * s; }
+
+// The controls column: what the lecturer reaches for all the time.
+void controls(const Scene& scene, float s, const CommandSink& act) {
+    const float labelWidth = labelWidthFor(s);
     drawLessonControls(scene, s, labelWidth, act);  // a tour step's own controls first
     sliders(scene, s, act);
-    sequenceRow(scene, s, labelWidth, act);
-    quaternionRows(scene, labelWidth, act);
-    presetRow(state, labelWidth, act);
-    fileRow(state, labelWidth, act);
-    pathRow(scene, labelWidth, act);
+    if (roomForRow()) sequenceRow(scene, s, labelWidth, act);
+    if (roomForRow()) quaternionAxesRow(scene, labelWidth, act);
+}
+
+// The Scene tab: both sides at once, presets, files and the path.
+void sceneRows(const Scene& scene, PanelState& state, float s, const CommandSink& act) {
+    const float labelWidth = labelWidthFor(s);
+    if (roomForRow()) quaternionButtons(labelWidth, act);
+    if (roomForRow()) presetRow(state, labelWidth, act);
+    if (roomForRow()) fileRow(state, labelWidth, act);
+    if (roomForRow()) pathRow(scene, labelWidth, act);
 }
 
 // What the readouts of the quaternion view should stress.
@@ -291,7 +302,9 @@ bool readouts(const Scene& scene, const FrameDescription& frame, const UiFonts& 
 void historyPlot(const Scene& scene, const AngleHistory& history, const UiFonts& fonts, float s) {
     char title[96];
     std::snprintf(title, sizeof title, "Right sword in %s", scene.sequence.name().c_str());
+    if (!roomForRow()) return;
     heading(fonts, title, ImVec4(0.93f, 0.94f, 0.96f, 1.0f));
+    if (!roomForRow()) return;
     for (int i = 0; i < 3; ++i) {
         if (i > 0) ImGui::SameLine();
         ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kPlotColors[i]), "— %s", kAngleNames[i]);
@@ -304,8 +317,8 @@ void historyPlot(const Scene& scene, const AngleHistory& history, const UiFonts&
     const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
     // Fill the cell, leaving one line for the scale, but never below a size
     // at which the lines still read.
-    const ImVec2 size(std::max(avail.x, 120.0f * s),
-                      std::max(avail.y - lineHeight - 2.0f * ImGui::GetStyle().ItemSpacing.y, 70.0f * s));
+    const ImVec2 size(avail.x, avail.y - lineHeight - 2.0f * ImGui::GetStyle().ItemSpacing.y);
+    if (size.x < 40.0f * s || size.y < 0.5f * lineHeight) return;
     ImGui::Dummy(size);
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImVec2 bottomRight(topLeft.x + size.x, topLeft.y + size.y);
@@ -362,6 +375,73 @@ ReadoutMarks jumpMarks(const PanelState& state, const AngleHistory* history) {
     return marks;
 }
 
+// The readouts in a narrow cell: each form one line per side, as many
+// forms as `lines` allows (quaternion first, then the extracted angles,
+// then the axis-angle). Returns true when the jump highlight was drawn.
+bool compactReadouts(const Scene& scene, const FrameDescription& frame, const UiFonts& fonts, const ReadoutMarks& marks,
+                     int lines) {
+    const RotationForms* const views[2] = {&frame.euler.forms, &frame.quat.forms};
+    const char* const sides[2] = {"left ", "right"};
+    bool highlighted = false;
+    ImGui::PushFont(fonts.mono);
+    char line[160];
+    const std::string angles = scene.sequence.name();
+    for (int form = 0; form < 3 && lines >= 2; ++form, lines -= 2) {
+        for (int v = 0; v < 2; ++v) {
+            const RotationForms& f = *views[v];
+            if (!f.isRotation) {
+                ImGui::TextColored(kLockText, "%s not a rotation: ‖RᵀR−I‖ %s", sides[v],
+                                   formatNumber(orthogonalityError(f.matrix)).c_str());
+                continue;
+            }
+            if (form == 0) {
+                std::snprintf(line, sizeof line, "%s q (%.3f, %.3f, %.3f, %.3f)", sides[v], clean(f.q.w), clean(f.q.x),
+                              clean(f.q.y), clean(f.q.z));
+            } else if (form == 1) {
+                std::snprintf(line, sizeof line, "%s %s (%.1f°, %.1f°, %.1f°)", sides[v], angles.c_str(),
+                              clean(radToDeg(f.euler.anglesRad.x)), clean(radToDeg(f.euler.anglesRad.y)),
+                              clean(radToDeg(f.euler.anglesRad.z)));
+            } else {
+                std::snprintf(line, sizeof line, "%s axis (%.2f, %.2f, %.2f) %.1f°", sides[v],
+                              clean(f.axisAngle.axis.x), clean(f.axisAngle.axis.y), clean(f.axisAngle.axis.z),
+                              clean(radToDeg(f.axisAngle.angleRad)));
+            }
+            const bool jump = form == 1 && v == 1 && marks.jump;
+            if (jump) {
+                highlightNextLine(line);
+                highlighted = true;
+            }
+            ImGui::TextUnformatted(line);
+            if (form == 1 && f.euler.gimbalLock) {
+                ImGui::SameLine();
+                ImGui::TextColored(kLockText, "lock");
+            }
+        }
+    }
+    ImGui::PopFont();
+    return highlighted;
+}
+
+// The row of tabs over the panel's right cell: buttons, the chosen one lit
+// (ImGui's own tab bar lays itself out one frame late, and an image has one
+// frame).
+void sideTabs(bool following, PanelState& state) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const struct {
+        SideTab tab;
+        const char* name;
+    } tabs[] = {
+        {SideTab::Scene, "Scene"}, {SideTab::Numbers, "Numbers"}, {SideTab::Plot, following ? "Path" : "History"}};
+    for (const auto& entry : tabs) {
+        if (entry.tab != SideTab::Scene) ImGui::SameLine();
+        const bool chosen = state.sideTab == entry.tab;
+        ImGui::PushStyleColor(ImGuiCol_Button, chosen ? style.Colors[ImGuiCol_TabActive] : style.Colors[ImGuiCol_Tab]);
+        ImGui::PushStyleColor(ImGuiCol_Text, chosen ? style.Colors[ImGuiCol_Text] : kDimText);
+        if (ImGui::Button(entry.name)) state.sideTab = entry.tab;
+        ImGui::PopStyleColor(2);
+    }
+}
+
 void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDrawn& drawn) {
     const FrameLayout& layout = *in.layout;
     const UiFonts& fonts = *in.fonts;
@@ -370,43 +450,60 @@ void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDr
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(layout.panel.x), static_cast<float>(layout.panel.y)));
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(layout.panel.z), static_cast<float>(layout.panel.w)));
     // No background: the renderer clears the panel strip (frame.h, panelColor).
+    // It never scrolls: what does not fit its cell is shortened or left out.
     ImGui::Begin("##control panel", nullptr,
-                 fixedWindowFlags() | ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground);
+                 fixedWindowFlags() | ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground |
+                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
 
-    // Controls, readouts and plot side by side when they fit; otherwise the
-    // plot, then the readouts, wrap into further rows and the panel scrolls.
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float controlsMin = kControlsMinWidth * s;
-    const float readoutsWidth = readoutLabelWidth(fonts) + 2.0f * readoutValueWidth(fonts) + 6.0f * style.CellPadding.x;
-    const float plotMin = kPlotMinWidth * s;
-    const float width = ImGui::GetContentRegionAvail().x;
-    const int columns = width >= controlsMin + readoutsWidth + plotMin ? 3
-                        : width >= controlsMin + readoutsWidth         ? 2
-                                                                       : 1;
-    if (ImGui::BeginTable("##cells", columns, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {
-        ImGui::TableSetupColumn("##controls", ImGuiTableColumnFlags_WidthStretch, 1.0f);
-        if (columns >= 2) ImGui::TableSetupColumn("##readouts", ImGuiTableColumnFlags_WidthFixed, readoutsWidth);
-        // The path's controls need more room than the history plot.
-        if (columns >= 3)
-            ImGui::TableSetupColumn("##plot", ImGuiTableColumnFlags_WidthStretch, scene.path.enabled ? 0.9f : 0.6f);
-
-        ImGui::TableNextColumn();
-        controls(scene, state, s, in.act);
+    // The controls at the left; the rest in tabs at the right: the Scene's
+    // buttons, presets, file and path; the numbers of both sides; the
+    // history plot, or the path's controls while a path is followed.
+    bool controlsDone = false;
+    const auto finishControls = [&] {
         // The controls are done with the Scene: what follows shows it as
         // this frame draws it.
-        if (in.afterControls) in.afterControls();
-        const ReadoutMarks marks = jumpMarks(state, in.history);
-        const FrameDescription& frame = in.describe();
+        if (!controlsDone && in.afterControls) in.afterControls();
+        controlsDone = true;
+    };
+    if (ImGui::BeginTable("##cells", 2, ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp)) {
+        ImGui::TableSetupColumn("##controls", ImGuiTableColumnFlags_WidthStretch, 1.1f);
+        ImGui::TableSetupColumn("##tabs", ImGuiTableColumnFlags_WidthStretch, 1.0f);
         ImGui::TableNextColumn();
-        drawn.jumpHighlight = readouts(scene, frame, fonts, marks);
+        controls(scene, s, in.act);
         ImGui::TableNextColumn();
-        if (scene.path.enabled) {
-            drawPathControls(scene, fonts, s, in.act);
-        } else if (in.history != nullptr) {
-            historyPlot(scene, *in.history, fonts, s);
+        // A path that starts being followed opens its tab.
+        if (scene.path.enabled && !state.followingShown) state.sideTab = SideTab::Plot;
+        state.followingShown = scene.path.enabled;
+        sideTabs(scene.path.enabled, state);
+        switch (state.sideTab) {
+            case SideTab::Scene: sceneRows(scene, state, s, in.act); break;
+            case SideTab::Numbers: {
+                finishControls();
+                const ReadoutMarks marks = jumpMarks(state, in.history);
+                const FrameDescription& frame = in.describe();
+                const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+                const float readoutsWidth =
+                    readoutLabelWidth(fonts) + 2.0f * readoutValueWidth(fonts) + 6.0f * ImGui::GetStyle().CellPadding.x;
+                const ImVec2 avail = ImGui::GetContentRegionAvail();
+                if (readoutsWidth <= avail.x && 9.0f * lineHeight <= avail.y)
+                    drawn.jumpHighlight = readouts(scene, frame, fonts, marks);
+                else
+                    drawn.jumpHighlight =
+                        compactReadouts(scene, frame, fonts, marks, static_cast<int>(avail.y / lineHeight));
+                break;
+            }
+            case SideTab::Plot:
+                if (scene.path.enabled) {
+                    drawPathControls(scene, fonts, s, in.act);
+                } else {
+                    finishControls();
+                    if (in.history != nullptr) historyPlot(scene, *in.history, fonts, s);
+                }
+                break;
         }
         ImGui::EndTable();
     }
+    finishControls();
     ImGui::End();
 }
 
@@ -415,18 +512,22 @@ void messageBanner(const PanelState& state, const PanelInputs& in, PanelDrawn& d
     const FrameLayout& frame = *in.layout;
     const float s = in.uiScale;
     const bool error = state.messageKind == MessageKind::Error;
-    // As wide as the text, up to a width that still reads as one block.
-    const float maxWidth = std::min(static_cast<float>(frame.width) - 40.0f * s, 900.0f * s);
-    ImGui::SetNextWindowPos(ImVec2(0.5f * static_cast<float>(frame.width), 56.0f * s), ImGuiCond_Always,
-                            ImVec2(0.5f, 0.0f));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(maxWidth, FLT_MAX));
+    // Over the caption band (its text gives way while a message shows),
+    // never over a view's readouts or the lock meter; its bottom on the
+    // views' bottom when there is no band.
+    const glm::ivec4 band = frame.caption;
+    const float bottom = static_cast<float>(band.y + band.w);
+    const float maxWidth = std::max(100.0f * s, static_cast<float>(frame.width) - 40.0f * s);
+    ImGui::SetNextWindowPos(ImVec2(0.5f * static_cast<float>(frame.width), bottom), ImGuiCond_Always,
+                            ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(maxWidth, static_cast<float>(band.w)), ImVec2(maxWidth, FLT_MAX));
     ImGui::PushStyleColor(ImGuiCol_WindowBg,
-                          error ? ImVec4(0.45f, 0.08f, 0.07f, 0.97f) : ImVec4(0.10f, 0.26f, 0.20f, 0.95f));
+                          error ? ImVec4(0.45f, 0.08f, 0.07f, 1.0f) : ImVec4(0.10f, 0.26f, 0.20f, 1.0f));
     // A banner that took focus when it appears would close an open combo and
     // end typing in the file field.
     ImGui::Begin("##message", nullptr,
                  fixedWindowFlags() | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
-                     ImGuiWindowFlags_NoNav);
+                     ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoScrollbar);
     ImGui::PushFont(in.fonts->heading);
     ImGui::TextUnformatted(error ? "Error: nothing was changed" : "Note");
     ImGui::PopFont();

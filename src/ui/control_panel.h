@@ -51,12 +51,23 @@ inline constexpr double kNoteSeconds = 4.0;
 
 enum class MessageKind { Note, Error };
 
+// The rows of widgets the panel's controls column holds: α, β, γ, the
+// sequence and the axes the quaternion side turns about. The picture
+// makes the panel this tall (picture.cpp).
+inline constexpr int kPanelRows = 5;
+
+// The panel's right cell: the Scene's rows, both sides' numbers, or the
+// history plot (the path's controls while a path is followed).
+enum class SideTab { Scene, Numbers, Plot };
+
 // What the panel keeps between frames; owned by the app.
 struct PanelState {
     std::string filePath;  // the Open/Save field
     std::vector<std::string> presetNames;
     int presetIndex = -1;  // the preset last loaded, −1 for none
     bool showHelp = false;
+    SideTab sideTab = SideTab::Scene;
+    bool followingShown = false;  // the panel last showed a followed path (its Path tab opens when one starts)
     double jumpHighlightSeconds = 0.0;  // > 0 while the jump highlight shows
     std::string message;  // shown in the banner while not empty
     MessageKind messageKind = MessageKind::Note;

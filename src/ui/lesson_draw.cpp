@@ -4,16 +4,26 @@
 #include <cmath>
 
 #include "ui/im_color.h"
+#include "ui/ui_context.h"
 
 namespace gimbal {
 namespace draw {
 
-void text(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const char* s) {
-    list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), kOverlayShadow, s);
-    list->AddText(font, size, at, color, s);
+void text(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s, float wrap) {
+    canvas.list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), kOverlayShadow, s.c_str(), nullptr, wrap);
+    canvas.list->AddText(font, size, at, color, s.c_str(), nullptr, wrap);
+    if (canvas.boxes == nullptr) return;
+    const ImVec2 extent = textSize(font, size, s, wrap);
+    canvas.boxes->push_back({at, ImVec2(at.x + extent.x, at.y + extent.y), s, canvas.area, canvas.group, false});
 }
 
-ImVec2 textSize(ImFont* font, float size, const char* s) { return font->CalcTextSizeA(size, FLT_MAX, 0.0f, s); }
+void mark(Canvas& canvas, ImVec2 min, ImVec2 max, const std::string& what, bool container) {
+    if (canvas.boxes != nullptr) canvas.boxes->push_back({min, max, what, canvas.area, canvas.group, container});
+}
+
+ImVec2 textSize(ImFont* font, float size, const std::string& s, float wrap) {
+    return font->CalcTextSizeA(size, FLT_MAX, wrap, s.c_str(), s.c_str() + s.size());
+}
 
 void arrow(ImDrawList* list, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float head) {
     const float dx = to.x - from.x;
@@ -41,6 +51,17 @@ void controlLabel(const char* name, float labelWidth) {
     ImGui::TextUnformatted(name);
     ImGui::SameLine(labelWidth);
     ImGui::SetNextItemWidth(-FLT_MIN);
+}
+
+bool roomForRow() { return ImGui::GetContentRegionAvail().y + 0.5f >= ImGui::GetFrameHeight(); }
+
+float margin(float s) { return 10.0f * s; }
+float gap(float s) { return 4.0f * s; }
+
+// ImGui's line height is the font's size; lines are set one gap apart.
+float textBlockBottom(const glm::ivec4& viewport, int readoutLines, float s) {
+    return static_cast<float>(viewport.y) + margin(s) + kHeadingFontPixels * s + gap(s) +
+           static_cast<float>(readoutLines) * (kBodyFontPixels * s + gap(s));
 }
 
 }  // namespace draw

@@ -1,25 +1,71 @@
-// lesson_draw.h — what the lessons' pictures and controls share
-// (lesson_view.h): text with a shadow, arrows, grid steps, the row label of
-// a control. ImGui draw lists only, no GL.
+// lesson_draw.h — what the overlay (overlay.h) and the lessons' pictures and
+// controls (lesson_view.h) share: a canvas that draws text with a shadow and
+// records the box of everything it draws, arrows, grid steps, the row label
+// of a control, and where a view's heading and readout end. ImGui draw lists
+// only, no GL.
 #pragma once
 
 #include <imgui.h>
 
+#include <glm/vec4.hpp>
+
+#include <string>
+#include <vector>
+
 namespace gimbal {
+
+// One box drawn over the picture: a piece of text, a plot, a meter. The
+// overlay's layout keeps them apart, and tests/picture checks that it does
+// on every scene and tour step, at several sizes and scales.
+enum class OverlayArea { EulerView, QuatView, Caption, Frame };
+struct OverlayBox {
+    ImVec2 min;
+    ImVec2 max;
+    std::string what;
+    OverlayArea area = OverlayArea::Frame;  // the rectangle it must stay in
+    // A plot's frame holds its own texts: a box with `container` set and the
+    // boxes of the same `group` may lie inside it. -1: no group.
+    int group = -1;
+    bool container = false;
+};
+
 namespace draw {
 
 // The boxes behind a lesson's matrix and plots.
 inline constexpr ImU32 kLessonBox = IM_COL32(10, 12, 18, 150);
 
-// Text with a one-pixel drop shadow, readable over the views.
-void text(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const char* s);
-ImVec2 textSize(ImFont* font, float size, const char* s);
+// A draw list and the record of what was drawn on it.
+struct Canvas {
+    ImDrawList* list = nullptr;
+    std::vector<OverlayBox>* boxes = nullptr;  // may be null: nothing recorded
+    OverlayArea area = OverlayArea::Frame;
+    int group = -1;
+};
+
+// Text with a one-pixel drop shadow, readable over the views; its box is
+// recorded. `wrap` > 0 wraps at that width.
+void text(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s, float wrap = 0.0f);
+// Records a box that is not text (a plot's frame, a meter's bar).
+void mark(Canvas& canvas, ImVec2 min, ImVec2 max, const std::string& what, bool container = false);
+ImVec2 textSize(ImFont* font, float size, const std::string& s, float wrap = 0.0f);
 // A line from `from` with a filled head at `to`.
 void arrow(ImDrawList* list, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float head);
 // A step of 1, 2 or 5 × 10ᵏ with about `lines` grid lines over `extent`.
 double niceStep(double extent, int lines);
 // A control's name, and the widget that follows it at labelWidth, as wide as the cell.
 void controlLabel(const char* name, float labelWidth);
+// Whether one more row of widgets fits above the panel's bottom: the panel
+// never scrolls, a row that would not fit is left out (the lecturer's larger
+// text takes the less used rows away first: they come last).
+bool roomForRow();
+
+// A view's heading and readout lines stand in its top-left corner; this is
+// the y just below them, for `readoutLines` lines at UI scale `s`. The
+// overlay places them so, and a lesson's picture starts below.
+float textBlockBottom(const glm::ivec4& viewport, int readoutLines, float s);
+// The margin between a view's edge and its text, and between boxes.
+float margin(float s);
+float gap(float s);
 
 }  // namespace draw
 }  // namespace gimbal

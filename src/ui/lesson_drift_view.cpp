@@ -20,6 +20,7 @@ namespace gimbal {
 
 namespace {
 
+using draw::Canvas;
 using draw::kLessonBox;
 using draw::text;
 using draw::textSize;
@@ -29,36 +30,49 @@ using draw::textSize;
 const ImU32 kPlain = IM_COL32(255, 140, 40, 255);
 const ImU32 kReortho = IM_COL32(90, 210, 255, 255);
 const ImU32 kQuat = IM_COL32(120, 230, 120, 255);
+constexpr const char* kTitle = "Error against the number of products (log scales)";
+constexpr const char* kShortTitle = "Error against products (log)";
 // The log scale's floor: errors of 0 (a quaternion whose length rounds to
 // exactly 1) are drawn on it.
 constexpr double kPlotFloor = 1e-9;
 
-void drawDrift(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float s, float bottom) {
+void drawDrift(const FrameDescription& frame, const UiFonts& fonts, float s, const LessonSpace& space) {
     const DriftLesson& lesson = frame.lesson.drift;
     if (lesson.samples.empty()) return;
     const glm::ivec4 area = frame.lesson.area;
-    const ImVec2 boxMin(static_cast<float>(area.x) + 12.0f * s, static_cast<float>(area.y) + 4.0f * s);
-    const ImVec2 boxMax(static_cast<float>(area.x + area.z) - 12.0f * s,
-                        std::min(static_cast<float>(area.y + area.w), bottom) - 8.0f * s);
-    if (boxMax.y - boxMin.y < 60.0f * s || boxMax.x - boxMin.x < 120.0f * s) return;
+    const ImVec2 boxMin(static_cast<float>(area.x) + draw::margin(s),
+                        std::max(static_cast<float>(area.y), space.eulerTop) + draw::gap(s));
+    const ImVec2 boxMax(static_cast<float>(area.x + area.z) - draw::margin(s),
+                        static_cast<float>(area.y + area.w) - draw::margin(s));
+    const float small = kBodyFontPixels * s;
+    if (boxMax.y - boxMin.y < 5.0f * small || boxMax.x - boxMin.x < 120.0f * s) return;
+    Canvas canvas = space.canvas(OverlayArea::EulerView, space.firstGroup);
+    ImDrawList* list = canvas.list;
     list->AddRectFilled(boxMin, boxMax, kLessonBox, 5.0f * s);
+    draw::mark(canvas, boxMin, boxMax, "drift plot", true);
 
-    const float small = 14.0f * s;
-    text(list, fonts.body, 16.0f * s, ImVec2(boxMin.x + 8.0f * s, boxMin.y + 4.0f * s), kOverlayText,
-         "Error against the number of products (log scales)");
-    // Legend, one line under the title.
-    float x = boxMin.x + 8.0f * s;
-    const float legendY = boxMin.y + 24.0f * s;
+    const float pad = 8.0f * s;
+    const float innerWidth = boxMax.x - boxMin.x - 2.0f * pad;
+    const std::string title = textSize(fonts.body, small, kTitle).x <= innerWidth ? kTitle : kShortTitle;
+    text(canvas, fonts.body, small, ImVec2(boxMin.x + pad, boxMin.y + 4.0f * s), kOverlayText, title);
+    // The legend under the title, its entries flowing onto a second line
+    // when the box is narrow.
+    float x = boxMin.x + pad;
+    float legendY = boxMin.y + 4.0f * s + small + draw::gap(s);
     const struct {
         ImU32 color;
         const char* name;
     } legend[] = {{kPlain, "‖RᵀR − I‖ float matrix"}, {kReortho, "re-orthonormalised"}, {kQuat, "|‖q‖ − 1|"}};
     for (const auto& entry : legend) {
+        const float width = 18.0f * s + textSize(fonts.body, small, entry.name).x;
+        if (x > boxMin.x + pad && x + width > boxMax.x - pad) {
+            x = boxMin.x + pad;
+            legendY += small + draw::gap(s);
+        }
         list->AddLine(ImVec2(x, legendY + 0.55f * small), ImVec2(x + 14.0f * s, legendY + 0.55f * small), entry.color,
                       3.0f * s);
-        x += 18.0f * s;
-        text(list, fonts.body, small, ImVec2(x, legendY), kOverlayDimText, entry.name);
-        x += textSize(fonts.body, small, entry.name).x + 12.0f * s;
+        text(canvas, fonts.body, small, ImVec2(x + 18.0f * s, legendY), kOverlayDimText, entry.name);
+        x += width + 12.0f * s;
     }
 
     // The plot area, with decade labels on the left.
@@ -83,7 +97,9 @@ void drawDrift(ImDrawList* list, const FrameDescription& frame, const UiFonts& f
         return plotMin.x + static_cast<float>(std::log10(std::max(step, 1)) / lastDecade) * (plotMax.x - plotMin.x);
     };
     const int decades = static_cast<int>(topDecade - bottomDecade);
-    const int every = decades > 6 ? 2 : 1;
+    // Labels no closer than a line apart.
+    const float perDecade = (plotMax.y - plotMin.y) / static_cast<float>(std::max(decades, 1));
+    const int every = std::max(1, static_cast<int>(std::ceil((small + draw::gap(s)) / std::max(perDecade, 1.0f))));
     for (int d = 0; d <= decades; d += every) {
         const double decade = bottomDecade + d;
         const float y = yOf(std::pow(10.0, decade));
@@ -91,7 +107,8 @@ void drawDrift(ImDrawList* list, const FrameDescription& frame, const UiFonts& f
         char label[16];
         std::snprintf(label, sizeof label, "1e%d", static_cast<int>(decade));
         const ImVec2 size = textSize(fonts.mono, small, label);
-        text(list, fonts.mono, small, ImVec2(plotMin.x - size.x - 4.0f * s, y - 0.5f * size.y), kOverlayDimText, label);
+        text(canvas, fonts.mono, small, ImVec2(plotMin.x - size.x - 4.0f * s, y - 0.5f * size.y), kOverlayDimText,
+             label);
     }
     list->AddLine(ImVec2(plotMin.x, plotMax.y), ImVec2(plotMax.x, plotMax.y), IM_COL32(255, 255, 255, 60), 1.0f);
     // Step labels at 1, 10, 100, … and the last step, where they do not collide.
@@ -106,11 +123,11 @@ void drawDrift(ImDrawList* list, const FrameDescription& frame, const UiFonts& f
         list->AddLine(ImVec2(at, plotMin.y), ImVec2(at, plotMax.y), kOverlayGrid, 1.0f);
         const float width = textSize(fonts.mono, small, label).x;
         if (at - 0.5f * width < labelsEnd + 6.0f * s || at + 0.5f * width > lastLabelX - 6.0f * s) continue;
-        text(list, fonts.mono, small, ImVec2(std::max(at - 0.5f * width, plotMin.x), plotMax.y + 2.0f * s),
+        text(canvas, fonts.mono, small, ImVec2(std::max(at - 0.5f * width, plotMin.x), plotMax.y + 2.0f * s),
              kOverlayDimText, label);
         labelsEnd = at + 0.5f * width;
     }
-    text(list, fonts.mono, small, ImVec2(lastLabelX, plotMax.y + 2.0f * s), kOverlayDimText, stepsLabel);
+    text(canvas, fonts.mono, small, ImVec2(lastLabelX, plotMax.y + 2.0f * s), kOverlayDimText, stepsLabel);
 
     const auto curve = [&](double DriftSample::*field, ImU32 color) {
         ImVec2 previous(xOf(lesson.samples.front().step), yOf(lesson.samples.front().*field));
@@ -131,6 +148,7 @@ void driftControls(const Scene& scene, float, float labelWidth, const CommandSin
     int steps = lesson.driftSteps;
     const int minSteps = 1;
     const int maxSteps = 20000;
+    if (!draw::roomForRow()) return;
     draw::controlLabel("products", labelWidth);
     if (ImGui::SliderScalar("##steps", ImGuiDataType_S32, &steps, &minSteps, &maxSteps, "%d",
                             ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
@@ -139,15 +157,21 @@ void driftControls(const Scene& scene, float, float labelWidth, const CommandSin
     }
     const double minStep = 0.01;
     const double maxStep = 30.0;
+    if (!draw::roomForRow()) {
+        if (edited) act(cmd::SetLesson{lesson});
+        return;
+    }
     draw::controlLabel("step", labelWidth);
     edited |= ImGui::SliderScalar("##step", ImGuiDataType_Double, &lesson.driftStepDeg, &minStep, &maxStep,
                                   "%.2f° about (1, 2, 3)", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
     const double minScale = 0.0;
     const double maxScale = 1e6;
-    draw::controlLabel("round-off", labelWidth);
-    edited |= ImGui::SliderScalar("##roundoff", ImGuiDataType_Double, &lesson.driftRoundoffScale, &minScale, &maxScale,
-                                  lesson.driftRoundoffScale == 0.0 ? "float's own" : "× %.0f",
-                                  ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    if (draw::roomForRow()) {
+        draw::controlLabel("round-off", labelWidth);
+        edited |= ImGui::SliderScalar("##roundoff", ImGuiDataType_Double, &lesson.driftRoundoffScale, &minScale,
+                                      &maxScale, lesson.driftRoundoffScale == 0.0 ? "float's own" : "× %.0f",
+                                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    }
     if (edited) act(cmd::SetLesson{lesson});
 }
 

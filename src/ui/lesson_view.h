@@ -9,19 +9,32 @@
 // - drawLessonControls: the lesson's rows of the control panel (θ; the
 //   number of products, the step and the round-off exaggeration).
 // - lessonPointerInput: in the window, dragging on the R² plane turns θ.
-// - drawTourBadge: "Step 3 / 10" in the window's top right corner.
 // The numbers come from scene/lesson_frame.h. No GL here.
 #pragma once
 
 #include "lab/commands.h"
 #include "scene/frame.h"
+#include "ui/lesson_draw.h"
 #include "ui/ui_context.h"
 
 #include <string>
+#include <vector>
 
 struct ImDrawList;
 
 namespace gimbal {
+
+// Where a lesson's picture may go and what records its boxes: below each
+// view's heading and readout (the overlay's text blocks), within
+// frame.lesson.area.
+struct LessonSpace {
+    ImDrawList* list = nullptr;
+    std::vector<OverlayBox>* boxes = nullptr;
+    float eulerTop = 0.0f;
+    float quatTop = 0.0f;
+    int firstGroup = 0;  // the lesson's plots number their groups from here
+    draw::Canvas canvas(OverlayArea area, int group = -1) const { return {list, boxes, area, group}; }
+};
 
 // One kind of lesson, as the panel and the overlay show it: its picture over
 // the views, its rows of the control panel and (optionally) what the pointer
@@ -30,28 +43,25 @@ namespace gimbal {
 // lesson_view.cpp, beside its numbers in src/scene (scene/lesson_frame.h).
 struct LessonView {
     LessonKind kind = LessonKind::None;
-    void (*overlay)(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float uiScale,
-                    float bottom) = nullptr;
+    void (*overlay)(const FrameDescription& frame, const UiFonts& fonts, float uiScale,
+                    const LessonSpace& space) = nullptr;
     void (*controls)(const Scene& scene, float uiScale, float labelWidth, const CommandSink& act) = nullptr;
-    void (*pointer)(const Scene& scene, const FrameLayout& layout, float uiScale, const CommandSink& act) = nullptr;
+    void (*pointer)(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
+                    const CommandSink& act) = nullptr;
 };
 
 const LessonView& rotation2dLessonView();
 const LessonView& driftLessonView();
 const LessonView& optimiserLessonView();
 
-// `bottom`: the lowest y the lesson's marks may use (the caption's top).
-void drawLessonOverlay(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float uiScale,
-                       float bottom);
+void drawLessonOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale, const LessonSpace& space);
 
 // What they change goes to `act` as a SetLesson.
 void drawLessonControls(const Scene& scene, float uiScale, float labelWidth, const CommandSink& act);
 
 // An invisible ImGui window over the R² plane that takes the pointer: a drag
 // sets θ to the angle from v to the pointer (a SetLesson to `act`).
-void lessonPointerInput(const Scene& scene, const FrameLayout& layout, float uiScale, const CommandSink& act);
-
-// `step` from 1 to `count`.
-void drawTourBadge(const FrameLayout& layout, const UiFonts& fonts, float uiScale, int step, int count);
+void lessonPointerInput(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
+                        const CommandSink& act);
 
 }  // namespace gimbal

@@ -1,6 +1,7 @@
 #include "ui/optimiser_view.h"
 
 #include "ui/im_color.h"
+#include "ui/lesson_draw.h"
 #include "ui/lesson_view.h"
 
 #include <imgui.h>
@@ -24,27 +25,38 @@ constexpr double kFloorRad = 1e-9;
 
 }  // namespace
 
-void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float s) {
+void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, float s, const LessonSpace& space) {
     const OptimiserLesson& lesson = frame.lesson.optimiser;
     const glm::ivec4& area = frame.lesson.area;
-    if (frame.lesson.kind != LessonKind::Optimiser || area.z < 60 || area.w < 40) return;
-    const ImVec2 boxMin(static_cast<float>(area.x), static_cast<float>(area.y));
-    const ImVec2 boxMax(static_cast<float>(area.x + area.z), static_cast<float>(area.y + area.w));
-    list->AddRectFilled(boxMin, boxMax, kPlotBox, 4.0f * s);
-
-    const float size = 14.0f * s;
+    const float size = kBodyFontPixels * s;
     const float pad = 6.0f * s;
-    // The title, then which curve is which, in the colours of the tip paths.
+    if (frame.lesson.kind != LessonKind::Optimiser || area.z < 60 || area.w < 40) return;
+    const ImVec2 boxMin(static_cast<float>(area.x), std::max(static_cast<float>(area.y), space.quatTop + draw::gap(s)));
+    const ImVec2 boxMax(static_cast<float>(area.x + area.z), static_cast<float>(area.y + area.w));
+    if (boxMax.y - boxMin.y < 5.0f * size) return;
+    draw::Canvas canvas = space.canvas(OverlayArea::QuatView, space.firstGroup);
+    ImDrawList* list = canvas.list;
+    list->AddRectFilled(boxMin, boxMax, kPlotBox, 4.0f * s);
+    draw::mark(canvas, boxMin, boxMax, "optimiser plot", true);
+
+    // The title, then which curve is which, in the colours of the tip paths,
+    // flowing onto a second line when the box is narrow.
     ImVec2 at(boxMin.x + pad, boxMin.y + pad);
     const auto words = [&](const char* text, ImU32 color) {
-        list->AddText(fonts.body, size, at, color, text);
-        at.x += fonts.body->CalcTextSizeA(size, FLT_MAX, 0.0f, text).x;
+        const float width = draw::textSize(fonts.body, size, text).x;
+        if (width > boxMax.x - boxMin.x - 2.0f * pad) return;  // narrower than one entry: left out
+        if (at.x > boxMin.x + pad && at.x + width > boxMax.x - pad) {
+            at.x = boxMin.x + pad;
+            at.y += size + draw::gap(s);
+        }
+        draw::text(canvas, fonts.body, size, at, color, text);
+        at.x += width + 2.0f * size;
     };
-    words("error against iteration (log)    ", kOverlayText);
-    words("— Euler angles    ", imColor(eulerTrailColor()));
+    words("error against iteration (log)", kOverlayText);
+    words("— Euler angles", imColor(eulerTrailColor()));
     words("— on the rotation", imColor(rightTrailColor()));
-    const float left = boxMin.x + pad + fonts.mono->CalcTextSizeA(size, FLT_MAX, 0.0f, "1e-9").x + pad;
-    const ImVec2 plotMin(left, boxMin.y + 2.0f * pad + size);
+    const float left = boxMin.x + pad + draw::textSize(fonts.mono, size, "1e-9").x + pad;
+    const ImVec2 plotMin(left, at.y + size + pad + 0.5f * size);
     const ImVec2 plotMax(boxMax.x - pad, boxMax.y - 2.0f * pad - size);
     if (plotMax.x - plotMin.x < 20.0f || plotMax.y - plotMin.y < 20.0f) return;
 
@@ -61,11 +73,15 @@ void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const Ui
         return plotMax.y - static_cast<float>((l - floorLog) / (topLog - floorLog)) * (plotMax.y - plotMin.y);
     };
     char label[32];
-    for (double decade = floorLog; decade <= topLog; decade += 3.0) {
+    // Every third decade, or fewer, so the labels stay a line apart.
+    const float perDecade = (plotMax.y - plotMin.y) / static_cast<float>(std::max(topLog - floorLog, 1.0));
+    const double every =
+        std::max(3.0, static_cast<double>(std::ceil((size + draw::gap(s)) / std::max(perDecade, 1.0f))));
+    for (double decade = floorLog; decade <= topLog; decade += every) {
         const float y = yOf(std::pow(10.0, decade));
         list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), kOverlayGrid, 1.0f);
         std::snprintf(label, sizeof label, "1e%.0f", decade);
-        list->AddText(fonts.mono, size, ImVec2(boxMin.x + pad, y - 0.5f * size), kOverlayDimText, label);
+        draw::text(canvas, fonts.mono, size, ImVec2(boxMin.x + pad, y - 0.5f * size), kOverlayDimText, label);
     }
     const auto curve = [&](const std::vector<double>& errors, const glm::vec4& color) {
         for (std::size_t k = 1; k < errors.size(); ++k)
@@ -81,7 +97,8 @@ void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const Ui
     char footer[160];
     std::snprintf(footer, sizeof footer, "Euler %zu, rotation %zu iterations (of %.0f)",
                   lesson.eulerErrorRad.size() - 1, lesson.tangentErrorRad.size() - 1, iterations);
-    list->AddText(fonts.mono, size, ImVec2(plotMin.x, plotMax.y + pad), kOverlayDimText, footer);
+    if (draw::textSize(fonts.mono, size, footer).x <= boxMax.x - pad - plotMin.x)
+        draw::text(canvas, fonts.mono, size, ImVec2(plotMin.x, plotMax.y + pad), kOverlayDimText, footer);
 }
 
 void drawOptimiserControls(const Scene& scene, float labelWidth, const CommandSink& act) {
@@ -93,6 +110,7 @@ void drawOptimiserControls(const Scene& scene, float labelWidth, const CommandSi
         ImGui::TextUnformatted(name);
         ImGui::SameLine(labelWidth);
     };
+    if (!draw::roomForRow()) return;
     label("target");
     for (const OptimiserPreset& preset : optimiserPresets()) {
         if (ImGui::RadioButton(preset.name, lesson.optimiserPreset == preset.name)) {
@@ -102,6 +120,10 @@ void drawOptimiserControls(const Scene& scene, float labelWidth, const CommandSi
         ImGui::SameLine();
     }
     ImGui::NewLine();
+    if (!draw::roomForRow()) {
+        if (edited) act(cmd::SetLesson{changed});
+        return;
+    }
     label("method");
     if (ImGui::RadioButton("gradient descent", !lesson.optimiserGaussNewton)) {
         changed.optimiserGaussNewton = false;
@@ -115,6 +137,10 @@ void drawOptimiserControls(const Scene& scene, float labelWidth, const CommandSi
     const auto kept = optimiserRuns(lesson);
     const OptimiserComparison& runs = kept->comparison;
     const int last = std::max(runs.euler.iterations, runs.tangent.iterations);
+    if (!draw::roomForRow()) {
+        if (edited) act(cmd::SetLesson{changed});
+        return;
+    }
     label("iteration");
     ImGui::SetNextItemWidth(-FLT_MIN);
     int iteration = std::min(lesson.optimiserIteration, last);
@@ -130,9 +156,7 @@ void drawOptimiserControls(const Scene& scene, float labelWidth, const CommandSi
 const LessonView& optimiserLessonView() {
     static constexpr LessonView view{
         LessonKind::Optimiser,
-        [](ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float s, float) {
-            drawOptimiserPlot(list, frame, fonts, s);
-        },
+        drawOptimiserPlot,
         [](const Scene& scene, float, float labelWidth, const CommandSink& act) {
             drawOptimiserControls(scene, labelWidth, act);
         },

@@ -10,6 +10,7 @@
 
 #include "lab/commands.h"
 #include "scene/frame.h"
+#include "ui/lesson_view.h"
 #include "ui/ui_context.h"
 
 #include <string>
@@ -18,7 +19,7 @@ struct ImDrawList;
 
 namespace gimbal {
 
-void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float uiScale);
+void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, float uiScale, const LessonSpace& space);
 
 // What they change goes to `act` as a SetLesson.
 void drawOptimiserControls(const Scene& scene, float labelWidth, const CommandSink& act);

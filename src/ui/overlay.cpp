@@ -1,7 +1,6 @@
 #include "ui/overlay.h"
 
 #include "ui/im_color.h"
-
 #include "ui/lesson_view.h"
 
 #include <imgui.h>
@@ -11,18 +10,70 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
-#include <string>
-#include <vector>
 
 namespace gimbal {
 
 namespace {
 
-// Text with a one-pixel shadow, readable over any part of the picture.
-void text(ImDrawList* list, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s,
-          float wrapWidth = 0.0f) {
-    list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), kOverlayShadow, s.c_str(), nullptr, wrapWidth);
-    list->AddText(font, size, at, color, s.c_str(), nullptr, wrapWidth);
+using draw::Canvas;
+using draw::gap;
+using draw::margin;
+using draw::textSize;
+
+struct Box {
+    ImVec2 min;
+    ImVec2 max;
+};
+
+Box boxOf(const glm::ivec4& r) {
+    return {ImVec2(static_cast<float>(r.x), static_cast<float>(r.y)),
+            ImVec2(static_cast<float>(r.x + r.z), static_cast<float>(r.y + r.w))};
+}
+
+bool overlaps(const Box& a, const Box& b, float spacing) {
+    return a.min.x < b.max.x + spacing && b.min.x < a.max.x + spacing && a.min.y < b.max.y + spacing &&
+           b.min.y < a.max.y + spacing;
+}
+
+bool inside(const Box& inner, const Box& outer) {
+    return inner.min.x >= outer.min.x && inner.min.y >= outer.min.y && inner.max.x <= outer.max.x &&
+           inner.max.y <= outer.max.y;
+}
+
+// What is already drawn in one view, for placing what comes after.
+class Taken {
+public:
+    bool free(const Box& box, float spacing) const {
+        return std::none_of(boxes_.begin(), boxes_.end(), [&](const Box& b) { return overlaps(b, box, spacing); });
+    }
+    void add(const Box& box) { boxes_.push_back(box); }
+
+private:
+    std::vector<Box> boxes_;
+};
+
+// The byte where the last UTF-8 character of `s` starts.
+std::size_t lastCharacter(const std::string& s) {
+    std::size_t at = s.size();
+    while (at > 0) {
+        --at;
+        if ((static_cast<unsigned char>(s[at]) & 0xC0) != 0x80) break;
+    }
+    return at;
+}
+
+// `s` shortened at a character (with "…") until `fits` says so; empty when
+// not even the ellipsis fits.
+template <typename Fits>
+std::string shortened(const std::string& s, const Fits& fits) {
+    if (fits(s)) return s;
+    std::string cut = s;
+    while (!cut.empty()) {
+        cut.erase(lastCharacter(cut));
+        while (!cut.empty() && (cut.back() == ' ' || cut.back() == ',')) cut.pop_back();
+        if (fits(cut + "…")) return cut + "…";
+    }
+    return {};
 }
 
 // World point to pixel position; false when behind the camera.
@@ -35,36 +86,67 @@ bool project(const ViewDescription& view, const glm::vec3& world, ImVec2& out) {
     return true;
 }
 
-void drawAxesGizmo(ImDrawList* list, const ViewDescription& view, const UiFonts& fonts, float s, float bottom) {
-    const ImVec2 origin(static_cast<float>(view.viewport.x) + 46.0f * s, bottom - 46.0f * s);
-    const glm::mat3 rotation(view.view);
-    std::array<int, 3> order{0, 1, 2};
-    // Far axes first, so the nearest is drawn on top.
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-        return (rotation * glm::vec3(a == 0, a == 1, a == 2)).z < (rotation * glm::vec3(b == 0, b == 1, b == 2)).z;
-    });
-    const char* names[3] = {"x", "y", "z"};
-    for (int axis : order) {
-        const glm::vec3 d = rotation * glm::vec3(axis == 0, axis == 1, axis == 2);
-        const ImVec2 tip(origin.x + d.x * 30.0f * s, origin.y - d.y * 30.0f * s);
-        const ImU32 color = imColor(axisColor(static_cast<Axis>(axis)));
-        list->AddLine(origin, tip, color, 3.0f * s);
-        text(list, fonts.body, 15.0f * s, ImVec2(tip.x + d.x * 6.0f * s - 4.0f * s, tip.y - d.y * 6.0f * s - 8.0f * s),
-             color, names[axis]);
-    }
-}
-
-// Where the lock meter goes: its bar, and the box around the bar and its two
-// lines of text, which the view's labels keep clear of.
-struct MeterPlace {
-    ImVec2 barTopLeft;
-    float barWidth = 0.0f;
-    ImVec2 boxMin;
-    ImVec2 boxMax;
+// The fonts' sizes at the frame's scale.
+struct Sizes {
+    float s = 1.0f;
+    float body = kBodyFontPixels;
+    float heading = kHeadingFontPixels;
+    explicit Sizes(float scale) : s(scale), body(kBodyFontPixels * scale), heading(kHeadingFontPixels * scale) {}
 };
 
-constexpr float kMeterBarHeight = 14.0f;
-constexpr float kMeterTextSize = 16.0f;
+// One view being laid out: its rectangle, its canvas, what is taken in it.
+struct ViewPlace {
+    const ViewDescription* view = nullptr;
+    Box area;
+    Canvas canvas;
+    Taken taken;
+    float textBottom = 0.0f;
+};
+
+// "Step 3 / 11" in the top right corner; returns its left edge.
+float drawBadge(ViewPlace& place, const UiFonts& fonts, const Sizes& z, const std::string& badge) {
+    const float right = place.area.max.x - margin(z.s);
+    if (badge.empty()) return right;
+    const ImVec2 extent = textSize(fonts.heading, z.heading, badge);
+    const float pad = 6.0f * z.s;
+    const Box box{ImVec2(right - extent.x - 2.0f * pad, place.area.min.y + margin(z.s) - 0.5f * pad),
+                  ImVec2(right, place.area.min.y + margin(z.s) + extent.y + 0.5f * pad)};
+    if (!inside(box, place.area)) return right;
+    place.canvas.list->AddRectFilled(box.min, box.max, IM_COL32(40, 70, 120, 220), 5.0f * z.s);
+    draw::text(place.canvas, fonts.heading, z.heading, ImVec2(box.min.x + pad, box.min.y + 0.5f * pad), kOverlayText,
+               badge);
+    place.taken.add(box);
+    return box.min.x - gap(z.s);
+}
+
+// The heading (shortened to fit left of `headingRight`) and the readout
+// lines under it, each at the place textBlockBottom assumes; a line too
+// wide for the view is left out.
+void drawTextBlock(ViewPlace& place, const UiFonts& fonts, const Sizes& z, float headingRight) {
+    const ViewDescription& view = *place.view;
+    const float x = place.area.min.x + margin(z.s);
+    const float y = place.area.min.y + margin(z.s);
+    const std::string heading = shortened(view.heading, [&](const std::string& s) {
+        return x + textSize(fonts.heading, z.heading, s).x <= headingRight;
+    });
+    if (!heading.empty()) {
+        draw::text(place.canvas, fonts.heading, z.heading, ImVec2(x, y), kOverlayText, heading);
+        const ImVec2 extent = textSize(fonts.heading, z.heading, heading);
+        place.taken.add({ImVec2(x, y), ImVec2(x + extent.x, y + extent.y)});
+    }
+    const float right = place.area.max.x - margin(z.s);
+    const float bottom = place.area.max.y - margin(z.s);
+    int line = 0;
+    for (const std::string& readout : view.readout) {
+        const float top = draw::textBlockBottom(view.viewport, line++, z.s);
+        const ImVec2 extent = textSize(fonts.mono, z.body, readout);
+        const Box box{ImVec2(x, top), ImVec2(x + extent.x, top + extent.y)};
+        if (box.max.x > right || box.max.y > bottom || !place.taken.free(box, gap(z.s))) continue;
+        draw::text(place.canvas, fonts.mono, z.body, box.min, kOverlayDimText, readout);
+        place.taken.add(box);
+    }
+    place.textBottom = draw::textBlockBottom(view.viewport, static_cast<int>(view.readout.size()), z.s);
+}
 
 // The status line under the bar: "GIMBAL LOCK" or how far the lock is.
 std::string meterStatus(const ViewDescription& view) {
@@ -74,156 +156,161 @@ std::string meterStatus(const ViewDescription& view) {
     return status;
 }
 
-// In the top right corner, level with the heading, when the view is wide
-// enough for the heading, the readout and the meter on one line; otherwise
-// under the readout at the left. `textRight` and `textBottom` bound the
-// heading and readout.
-MeterPlace placeLockMeter(const ViewDescription& view, const UiFonts& fonts, float s, float textRight,
-                          float textBottom) {
-    const float viewLeft = static_cast<float>(view.viewport.x);
-    const float viewRight = static_cast<float>(view.viewport.x + view.viewport.z);
-    const float lineHeight = fonts.body->CalcTextSizeA(kMeterTextSize * s, FLT_MAX, 0.0f, "lock meter").y;
-    const float statusWidth = fonts.body->CalcTextSizeA(kMeterTextSize * s, FLT_MAX, 0.0f, meterStatus(view).c_str()).x;
-    MeterPlace place;
-    place.barWidth = 190.0f * s;
-    const float besideLeft = viewRight - 16.0f * s - place.barWidth;
-    if (textRight + 16.0f * s <= besideLeft) {
-        place.barTopLeft = ImVec2(besideLeft, static_cast<float>(view.viewport.y) + 40.0f * s);
-    } else {
-        place.barWidth = std::max(0.0f, std::min(place.barWidth, static_cast<float>(view.viewport.z) - 32.0f * s));
-        place.barTopLeft = ImVec2(viewLeft + 16.0f * s, textBottom + 8.0f * s + 21.0f * s);
+constexpr const char* kMeterLabel = "lock meter";
+
+// In the top right corner when that is free, else under the text block at
+// the left; left out when neither fits.
+void drawLockMeter(ViewPlace& place, const UiFonts& fonts, const Sizes& z) {
+    const ViewDescription& view = *place.view;
+    if (!view.showLockMeter) return;
+    const std::string status = meterStatus(view);
+    const float barHeight = 0.8f * z.body;
+    const float width =
+        std::max({190.0f * z.s, textSize(fonts.body, z.body, status).x, textSize(fonts.body, z.body, kMeterLabel).x});
+    const float height = z.body + gap(z.s) + barHeight + gap(z.s) + z.body;
+    const float m = margin(z.s);
+    const std::array<ImVec2, 2> corners{ImVec2(place.area.max.x - m - width, place.area.min.y + m),
+                                        ImVec2(place.area.min.x + m, place.textBottom + gap(z.s))};
+    for (const ImVec2& at : corners) {
+        const Box box{at, ImVec2(at.x + width, at.y + height)};
+        if (!inside(box, place.area) || !place.taken.free(box, 2.0f * gap(z.s))) continue;
+        const float fill = static_cast<float>(std::clamp(1.0 - view.lockDistanceDeg / 90.0, 0.0, 1.0));
+        const float warning = lockWarningWeight(view.lockDistanceDeg);
+        const glm::vec4 calm(0.35f, 0.75f, 0.70f, 1.0f);
+        const glm::vec4 locked(0.95f, 0.22f, 0.18f, 1.0f);
+        const glm::vec4 color = view.atLock ? locked : calm + (warningColor() - calm) * warning;
+        Canvas& canvas = place.canvas;
+        draw::text(canvas, fonts.body, z.body, at, kOverlayDimText, kMeterLabel);
+        const ImVec2 bar(at.x, at.y + z.body + gap(z.s));
+        const float barWidth = 190.0f * z.s;
+        canvas.list->AddRectFilled(bar, ImVec2(bar.x + barWidth, bar.y + barHeight), IM_COL32(255, 255, 255, 40),
+                                   3.0f * z.s);
+        canvas.list->AddRectFilled(bar, ImVec2(bar.x + barWidth * fill, bar.y + barHeight), imColor(color), 3.0f * z.s);
+        draw::mark(canvas, bar, ImVec2(bar.x + barWidth, bar.y + barHeight), "lock meter bar");
+        draw::text(canvas, fonts.body, z.body, ImVec2(at.x, bar.y + barHeight + gap(z.s)),
+                   view.atLock ? imColor(locked) : kOverlayText, status);
+        place.taken.add(box);
+        return;
     }
-    place.boxMin = ImVec2(place.barTopLeft.x, place.barTopLeft.y - 21.0f * s);
-    place.boxMax = ImVec2(place.barTopLeft.x + std::max(place.barWidth, statusWidth),
-                          place.barTopLeft.y + (kMeterBarHeight + 3.0f) * s + lineHeight);
-    return place;
 }
 
-void drawLockMeter(ImDrawList* list, const ViewDescription& view, const UiFonts& fonts, float s,
-                   const MeterPlace& place) {
-    const float width = place.barWidth;
-    const float height = kMeterBarHeight * s;
-    const ImVec2 topLeft = place.barTopLeft;
-    const float right = topLeft.x + width;
-    const float fill = static_cast<float>(std::clamp(1.0 - view.lockDistanceDeg / 90.0, 0.0, 1.0));
-    const float warning = lockWarningWeight(view.lockDistanceDeg);
-    const glm::vec4 calm(0.35f, 0.75f, 0.70f, 1.0f);
-    const glm::vec4 locked(0.95f, 0.22f, 0.18f, 1.0f);
-    const glm::vec4 color = view.atLock ? locked : calm + (warningColor() - calm) * warning;
-
-    text(list, fonts.body, kMeterTextSize * s, ImVec2(topLeft.x, topLeft.y - 21.0f * s), kOverlayDimText, "lock meter");
-    list->AddRectFilled(topLeft, ImVec2(right, topLeft.y + height), IM_COL32(255, 255, 255, 40), 3.0f * s);
-    list->AddRectFilled(topLeft, ImVec2(topLeft.x + width * fill, topLeft.y + height), imColor(color), 3.0f * s);
-    text(list, fonts.body, kMeterTextSize * s, ImVec2(topLeft.x, topLeft.y + height + 3.0f * s),
-         view.atLock ? imColor(locked) : kOverlayText, meterStatus(view));
+// The small x, y, z axes in the bottom left corner, when that is free.
+void drawAxesGizmo(ViewPlace& place, const UiFonts& fonts, const Sizes& z, int group) {
+    const ViewDescription& view = *place.view;
+    if (!view.showAxesGizmo) return;
+    const float half = 50.0f * z.s;
+    const float m = margin(z.s);
+    const Box box{ImVec2(place.area.min.x + m, place.area.max.y - m - 2.0f * half),
+                  ImVec2(place.area.min.x + m + 2.0f * half, place.area.max.y - m)};
+    if (!inside(box, place.area) || !place.taken.free(box, gap(z.s))) return;
+    Canvas canvas = place.canvas;
+    canvas.group = group;
+    draw::mark(canvas, box.min, box.max, "axes", true);
+    const ImVec2 origin(box.min.x + half, box.min.y + half);
+    const glm::mat3 rotation(view.view);
+    std::array<int, 3> order{0, 1, 2};
+    // Far axes first, so the nearest is drawn on top.
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        return (rotation * glm::vec3(a == 0, a == 1, a == 2)).z < (rotation * glm::vec3(b == 0, b == 1, b == 2)).z;
+    });
+    const char* names[3] = {"x", "y", "z"};
+    const float length = half - z.body;
+    for (int axis : order) {
+        const glm::vec3 d = rotation * glm::vec3(axis == 0, axis == 1, axis == 2);
+        const ImVec2 tip(origin.x + d.x * length, origin.y - d.y * length);
+        const ImU32 color = imColor(axisColor(static_cast<Axis>(axis)));
+        canvas.list->AddLine(origin, tip, color, 3.0f * z.s);
+        const ImVec2 extent = textSize(fonts.body, z.body, names[axis]);
+        // The letter just beyond the tip, inside the gizmo's box.
+        const ImVec2 at(std::clamp(tip.x + d.x * 0.5f * extent.x - 0.5f * extent.x, box.min.x, box.max.x - extent.x),
+                        std::clamp(tip.y - d.y * 0.5f * extent.y - 0.5f * extent.y, box.min.y, box.max.y - extent.y));
+        draw::text(canvas, fonts.body, z.body, at, color, names[axis]);
+    }
+    place.taken.add(box);
 }
 
-// Moves a label of `size` at `at` the shortest way out of `box` (grown by
-// `gap`), staying within [left, right] × [top, bottom] for its top-left
-// corner; down when no way fits.
-ImVec2 clearOf(ImVec2 at, ImVec2 size, ImVec2 boxMin, ImVec2 boxMax, float gap, float left, float right, float top,
-               float bottom) {
-    const bool overlaps = at.x < boxMax.x + gap && at.x + size.x > boxMin.x - gap && at.y < boxMax.y + gap &&
-                          at.y + size.y > boxMin.y - gap;
-    if (!overlaps) return at;
-    const std::array<ImVec2, 4> candidates{ImVec2(boxMin.x - gap - size.x, at.y), ImVec2(boxMax.x + gap, at.y),
-                                           ImVec2(at.x, boxMin.y - gap - size.y), ImVec2(at.x, boxMax.y + gap)};
-    ImVec2 best(at.x, std::min(boxMax.y + gap, bottom));
-    float bestDistance = FLT_MAX;
-    for (const ImVec2& c : candidates) {
-        if (c.x < left || c.x > right || c.y < top || c.y > bottom) continue;
-        const float distance = std::abs(c.x - at.x) + std::abs(c.y - at.y);
-        if (distance < bestDistance) {
-            bestDistance = distance;
-            best = c;
+// Each label at the first free spot around its point (beside, above,
+// below, then the corners, then further out); left out when none is free.
+void drawLabels(ViewPlace& place, const UiFonts& fonts, const Sizes& z) {
+    const ViewDescription& view = *place.view;
+    const Box inner{ImVec2(place.area.min.x + gap(z.s), place.area.min.y + gap(z.s)),
+                    ImVec2(place.area.max.x - gap(z.s), place.area.max.y - gap(z.s))};
+    constexpr std::array<std::array<int, 2>, 8> kDirections{
+        {{1, 0}, {-1, 0}, {0, -1}, {0, 1}, {1, -1}, {-1, -1}, {1, 1}, {-1, 1}}};
+    for (const Label& label : view.labels) {
+        ImVec2 point;
+        if (!project(view, label.positionWorld, point)) continue;
+        const ImVec2 extent = textSize(fonts.body, z.body, label.text);
+        bool placed = false;
+        for (float reach : {1.0f, 3.0f, 6.0f}) {
+            for (const auto& d : kDirections) {
+                const float offset = reach * gap(z.s);
+                const float x = d[0] > 0   ? point.x + offset
+                                : d[0] < 0 ? point.x - offset - extent.x
+                                           : point.x - 0.5f * extent.x;
+                const float y = d[1] > 0   ? point.y + offset
+                                : d[1] < 0 ? point.y - offset - extent.y
+                                           : point.y - 0.5f * extent.y;
+                const Box box{ImVec2(x, y), ImVec2(x + extent.x, y + extent.y)};
+                if (!inside(box, inner) || !place.taken.free(box, gap(z.s))) continue;
+                draw::text(place.canvas, fonts.body, z.body, box.min, imColor(label.color), label.text);
+                place.taken.add(box);
+                placed = true;
+                break;
+            }
+            if (placed) break;
         }
     }
-    return best;
 }
 
-// `bottom`: the lowest y free for this view's marks (above the caption).
-void drawView(ImDrawList* list, const ViewDescription& view, const UiFonts& fonts, float s, float bottom) {
-    const ImVec2 corner(static_cast<float>(view.viewport.x) + 16.0f * s,
-                        static_cast<float>(view.viewport.y) + 12.0f * s);
-    text(list, fonts.heading, 21.0f * s, corner, kOverlayText, view.heading);
-    float textRight = corner.x + fonts.heading->CalcTextSizeA(21.0f * s, FLT_MAX, 0.0f, view.heading.c_str()).x;
-    float y = corner.y + 28.0f * s;
-    for (const std::string& line : view.readout) {
-        text(list, fonts.mono, 16.0f * s, ImVec2(corner.x, y), kOverlayDimText, line);
-        textRight = std::max(textRight, corner.x + fonts.mono->CalcTextSizeA(16.0f * s, FLT_MAX, 0.0f, line.c_str()).x);
-        y += 20.0f * s;
+// The title and caption (or, with neither, the lock sentence) in the caption
+// band, centred, shortened to the band's lines.
+void drawCaption(Canvas canvas, const FrameDescription& frame, const UiFonts& fonts, const Sizes& z) {
+    const glm::ivec4 band = frame.captionBand;
+    if (band.z <= 0 || band.w <= 0) return;
+    std::string line = captionText(frame.title, frame.caption);
+    ImU32 color = kOverlayText;
+    if (line.empty() && !frame.euler.lockSentence.empty()) {
+        line = frame.euler.lockSentence;
+        color = imColor(frame.euler.atLock ? glm::vec4(1.0f, 0.55f, 0.35f, 1.0f) : warningColor());
+    } else if (line.empty()) {
+        line = frame.euler.lockHint;
+        color = kOverlayDimText;
     }
-    // The marks labels keep clear of: the lock meter with a small gap; the
-    // lock sentence and the labels placed before without one (their line
-    // spacing is gap enough).
-    struct Taken {
-        ImVec2 min, max;
-        float gap;
-    };
-    std::vector<Taken> taken;
-    MeterPlace meter;
-    if (view.showLockMeter) {
-        meter = placeLockMeter(view, fonts, s, textRight, y);
-        taken.push_back({meter.boxMin, meter.boxMax, 4.0f * s});
-    }
-    const float sentenceWrap = static_cast<float>(view.viewport.z) - 116.0f * s;
-    ImVec2 sentenceAt;
-    if (!view.lockSentence.empty()) {
-        const ImVec2 size = fonts.body->CalcTextSizeA(17.0f * s, FLT_MAX, sentenceWrap, view.lockSentence.c_str());
-        sentenceAt = ImVec2(corner.x + 84.0f * s, bottom - size.y - 10.0f * s);
-        taken.push_back({sentenceAt, ImVec2(sentenceAt.x + size.x, sentenceAt.y + size.y), 0.0f});
-    }
-    for (const Label& label : view.labels) {
-        ImVec2 at;
-        if (!project(view, label.positionWorld, at)) continue;
-        // Keep labels inside the view, clear of the heading, the caption and
-        // the marks above.
-        const ImVec2 size = fonts.body->CalcTextSizeA(16.0f * s, FLT_MAX, 0.0f, label.text.c_str());
-        const float left = static_cast<float>(view.viewport.x) + 6.0f * s;
-        const float right = std::max(left, static_cast<float>(view.viewport.x + view.viewport.z) - size.x - 6.0f * s);
-        const float top = y + 4.0f * s;
-        const float lowest = std::max(top, bottom - size.y - 4.0f * s);
-        at.x = std::clamp(at.x - 6.0f * s, left, right);
-        at.y = std::clamp(at.y - 9.0f * s, top, lowest);
-        // A move out of one box can land in another; a few rounds settle it.
-        for (int round = 0; round < 3; ++round)
-            for (const Taken& box : taken) at = clearOf(at, size, box.min, box.max, box.gap, left, right, top, lowest);
-        taken.push_back({at, ImVec2(at.x + size.x, at.y + size.y), 0.0f});
-        text(list, fonts.body, 16.0f * s, at, imColor(label.color), label.text);
-    }
-    if (view.showLockMeter) drawLockMeter(list, view, fonts, s, meter);
-    if (!view.lockSentence.empty()) {
-        text(list, fonts.body, 17.0f * s, sentenceAt,
-             imColor(view.atLock ? glm::vec4(1.0f, 0.55f, 0.35f, 1.0f) : warningColor()), view.lockSentence,
-             sentenceWrap);
-    }
-    if (view.showAxesGizmo) drawAxesGizmo(list, view, fonts, s, bottom);
-}
-
-// Draws the title and caption centred at the bottom of the views (of the
-// lower one when they are stacked), across the whole width; returns the top
-// of the box (or the views' bottom when there is nothing to show).
-float drawCaption(ImDrawList* list, const FrameDescription& frame, const UiFonts& fonts, float s) {
-    const float bottom = static_cast<float>(
-        std::max(frame.euler.viewport.y + frame.euler.viewport.w, frame.quat.viewport.y + frame.quat.viewport.w));
-    if (frame.title.empty() && frame.caption.empty()) return bottom;
-    const float wrap = static_cast<float>(frame.width) - 60.0f * s;
-    const std::string line = frame.title.empty()     ? frame.caption
-                             : frame.caption.empty() ? frame.title
-                                                     : frame.title + " — " + frame.caption;
-    const ImVec2 size = fonts.body->CalcTextSizeA(17.0f * s, FLT_MAX, wrap, line.c_str());
-    const ImVec2 at(0.5f * (static_cast<float>(frame.width) - size.x), bottom - size.y - 12.0f * s);
-    list->AddRectFilled(ImVec2(at.x - 10.0f * s, at.y - 6.0f * s),
-                        ImVec2(at.x + size.x + 10.0f * s, at.y + size.y + 6.0f * s), IM_COL32(10, 12, 18, 170),
-                        5.0f * s);
-    text(list, fonts.body, 17.0f * s, at, kOverlayText, line, wrap);
-    return at.y - 6.0f * s;
+    if (line.empty()) return;
+    const float pad = 6.0f * z.s;
+    const float wrap = static_cast<float>(band.z) - 2.0f * (margin(z.s) + pad);
+    const float height = static_cast<float>(band.w) - 2.0f * (gap(z.s) + pad);
+    if (wrap <= 0.0f || height < z.body) return;
+    line = shortened(line, [&](const std::string& s) { return textSize(fonts.body, z.body, s, wrap).y <= height; });
+    if (line.empty()) return;
+    const ImVec2 extent = textSize(fonts.body, z.body, line, wrap);
+    const ImVec2 at(static_cast<float>(band.x) + 0.5f * (static_cast<float>(band.z) - extent.x),
+                    static_cast<float>(band.y) + 0.5f * (static_cast<float>(band.w) - extent.y));
+    canvas.area = OverlayArea::Caption;
+    canvas.list->AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + extent.x + pad, at.y + extent.y + pad),
+                               IM_COL32(10, 12, 18, 170), 5.0f * z.s);
+    draw::text(canvas, fonts.body, z.body, at, color, line, wrap);
 }
 
 }  // namespace
 
-void drawOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale) {
+std::string captionText(const std::string& title, const std::string& caption) {
+    if (title.empty()) return caption;
+    if (caption.empty()) return title;
+    return title + " — " + caption;
+}
+
+int captionBandHeight(int lines, float s) {
+    if (lines <= 0) return 0;
+    return static_cast<int>(std::ceil(static_cast<float>(lines) * kBodyFontPixels * s + 2.0f * (gap(s) + 6.0f * s)));
+}
+
+std::vector<OverlayBox> drawOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale,
+                                    const OverlayExtras& extras) {
+    std::vector<OverlayBox> boxes;
     ImDrawList* list = ImGui::GetBackgroundDrawList();
+    const Sizes z(uiScale);
     // A hairline between the two views: vertical side by side, horizontal
     // when stacked.
     const glm::ivec4 q = frame.quat.viewport;
@@ -232,11 +319,38 @@ void drawOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiSc
     const ImVec2 to =
         stacked ? ImVec2(static_cast<float>(q.x + q.z), from.y) : ImVec2(from.x, static_cast<float>(q.y + q.w));
     list->AddLine(from, to, IM_COL32(255, 255, 255, 40), 1.0f);
-    const float captionTop = drawCaption(list, frame, fonts, uiScale);
-    for (const ViewDescription* view : {&frame.euler, &frame.quat})
-        drawView(list, *view, fonts, uiScale,
-                 std::min(captionTop, static_cast<float>(view->viewport.y + view->viewport.w)));
-    drawLessonOverlay(list, frame, fonts, uiScale, captionTop);
+
+    std::array<ViewPlace, 2> places;
+    places[0].view = &frame.euler;
+    places[1].view = &frame.quat;
+    places[0].canvas = {list, &boxes, OverlayArea::EulerView};
+    places[1].canvas = {list, &boxes, OverlayArea::QuatView};
+    int group = 0;
+    for (ViewPlace& place : places) {
+        place.area = boxOf(place.view->viewport);
+        const float headingRight = drawBadge(place, fonts, z, &place == &places[1] ? extras.badge : std::string());
+        drawTextBlock(place, fonts, z, headingRight);
+        drawLockMeter(place, fonts, z);
+        drawAxesGizmo(place, fonts, z, group++);
+    }
+    drawCaption({list, &boxes, OverlayArea::Caption}, frame, fonts, z);
+    // The lesson's picture, below the text blocks; its boxes are taken before
+    // the labels look for room.
+    const std::size_t lessonFirst = boxes.size();
+    LessonSpace space;
+    space.list = list;
+    space.boxes = &boxes;
+    space.eulerTop = places[0].textBottom;
+    space.quatTop = places[1].textBottom;
+    space.firstGroup = group;
+    drawLessonOverlay(frame, fonts, uiScale, space);
+    for (std::size_t k = lessonFirst; k < boxes.size(); ++k) {
+        const OverlayBox& box = boxes[k];
+        if (box.area == OverlayArea::EulerView) places[0].taken.add({box.min, box.max});
+        if (box.area == OverlayArea::QuatView) places[1].taken.add({box.min, box.max});
+    }
+    for (ViewPlace& place : places) drawLabels(place, fonts, z);
+    return boxes;
 }
 
 }  // namespace gimbal

@@ -1,5 +1,7 @@
 #include "ui/path_panel.h"
 
+#include "ui/lesson_draw.h"
+
 #include "ui/im_color.h"
 
 #include <imgui.h>
@@ -74,8 +76,8 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
     const ImVec2 topLeft = ImGui::GetCursorScreenPos();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
-    const ImVec2 size(std::max(avail.x, 120.0f * s),
-                      std::max(avail.y - lineHeight - ImGui::GetStyle().ItemSpacing.y, 36.0f * s));
+    const ImVec2 size(avail.x, avail.y - lineHeight - ImGui::GetStyle().ItemSpacing.y);
+    if (size.x < 40.0f * s || size.y < 0.5f * lineHeight) return;  // no room for the plot in the panel
     ImGui::Dummy(size);
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImVec2 bottomRight(topLeft.x + size.x, topLeft.y + size.y);
@@ -111,6 +113,9 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
 void drawPathControls(const Scene& scene, const UiFonts& fonts, float s, const CommandSink& act) {
     const PathState& path = scene.path;
     const float labelWidth = 60.0f * s;
+    // The panel never scrolls: rows that do not fit are left out, the
+    // summary and the interpolation first.
+    const auto room = draw::roomForRow;
 
     if (ImGui::Button(path.playing ? "Pause" : "Play")) act(cmd::PlayPath{!path.playing});
     ImGui::SameLine();
@@ -123,6 +128,7 @@ void drawPathControls(const Scene& scene, const UiFonts& fonts, float s, const C
                             ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic))
         act(cmd::SetPathSpeed{speed});
 
+    if (!room()) return;
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("t");
     ImGui::SameLine(labelWidth);
@@ -131,8 +137,9 @@ void drawPathControls(const Scene& scene, const UiFonts& fonts, float s, const C
     if (ImGui::SliderScalar("##t", ImGuiDataType_Double, &t, &kTMin, &kTMax, "t = %.3f", ImGuiSliderFlags_AlwaysClamp))
         act(cmd::SetPathT{t});
 
-    keyframeRow(scene, Keyframe::A, labelWidth, act);
-    keyframeRow(scene, Keyframe::B, labelWidth, act);
+    if (room()) keyframeRow(scene, Keyframe::A, labelWidth, act);
+    if (room()) keyframeRow(scene, Keyframe::B, labelWidth, act);
+    if (!room()) return;
 
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("right");
@@ -146,7 +153,7 @@ void drawPathControls(const Scene& scene, const UiFonts& fonts, float s, const C
         }
         ImGui::EndCombo();
     }
-    drawPathSummary(scene, fonts, s);
+    if (room()) drawPathSummary(scene, fonts, s);
 }
 
 }  // namespace gimbal

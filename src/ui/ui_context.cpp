@@ -71,10 +71,10 @@ UiContext::UiContext(float uiScale) : uiScale_(uiScale) {
     io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
 
     fonts_.body = addFont("DejaVuSans.ttf", kBodyFontPixels * uiScale);
-    fonts_.heading = addFont("DejaVuSans-Bold.ttf", 21.0f * uiScale);
-    fonts_.mono = addFont("DejaVuSansMono.ttf", 16.0f * uiScale);
+    fonts_.heading = addFont("DejaVuSans-Bold.ttf", kHeadingFontPixels * uiScale);
+    fonts_.mono = addFont("DejaVuSansMono.ttf", kBodyFontPixels * uiScale);
     // DejaVu Sans Mono lacks a few symbols (ᵀ): take them from DejaVu Sans.
-    addFont("DejaVuSans.ttf", 16.0f * uiScale, true);
+    addFont("DejaVuSans.ttf", kBodyFontPixels * uiScale, true);
     io.FontDefault = fonts_.body;
     io.Fonts->Build();
 

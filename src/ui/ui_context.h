@@ -12,8 +12,15 @@ struct ImFont;
 
 namespace gimbal {
 
-// The body text's size in pixels at UI scale 1; ImGui's default font.
+// The body text's size in pixels at UI scale 1; ImGui's default font. All
+// text of the picture and the panel is this size (readouts, labels, plot
+// scales too) except headings, which are kHeadingFontPixels.
 inline constexpr float kBodyFontPixels = 17.0f;
+inline constexpr float kHeadingFontPixels = 21.0f;
+// The capital height of DejaVu Sans (and Sans Mono) over the size ImGui
+// rasterises it at: ImGui sizes a font by ascent − descent, 2384 font units,
+// and a capital is 1493 units tall. tests/picture checks it on the glyphs.
+inline constexpr double kCapHeightPerFontPixel = 1493.0 / 2384.0;
 
 struct UiFonts {
     ImFont* body = nullptr;

@@ -305,24 +305,32 @@ std::string farAwayCubeGltf() {
 
 TEST_F(GimbalRender, AUserModelIsCentredAndScaledIntoTheRing) {
     { std::ofstream(path("cube.gltf")) << farAwayCubeGltf(); }
-    const ProcessResult r = run(scene("identity.json") + " --model " + quote(path("cube.gltf")) +
+    // No title or caption: the caption band keeps two lines for the lock
+    // sentence, and the right view's centre is (720, 232).
+    {
+        std::ofstream(path("plain.json"))
+            << R"({"gimbal_lab_scene": 1, "euler": {"seq": "XYZ", "deg": [0, 0, 0]}, "quaternion": [1, 0, 0, 0]})";
+    }
+    const ProcessResult r = run(quote(path("plain.json")) + " --model " + quote(path("cube.gltf")) +
                                 " --size 960x540 -o " + quote(path("cube.png")));
     ASSERT_EQ(r.status, 0) << r.err;
     auto image = gimbal::readPng(path("cube.png"));
     ASSERT_TRUE(image.ok()) << image.error();
     // In the quaternion view (right half; identity, so no axis arrow) the
     // cube must be drawn, and only within about one sword length of the
-    // view's centre (720, 270): 1 unit is about 126 pixels at this size.
+    // view's centre (720, 232): 1 unit is about 126 pixels at this size.
     const auto& px = image.value().rgba;
     int inside = 0;
     int outside = 0;
-    for (int y = 110; y < 430; ++y) {
+    for (int y = 110; y < 392; ++y) {
         for (int x = 490; x < 950; ++x) {
             const std::size_t i = (static_cast<std::size_t>(y) * 960 + x) * 4;
             const bool background =
                 std::abs(px[i] - 27) <= 3 && std::abs(px[i + 1] - 31) <= 3 && std::abs(px[i + 2] - 41) <= 3;
-            if (background) continue;
-            (std::abs(x - 720) < 160 && std::abs(y - 270) < 160 ? inside : outside) += 1;
+            // The axes gizmo in the view's bottom left corner is not the model.
+            const bool gizmo = x < 640 && y > 300;
+            if (background || gizmo) continue;
+            (std::abs(x - 720) < 160 && std::abs(y - 232) < 160 ? inside : outside) += 1;
         }
     }
     EXPECT_GT(inside, 2000) << "the model is not drawn near the centre";

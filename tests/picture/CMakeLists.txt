@@ -6,3 +6,11 @@ target_link_libraries(gimbal_picture_tests PRIVATE gimbal_picture gimbal_app_lib
                                                    GTest::gtest_main)
 gimbal_warnings(gimbal_picture_tests)
 gimbal_gtests(gimbal_picture_tests PREFIX "picture." PROPERTIES LABELS render)
+
+# The layout for the back of a hall: text sizes, no overlaps, no scrolling
+# panel, over every preset and tour step. No GL: the overlay's boxes and the
+# panel's windows are ImGui's.
+add_executable(gimbal_layout_tests test_layout.cpp)
+target_link_libraries(gimbal_layout_tests PRIVATE gimbal_picture gimbal_app_lib GTest::gtest_main)
+gimbal_warnings(gimbal_layout_tests)
+gimbal_gtests(gimbal_layout_tests PREFIX "layout.")

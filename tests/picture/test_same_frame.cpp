@@ -40,6 +40,8 @@ protected:
         options_.width = kWidth;
         options_.height = kHeight;
         options_.showPanel = true;
+        // The readouts are in the panel's Numbers tab.
+        lab_.panel().sideTab = SideTab::Numbers;
     }
 
     // One frame with the pointer at `at`, the left button down or not,

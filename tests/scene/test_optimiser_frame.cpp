@@ -65,11 +65,12 @@ TEST(OptimiserFrame, ThePlotCarriesBothErrorCurvesFromTheRuns) {
         ASSERT_EQ(lesson.eulerErrorRad.size(), runs.euler.trace.size());
         ASSERT_EQ(lesson.tangentErrorRad.size(), runs.tangent.trace.size());
         EXPECT_NEAR(lesson.eulerErrorRad.front(), lesson.tangentErrorRad.front(), 1e-12);  // the same start
-        // The plot lies inside the right view.
+        // The plot lies inside the right view, below its 3D picture (so it
+        // never covers the sword or the target).
         const glm::ivec4& area = frame.lesson.area;
-        const glm::ivec4& vp = frame.quat.viewport;
+        const glm::ivec4 vp = layoutFrame(FrameOptions{}).quat;
         EXPECT_GE(area.x, vp.x);
-        EXPECT_GE(area.y, vp.y);
+        EXPECT_GE(area.y, frame.quat.viewport.y + frame.quat.viewport.w);
         EXPECT_LE(area.x + area.z, vp.x + vp.z);
         EXPECT_LE(area.y + area.w, vp.y + vp.w);
         EXPECT_GT(area.z, 0);

@@ -1,0 +1,190 @@
+// The picture's layout for the back of a hall (picture.h, overlay.h): text
+// is large enough at every size, and no two boxes of the overlay overlap or
+// leave their area, on every preset and tour step, at several sizes,
+// shapes and UI scales; the panel never needs to scroll.
+#include "picture/picture.h"
+
+#include "app/presets.h"
+#include "app/tour.h"
+
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gimbal {
+namespace {
+
+struct Size {
+    int width;
+    int height;
+};
+
+std::string describe(const Size& size, double userScale) {
+    return std::to_string(size.width) + "x" + std::to_string(size.height) + " at --ui-scale " +
+           std::to_string(userScale);
+}
+
+// The capital height of `font` at `size` pixels, from its glyph of 'H'.
+float capHeight(ImFont* font, float size) {
+    const ImFontGlyph* glyph = font->FindGlyph('H');
+    return glyph == nullptr ? 0.0f : (glyph->Y1 - glyph->Y0) * size / font->FontSize;
+}
+
+TEST(TextSize, BodyCapitalsAreAtLeastTwoAndAHalfPercentOfTheHeight) {
+    for (const Size size : {Size{1024, 768}, Size{1280, 720}, Size{1632, 918}, Size{1920, 1080}, Size{3840, 2160}}) {
+        UiContext ui(uiScaleFor(size.width, size.height));
+        const float s = ui.uiScale();
+        const float height = static_cast<float>(size.height);
+        SCOPED_TRACE(describe(size, 1.0));
+        EXPECT_GE(capHeight(ui.fonts().body, kBodyFontPixels * s) / height, 0.025f);
+        EXPECT_GE(capHeight(ui.fonts().mono, kBodyFontPixels * s) / height, 0.025f);
+        EXPECT_GT(capHeight(ui.fonts().heading, kHeadingFontPixels * s),
+                  capHeight(ui.fonts().body, kBodyFontPixels * s));
+    }
+}
+
+TEST(TextSize, TheCapitalRatioIsTheFontsOwn) {
+    UiContext ui(2.0f);
+    const float ratio = capHeight(ui.fonts().body, kBodyFontPixels * 2.0f) / (kBodyFontPixels * 2.0f);
+    EXPECT_NEAR(ratio, kCapHeightPerFontPixel, 0.03);
+}
+
+TEST(TextSize, TheLecturersScaleScalesFromTheDefault) {
+    EXPECT_GE(uiScaleFor(1920, 1080, 1.0, 2.0), 2.0f * uiScaleFor(1920, 1080) - 0.125f);
+    EXPECT_LT(uiScaleFor(1920, 1080, 1.0, 0.75), uiScaleFor(1920, 1080));
+    // Portrait: the landscape layout on its side.
+    EXPECT_EQ(uiScaleFor(1080, 1920), uiScaleFor(1920, 1080));
+}
+
+struct Shown {
+    std::string name;
+    Scene scene;
+    std::string badge;
+};
+
+std::vector<Shown> everyScene() {
+    std::vector<Shown> shown;
+    for (std::size_t i = 0; i < presets().size(); ++i) {
+        auto scene = loadPreset(i);
+        EXPECT_TRUE(scene.ok()) << scene.error();
+        if (scene.ok()) shown.push_back({"preset " + std::to_string(i + 1), scene.value(), ""});
+    }
+    const std::size_t steps = tourSteps().size();
+    for (std::size_t i = 0; i < steps; ++i) {
+        auto scene = loadTourStep(i);
+        EXPECT_TRUE(scene.ok()) << scene.error();
+        if (scene.ok())
+            shown.push_back({"tour step " + std::to_string(i + 1), scene.value(),
+                             "Step " + std::to_string(i + 1) + " / " + std::to_string(steps)});
+    }
+    return shown;
+}
+
+bool overlaps(const OverlayBox& a, const OverlayBox& b) {
+    // Touching edges are not an overlap; half a pixel of rounding neither.
+    constexpr float kSlack = 0.5f;
+    return a.min.x < b.max.x - kSlack && b.min.x < a.max.x - kSlack && a.min.y < b.max.y - kSlack &&
+           b.min.y < a.max.y - kSlack;
+}
+
+glm::ivec4 areaRect(const BuiltPicture& built, OverlayArea area) {
+    switch (area) {
+        case OverlayArea::EulerView: return built.layout.euler;
+        case OverlayArea::QuatView: return built.layout.quat;
+        case OverlayArea::Caption: return built.layout.caption;
+        case OverlayArea::Frame: break;
+    }
+    return {0, 0, built.layout.width, built.layout.height};
+}
+
+bool inside(const OverlayBox& box, const glm::ivec4& r) {
+    constexpr float kSlack = 0.5f;
+    return box.min.x >= static_cast<float>(r.x) - kSlack && box.min.y >= static_cast<float>(r.y) - kSlack &&
+           box.max.x <= static_cast<float>(r.x + r.z) + kSlack && box.max.y <= static_cast<float>(r.y + r.w) + kSlack;
+}
+
+// Every pair of boxes apart (a plot's own texts may lie on its frame), each
+// in its area.
+void expectLaidOut(const BuiltPicture& built, const std::string& where) {
+    const std::vector<OverlayBox>& boxes = built.boxes;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        EXPECT_TRUE(inside(boxes[i], areaRect(built, boxes[i].area)))
+            << where << ": \"" << boxes[i].what << "\" leaves its area";
+        for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+            const OverlayBox& a = boxes[i];
+            const OverlayBox& b = boxes[j];
+            const bool nested = a.group >= 0 && a.group == b.group && (a.container || b.container);
+            if (!nested) {
+                EXPECT_FALSE(overlaps(a, b)) << where << ": \"" << a.what << "\" overlaps \"" << b.what << "\"";
+            }
+        }
+    }
+}
+
+PictureOptions withPanel(const Size& size, const std::string& badge) {
+    PictureOptions options;
+    options.width = size.width;
+    options.height = size.height;
+    options.showPanel = true;
+    options.badge = badge;
+    return options;
+}
+
+TEST(Layout, NothingOverlapsOnAnySceneSizeOrScale) {
+    const std::vector<Shown> scenes = everyScene();
+    ASSERT_GE(scenes.size(), 20u);
+    const Size sizes[] = {{1280, 720}, {1024, 768}, {1440, 900}, {720, 1280}, {3840, 2160}};
+    for (const Size& size : sizes) {
+        for (double userScale : {0.75, 1.0, 1.5, 2.0, 2.5}) {
+            UiContext ui(uiScaleFor(size.width, size.height, 1.0, userScale));
+            for (const Shown& shown : scenes) {
+                Scene scene = shown.scene;
+                const PictureOptions options = withPanel(size, shown.badge);
+                const BuiltPicture built = buildPicture(ui, scene, options, stillControlPanel(ui));
+                expectLaidOut(built, shown.name + " at " + describe(size, userScale));
+            }
+        }
+    }
+}
+
+TEST(Layout, TheLabelsThatExplainTheLockFindRoom) {
+    auto scene = loadPreset(*findPreset("lock_xyz"));
+    ASSERT_TRUE(scene.ok()) << scene.error();
+    UiContext ui(uiScaleFor(1280, 720));
+    Scene shown = scene.value();
+    PictureOptions options;
+    options.showPanel = true;
+    const BuiltPicture built = buildPicture(ui, shown, options, stillControlPanel(ui));
+    int found = 0;
+    for (const OverlayBox& box : built.boxes) found += box.what == "GIMBAL LOCK" ? 1 : 0;
+    EXPECT_EQ(found, 1) << "the lock meter's status";
+}
+
+// The panel shows all it holds without scrolling, at every size and scale.
+TEST(Layout, ThePanelNeverScrolls) {
+    const std::vector<Shown> scenes = everyScene();
+    for (const Size& size : {Size{1280, 720}, Size{1024, 768}, Size{720, 1280}}) {
+        for (double userScale : {0.75, 1.0, 1.5, 2.5}) {
+            UiContext ui(uiScaleFor(size.width, size.height, 1.0, userScale));
+            for (const Shown& shown : scenes) {
+                Scene scene = shown.scene;
+                const PictureOptions options = withPanel(size, shown.badge);
+                // ImGui measures a window's content in one frame and its
+                // scroll range in the next.
+                buildPicture(ui, scene, options, stillControlPanel(ui));
+                buildPicture(ui, scene, options, stillControlPanel(ui));
+                const ImGuiWindow* panel = ImGui::FindWindowByName("##control panel");
+                ASSERT_NE(panel, nullptr);
+                EXPECT_LE(panel->ScrollMax.y, 0.5f) << shown.name << " at " << describe(size, userScale);
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace gimbal
