@@ -103,7 +103,7 @@ void LectureWindow::rebuildUi(float scale) {
     if (imguiBackend_) ImGui_ImplGlfw_Shutdown();
     imguiBackend_ = false;
     ui_.reset();
-    ui_ = std::make_unique<UiContext>(scale);
+    ui_ = std::make_unique<UiContext>(scale, options_.theme);
     ImGui::GetIO().ConfigInputTextCursorBlink = false;  // a blinking caret would keep an idle window drawing
     // Our own callbacks forward to the backend (install_callbacks = false),
     // so the order of the two is ours.

@@ -31,7 +31,7 @@ bool parseWindowSize(const std::string& text, int& width, int& height) {
 
 const char* usageText() {
     return "usage: gimbal-lab [SCENE.json | --tour [STEP]] [--model FILE.glb] [--fullscreen] [--ui-scale S]\n"
-           "                  [--window-size WxH] [--frames N] [--screenshot OUT.png]\n"
+           "                  [--theme dark|light] [--window-size WxH] [--frames N] [--screenshot OUT.png]\n"
            "                  [--bench-frames N] [--script FILE] [--dump-orientations OUT.json]\n"
            "  SCENE.json            a scene to open (docs/scene-format.md)\n"
            "  --tour [STEP]         start the lecture tour at STEP (from 1; default 1); in the tour\n"
@@ -39,6 +39,7 @@ const char* usageText() {
            "  --model FILE          a .glb or .gltf to show instead of the sword\n"
            "  --fullscreen          start fullscreen (F11 toggles)\n"
            "  --ui-scale S          text and panel size, 0.25 to 4, times the automatic scale\n"
+           "  --theme NAME          dark (default, for a darkened hall) or light (for a daylight room)\n"
            "  --window-size WxH     window size in screen pixels (default: from the monitor)\n"
            "  --frames N            draw N frames (after the script), then exit\n"
            "  --screenshot OUT.png  with --frames: save the last frame, panel included (default N: 2)\n"
@@ -60,7 +61,7 @@ Result<AppOptions> parseCommandLine(const std::vector<std::string>& args) {
             return true;
         };
         std::string v;
-        const bool takesValue = arg == "--model" || arg == "--ui-scale" || arg == "--window-size" ||
+        const bool takesValue = arg == "--model" || arg == "--ui-scale" || arg == "--theme" || arg == "--window-size" ||
                                 arg == "--frames" || arg == "--screenshot" || arg == "--bench-frames" ||
                                 arg == "--script" || arg == "--dump-orientations";
         if (takesValue && !value(v)) return Parsed::failure(arg + ": missing value");
@@ -87,6 +88,10 @@ Result<AppOptions> parseCommandLine(const std::vector<std::string>& args) {
         } else if (arg == "--ui-scale") {
             if (!parseScale(v, options.uiScale))
                 return Parsed::failure("--ui-scale: expected a number from 0.25 to 4, got \"" + v + "\"");
+        } else if (arg == "--theme") {
+            const auto theme = kThemeNames.parse(v);
+            if (!theme) return Parsed::failure("--theme: expected " + kThemeNames.orList() + ", got \"" + v + "\"");
+            options.theme = *theme;
         } else if (arg == "--window-size") {
             if (!parseWindowSize(v, options.windowWidth, options.windowHeight))
                 return Parsed::failure("--window-size: expected WxH from 200x200 to 16384x16384, got \"" + v + "\"");

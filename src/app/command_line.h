@@ -7,6 +7,8 @@
 // Parsing only, no window: the tests check every rule here directly.
 #pragma once
 
+#include "scene/frame.h"
+
 #include "core/result.h"
 
 #include <string>
@@ -28,6 +30,7 @@ struct AppOptions {
     std::string modelPath;
     bool fullscreen = false;
     float uiScale = 1.0f;  // multiplies the automatic scale (DPI and window size)
+    Theme theme = Theme::Dark;
     int windowWidth = 0;  // 0: chosen from the monitor
     int windowHeight = 0;
     int frames = 0;  // > 0: draw this many frames (after the script), then exit

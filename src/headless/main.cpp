@@ -60,6 +60,7 @@ struct Options {
     int bench = 0;
     std::string videoPath;
     AntiAliasing antiAliasing = AntiAliasing::Auto;
+    Theme theme = Theme::Dark;
     bool glInfo = false;
     bool help = false;
 };
@@ -67,6 +68,7 @@ struct Options {
 const char* kUsage =
     "usage: gimbal-render [SCENE.json] -o OUT.png [--size WxH] [--t T] [--ui] [--model FILE]\n"
     "                     [--frames N] [--video OUT.mp4|OUT.gif] [--bench N] [--aa auto|none|edges|fxaa|msaa]\n"
+    "                     [--theme dark|light]\n"
     "  -o OUT.png     output file; with --frames, a pattern with one %d (e.g. out_%03d.png)\n"
     "  --size WxH     image size, 16x16 to 8192x8192 (default 1280x720)\n"
     "  --t T          position on the scene's path, in [0, 1]\n"
@@ -77,6 +79,7 @@ const char* kUsage =
     "                 60 frames at 30 per second unless --frames N)\n"
     "  --bench N      render N frames without writing files; print timings as JSON\n"
     "  --aa MODE      anti-aliasing (auto: edge strips on software GL, 4x MSAA on hardware)\n"
+    "  --theme NAME   dark (default) or light, as gimbal-lab --theme\n"
     "  --gl-info      print the OpenGL vendor, renderer and version, then exit\n";
 
 // A failure anywhere ends the run in main, the one place that prints it and
@@ -168,6 +171,11 @@ Options parseArguments(int argc, char** argv) {
             const auto parsed = kAntiAliasingNames.parse(mode);
             if (!parsed) usageError("--aa: expected " + kAntiAliasingNames.orList() + ", got \"" + mode + "\"");
             options.antiAliasing = *parsed;
+        } else if (arg == "--theme") {
+            const std::string name = value(i, arg);
+            const auto parsed = kThemeNames.parse(name);
+            if (!parsed) usageError("--theme: expected " + kThemeNames.orList() + ", got \"" + name + "\"");
+            options.theme = *parsed;
         } else if (!arg.empty() && arg[0] == '-') {
             usageError("unknown option " + arg);
         } else if (options.scenePath.empty()) {
@@ -456,7 +464,7 @@ int render(const Options& options) {
     std::unique_ptr<Renderer> renderer = created.take();
     renderer->setBody(body, fit);
     // Text scales with the image, as in the window (picture/picture.h).
-    UiContext ui(uiScaleFor(options.width, options.height));
+    UiContext ui(uiScaleFor(options.width, options.height), options.theme);
     uploadFonts(*renderer, ui);
     PictureOptions picture;
     picture.width = options.width;

@@ -57,6 +57,7 @@ FrameOptions pictureFrameOptions(const Scene& scene, const PictureOptions& optio
     frameOptions.panelHeight = options.panelHeight;
     frameOptions.uiScale = ui.uiScale();
     frameOptions.showText = options.showText;
+    frameOptions.theme = ui.theme();
     frameOptions.captionHeight =
         options.showText ? captionBandHeight(captionLines(scene, options, ui), ui.uiScale()) : 0;
     if (options.showPanel && options.panelHeight == 0)

@@ -273,7 +273,13 @@ glm::vec4 axisColor(Axis axis) {
     return glm::vec4(1.0f);
 }
 
-glm::vec4 panelColor() { return {0.075f, 0.085f, 0.11f, 1.0f}; }
+glm::vec4 panelColor(Theme theme) {
+    return theme == Theme::Light ? glm::vec4(0.86f, 0.87f, 0.89f, 1.0f) : glm::vec4(0.075f, 0.085f, 0.11f, 1.0f);
+}
+
+glm::vec4 backgroundColor(Theme theme) {
+    return theme == Theme::Light ? glm::vec4(0.95f, 0.95f, 0.93f, 1.0f) : glm::vec4(0.105f, 0.122f, 0.160f, 1.0f);
+}
 
 glm::vec4 warningColor() { return {1.0f, 0.62f, 0.10f, 1.0f}; }
 
@@ -330,8 +336,9 @@ FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) 
         frame.title = cutText(scene.title, kMaxSceneTitleBytes);
         frame.caption = cutText(scene.caption, kMaxSceneCaptionBytes);
     }
-    frame.background = {0.105f, 0.122f, 0.160f, 1.0f};
-    frame.panelBackground = panelColor();
+    frame.theme = options.theme;
+    frame.background = backgroundColor(options.theme);
+    frame.panelBackground = panelColor(options.theme);
     const FrameLayout layout = layoutFrame(options);
     frame.euler.viewport = layout.euler;
     frame.quat.viewport = layout.quat;

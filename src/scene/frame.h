@@ -91,6 +91,12 @@ struct ViewDescription {
     bool showAxesGizmo = true;  // the small x, y, z axes (not on a flat lesson picture)
 };
 
+// The picture's colours: dark (a darkened hall, the default) or light (a
+// daylight room). The same layout; body text keeps at least 7:1 contrast
+// against what it stands on in both (tests/picture/test_contrast.cpp).
+enum class Theme { Dark, Light };
+inline constexpr NameTable<Theme, 2> kThemeNames{{{{Theme::Dark, "dark"}, {Theme::Light, "light"}}}};
+
 struct FrameOptions {
     int width = 1280;
     int height = 720;
@@ -105,6 +111,7 @@ struct FrameOptions {
     // (0: none). The picture measures the caption's lines to choose it; the
     // 3D views never reach into it, so a caption cannot cover a sword.
     int captionHeight = 0;
+    Theme theme = Theme::Dark;
 };
 
 // Where things go in a picture of a given size: it depends on the options
@@ -130,6 +137,7 @@ struct FrameDescription {
     glm::ivec4 captionBand{0};  // FrameLayout::caption
     std::string title;
     std::string caption;
+    Theme theme = Theme::Dark;
     glm::vec4 background{0.0f};
     glm::vec4 panelBackground{0.0f};  // the renderer clears frame.panel to this
     LessonDescription lesson;  // a tour step's lesson (scene/lesson_frame.h)
@@ -141,7 +149,9 @@ glm::vec4 warningColor();
 // The panel strip's background: the renderer clears the strip to it (a clear
 // costs far less than ImGui blending a window-sized rectangle on software
 // GL), so the panel windows are drawn without a background of their own.
-glm::vec4 panelColor();
+glm::vec4 panelColor(Theme theme = Theme::Dark);
+// Behind the views and the caption band.
+glm::vec4 backgroundColor(Theme theme = Theme::Dark);
 
 // How strongly a ring is tinted with the warning colour, 0..1, from the angle
 // between the outer and inner ring axes (0° at the lock): none beyond 30°,

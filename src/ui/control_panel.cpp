@@ -30,8 +30,6 @@ constexpr double kPathMax = 1.0;
 // The plot's x step is the box width over at least this many samples.
 constexpr std::size_t kPlotMinSlots = 24;
 
-const ImVec4 kLockText(1.0f, 0.45f, 0.30f, 1.0f);
-const ImVec4 kJumpText(1.0f, 0.86f, 0.30f, 1.0f);
 // α, β, γ in the history plot: three hues that differ for every viewer and
 // do not claim an axis (proper sequences use one axis letter twice).
 const ImU32 kPlotColors[3] = {IM_COL32(255, 196, 70, 255), IM_COL32(90, 220, 255, 255), IM_COL32(255, 110, 200, 255)};
@@ -76,6 +74,25 @@ void sliders(const Scene& scene, float s, const CommandSink& act) {
     }
 }
 
+// Two radio buttons on the rest of the row; where they do not fit, one
+// button that names the choice made and flips it. `chose(first)` is called
+// with the choice clicked.
+template <typename Chose>
+void twoChoices(const char* first, const char* second, bool firstChosen, const Chose& chose) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float radio = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x;
+    const float both =
+        2.0f * radio + ImGui::CalcTextSize(first).x + ImGui::CalcTextSize(second).x + 2.0f * style.ItemSpacing.x;
+    ImGui::SameLine();
+    if (both <= ImGui::GetContentRegionAvail().x) {
+        if (ImGui::RadioButton(first, firstChosen)) chose(true);
+        ImGui::SameLine();
+        if (ImGui::RadioButton(second, !firstChosen)) chose(false);
+    } else if (ImGui::Button(firstChosen ? first : second)) {
+        chose(!firstChosen);
+    }
+}
+
 void sequenceRow(const Scene& scene, float s, float labelWidth, const CommandSink& act) {
     rowLabel("Sequence", labelWidth);
     const EulerFrame frame = scene.sequence.frame();
@@ -95,23 +112,22 @@ void sequenceRow(const Scene& scene, float s, float labelWidth, const CommandSin
         }
         ImGui::EndCombo();
     }
-    for (const EulerFrame option : {EulerFrame::Intrinsic, EulerFrame::Extrinsic}) {
-        ImGui::SameLine();
-        const char* label = kEulerFrameNames.nameOf(option);
-        if (ImGui::RadioButton(label, frame == option) && frame != option)
-            act(cmd::SetSequence{
-                EulerSeq(scene.sequence.axis(0), scene.sequence.axis(1), scene.sequence.axis(2), option)});
-    }
+    const auto choose = [&](EulerFrame option) {
+        act(cmd::SetSequence{EulerSeq(scene.sequence.axis(0), scene.sequence.axis(1), scene.sequence.axis(2), option)});
+    };
+    twoChoices(kEulerFrameNames.nameOf(EulerFrame::Intrinsic), kEulerFrameNames.nameOf(EulerFrame::Extrinsic),
+               frame == EulerFrame::Intrinsic, [&](bool first) {
+                   const EulerFrame option = first ? EulerFrame::Intrinsic : EulerFrame::Extrinsic;
+                   if (option != frame) choose(option);
+               });
 }
 
 void quaternionAxesRow(const Scene& scene, float labelWidth, const CommandSink& act) {
     rowLabel("q turns", labelWidth);
-    if (ImGui::RadioButton("world axes", scene.sliderAxes == SliderAxes::World) &&
-        scene.sliderAxes != SliderAxes::World)
-        act(cmd::SetSliderAxes{SliderAxes::World});
-    ImGui::SameLine();
-    if (ImGui::RadioButton("body axes", scene.sliderAxes == SliderAxes::Body) && scene.sliderAxes != SliderAxes::Body)
-        act(cmd::SetSliderAxes{SliderAxes::Body});
+    twoChoices("world axes", "body axes", scene.sliderAxes == SliderAxes::World, [&](bool first) {
+        const SliderAxes axes = first ? SliderAxes::World : SliderAxes::Body;
+        if (axes != scene.sliderAxes) act(cmd::SetSliderAxes{axes});
+    });
 }
 
 void quaternionButtons(float labelWidth, const CommandSink& act) {
@@ -235,7 +251,7 @@ bool readouts(const Scene& scene, const FrameDescription& frame, const UiFonts& 
     const auto row = [](const char* label) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
-        ImGui::TextColored(kDimText, "%s", label);
+        ImGui::TextColored(ink().panelDim, "%s", label);
     };
     row("R");
     for (int v = 0; v < 2; ++v) {
@@ -251,7 +267,7 @@ bool readouts(const Scene& scene, const FrameDescription& frame, const UiFonts& 
         if (views[v]->isRotation)
             ImGui::Text("(%.3f, %.3f, %.3f, %.3f)", clean(q.w), clean(q.x), clean(q.y), clean(q.z));
         else
-            ImGui::TextColored(kLockText, "not a rotation: ‖RᵀR−I‖ %.3f", orthogonalityError(views[v]->matrix));
+            ImGui::TextColored(ink().lockText, "not a rotation: ‖RᵀR−I‖ %.3f", orthogonalityError(views[v]->matrix));
     }
     row("axis θ");
     for (int v = 0; v < 2; ++v) {
@@ -285,14 +301,14 @@ bool readouts(const Scene& scene, const FrameDescription& frame, const UiFonts& 
         }
         if (e.gimbalLock) {
             ImGui::SameLine();
-            ImGui::TextColored(kLockText, "lock");
+            ImGui::TextColored(ink().lockText, "lock");
         }
     }
     ImGui::PopFont();
     if (marks.jump) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(2);
-        ImGui::TextColored(kJumpText, "↯ jumped %.0f°, turned %.1f°", marks.jumpStepDeg, marks.jumpTurnDeg);
+        ImGui::TextColored(ink().jumpText, "↯ jumped %.0f°, turned %.1f°", marks.jumpStepDeg, marks.jumpTurnDeg);
     }
     ImGui::EndTable();
     return highlighted;
@@ -310,7 +326,7 @@ void historyPlot(const Scene& scene, const AngleHistory& history, const UiFonts&
         ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kPlotColors[i]), "— %s", kAngleNames[i]);
     }
     ImGui::SameLine();
-    ImGui::TextColored(kJumpText, "  | jump");
+    ImGui::TextColored(ink().jumpText, "  | jump");
 
     const ImVec2 topLeft = ImGui::GetCursorScreenPos();
     const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -329,7 +345,8 @@ void historyPlot(const Scene& scene, const AngleHistory& history, const UiFonts&
         list->AddLine(ImVec2(topLeft.x, yOf(grid)), ImVec2(bottomRight.x, yOf(grid)),
                       grid == 0.0 ? IM_COL32(255, 255, 255, 60) : IM_COL32(255, 255, 255, 28), 1.0f);
     ImGui::PushFont(fonts.mono);
-    ImGui::TextColored(kDimText, "±180° · %zu %s", history.size(), history.size() == 1 ? "movement" : "movements");
+    ImGui::TextColored(ink().panelDim, "±180° · %zu %s", history.size(),
+                       history.size() == 1 ? "movement" : "movements");
     ImGui::PopFont();
 
     const std::size_t n = history.size();
@@ -390,7 +407,7 @@ bool compactReadouts(const Scene& scene, const FrameDescription& frame, const Ui
         for (int v = 0; v < 2; ++v) {
             const RotationForms& f = *views[v];
             if (!f.isRotation) {
-                ImGui::TextColored(kLockText, "%s not a rotation: ‖RᵀR−I‖ %s", sides[v],
+                ImGui::TextColored(ink().lockText, "%s not a rotation: ‖RᵀR−I‖ %s", sides[v],
                                    formatNumber(orthogonalityError(f.matrix)).c_str());
                 continue;
             }
@@ -414,7 +431,7 @@ bool compactReadouts(const Scene& scene, const FrameDescription& frame, const Ui
             ImGui::TextUnformatted(line);
             if (form == 1 && f.euler.gimbalLock) {
                 ImGui::SameLine();
-                ImGui::TextColored(kLockText, "lock");
+                ImGui::TextColored(ink().lockText, "lock");
             }
         }
     }
@@ -435,8 +452,9 @@ void sideTabs(bool following, PanelState& state) {
     for (const auto& entry : tabs) {
         if (entry.tab != SideTab::Scene) ImGui::SameLine();
         const bool chosen = state.sideTab == entry.tab;
-        ImGui::PushStyleColor(ImGuiCol_Button, chosen ? style.Colors[ImGuiCol_TabActive] : style.Colors[ImGuiCol_Tab]);
-        ImGui::PushStyleColor(ImGuiCol_Text, chosen ? style.Colors[ImGuiCol_Text] : kDimText);
+        // The others plain, on the panel's own background.
+        ImGui::PushStyleColor(ImGuiCol_Button, chosen ? ink().tabChosen : ImVec4(0.0f, 0.0f, 0.0f, 0.0f));
+        ImGui::PushStyleColor(ImGuiCol_Text, chosen ? style.Colors[ImGuiCol_Text] : ink().panelDim);
         if (ImGui::Button(entry.name)) state.sideTab = entry.tab;
         ImGui::PopStyleColor(2);
     }
@@ -556,12 +574,12 @@ void helpOverlay(const PanelState& state, const PanelInputs& in, PanelDrawn& dra
     ImGui::TextUnformatted("Keys and mouse");
     ImGui::PopFont();
     ImGui::SameLine();
-    ImGui::TextColored(kDimText, "   F1, ? or Esc closes this");
+    ImGui::TextColored(ink().panelDim, "   F1, ? or Esc closes this");
     ImGui::Separator();
     if (ImGui::BeginTable("##shortcuts", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
         for (const Shortcut& shortcut : shortcuts()) {
             ImGui::TableNextColumn();
-            ImGui::TextColored(kJumpText, "%s", shortcut.keys);
+            ImGui::TextColored(ink().jumpText, "%s", shortcut.keys);
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(shortcut.action);
         }

@@ -9,12 +9,22 @@
 namespace gimbal {
 namespace draw {
 
-void text(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s, float wrap) {
-    canvas.list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), kOverlayShadow, s.c_str(), nullptr, wrap);
+void text(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s, float wrap,
+          bool body) {
+    canvas.list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), ink().shadow, s.c_str(), nullptr, wrap);
     canvas.list->AddText(font, size, at, color, s.c_str(), nullptr, wrap);
     if (canvas.boxes == nullptr) return;
     const ImVec2 extent = textSize(font, size, s, wrap);
-    canvas.boxes->push_back({at, ImVec2(at.x + extent.x, at.y + extent.y), s, canvas.area, canvas.group, false});
+    canvas.boxes->push_back({at, ImVec2(at.x + extent.x, at.y + extent.y), s, canvas.area, canvas.group, false, body});
+}
+
+void plated(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s) {
+    const ImVec2 extent = textSize(font, size, s);
+    // Within half the gap between lines, so two plates never touch.
+    const float pad = 0.12f * size;
+    canvas.list->AddRectFilled(ImVec2(at.x - pad, at.y), ImVec2(at.x + extent.x + pad, at.y + extent.y), ink().plate,
+                               0.2f * size);
+    text(canvas, font, size, at, color, s, 0.0f, true);
 }
 
 void mark(Canvas& canvas, ImVec2 min, ImVec2 max, const std::string& what, bool container) {

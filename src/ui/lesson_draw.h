@@ -27,12 +27,10 @@ struct OverlayBox {
     // boxes of the same `group` may lie inside it. -1: no group.
     int group = -1;
     bool container = false;
+    bool body = false;  // body text, in the ink's text colours on a plate or box (7:1 at least)
 };
 
 namespace draw {
-
-// The boxes behind a lesson's matrix and plots.
-inline constexpr ImU32 kLessonBox = IM_COL32(10, 12, 18, 150);
 
 // A draw list and the record of what was drawn on it.
 struct Canvas {
@@ -43,8 +41,13 @@ struct Canvas {
 };
 
 // Text with a one-pixel drop shadow, readable over the views; its box is
-// recorded. `wrap` > 0 wraps at that width.
-void text(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s, float wrap = 0.0f);
+// recorded. `wrap` > 0 wraps at that width. `body`: it is body text and
+// stands on a box of the ink's (see plated).
+void text(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s, float wrap = 0.0f,
+          bool body = false);
+// Body text on a plate of the ink's box colour a little larger than the
+// text, so it keeps its contrast over whatever the 3D picture has there.
+void plated(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s);
 // Records a box that is not text (a plot's frame, a meter's bar).
 void mark(Canvas& canvas, ImVec2 min, ImVec2 max, const std::string& what, bool container = false);
 ImVec2 textSize(ImFont* font, float size, const std::string& s, float wrap = 0.0f);

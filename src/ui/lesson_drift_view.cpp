@@ -21,7 +21,6 @@ namespace gimbal {
 namespace {
 
 using draw::Canvas;
-using draw::kLessonBox;
 using draw::text;
 using draw::textSize;
 
@@ -48,13 +47,13 @@ void drawDrift(const FrameDescription& frame, const UiFonts& fonts, float s, con
     if (boxMax.y - boxMin.y < 5.0f * small || boxMax.x - boxMin.x < 120.0f * s) return;
     Canvas canvas = space.canvas(OverlayArea::EulerView, space.firstGroup);
     ImDrawList* list = canvas.list;
-    list->AddRectFilled(boxMin, boxMax, kLessonBox, 5.0f * s);
+    list->AddRectFilled(boxMin, boxMax, ink().box, 5.0f * s);
     draw::mark(canvas, boxMin, boxMax, "drift plot", true);
 
     const float pad = 8.0f * s;
     const float innerWidth = boxMax.x - boxMin.x - 2.0f * pad;
     const std::string title = textSize(fonts.body, small, kTitle).x <= innerWidth ? kTitle : kShortTitle;
-    text(canvas, fonts.body, small, ImVec2(boxMin.x + pad, boxMin.y + 4.0f * s), kOverlayText, title);
+    text(canvas, fonts.body, small, ImVec2(boxMin.x + pad, boxMin.y + 4.0f * s), ink().text, title);
     // The legend under the title, its entries flowing onto a second line
     // when the box is narrow.
     float x = boxMin.x + pad;
@@ -71,7 +70,7 @@ void drawDrift(const FrameDescription& frame, const UiFonts& fonts, float s, con
         }
         list->AddLine(ImVec2(x, legendY + 0.55f * small), ImVec2(x + 14.0f * s, legendY + 0.55f * small), entry.color,
                       3.0f * s);
-        text(canvas, fonts.body, small, ImVec2(x + 18.0f * s, legendY), kOverlayDimText, entry.name);
+        text(canvas, fonts.body, small, ImVec2(x + 18.0f * s, legendY), ink().dimText, entry.name);
         x += width + 12.0f * s;
     }
 
@@ -103,12 +102,11 @@ void drawDrift(const FrameDescription& frame, const UiFonts& fonts, float s, con
     for (int d = 0; d <= decades; d += every) {
         const double decade = bottomDecade + d;
         const float y = yOf(std::pow(10.0, decade));
-        list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), kOverlayGrid, 1.0f);
+        list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), ink().grid, 1.0f);
         char label[16];
         std::snprintf(label, sizeof label, "1e%d", static_cast<int>(decade));
         const ImVec2 size = textSize(fonts.mono, small, label);
-        text(canvas, fonts.mono, small, ImVec2(plotMin.x - size.x - 4.0f * s, y - 0.5f * size.y), kOverlayDimText,
-             label);
+        text(canvas, fonts.mono, small, ImVec2(plotMin.x - size.x - 4.0f * s, y - 0.5f * size.y), ink().dimText, label);
     }
     list->AddLine(ImVec2(plotMin.x, plotMax.y), ImVec2(plotMax.x, plotMax.y), IM_COL32(255, 255, 255, 60), 1.0f);
     // Step labels at 1, 10, 100, … and the last step, where they do not collide.
@@ -120,14 +118,14 @@ void drawDrift(const FrameDescription& frame, const UiFonts& fonts, float s, con
         char label[16];
         std::snprintf(label, sizeof label, "%d", step);
         const float at = xOf(step);
-        list->AddLine(ImVec2(at, plotMin.y), ImVec2(at, plotMax.y), kOverlayGrid, 1.0f);
+        list->AddLine(ImVec2(at, plotMin.y), ImVec2(at, plotMax.y), ink().grid, 1.0f);
         const float width = textSize(fonts.mono, small, label).x;
         if (at - 0.5f * width < labelsEnd + 6.0f * s || at + 0.5f * width > lastLabelX - 6.0f * s) continue;
         text(canvas, fonts.mono, small, ImVec2(std::max(at - 0.5f * width, plotMin.x), plotMax.y + 2.0f * s),
-             kOverlayDimText, label);
+             ink().dimText, label);
         labelsEnd = at + 0.5f * width;
     }
-    text(canvas, fonts.mono, small, ImVec2(lastLabelX, plotMax.y + 2.0f * s), kOverlayDimText, stepsLabel);
+    text(canvas, fonts.mono, small, ImVec2(lastLabelX, plotMax.y + 2.0f * s), ink().dimText, stepsLabel);
 
     const auto curve = [&](double DriftSample::*field, ImU32 color) {
         ImVec2 previous(xOf(lesson.samples.front().step), yOf(lesson.samples.front().*field));

@@ -24,7 +24,6 @@ namespace {
 
 using draw::arrow;
 using draw::Canvas;
-using draw::kLessonBox;
 using draw::niceStep;
 using draw::text;
 using draw::textSize;
@@ -126,22 +125,22 @@ void drawMatrix(Canvas& canvas, const UiFonts& fonts, float s, ImVec2 at, const 
     const ImVec2 boxMin(at.x - pad, at.y - pad);
     const ImVec2 boxMax(at.x + extent.box.x + pad, at.y + extent.box.y + pad);
     ImDrawList* list = canvas.list;
-    list->AddRectFilled(boxMin, boxMax, kLessonBox, 5.0f * s);
+    list->AddRectFilled(boxMin, boxMax, ink().box, 5.0f * s);
     draw::mark(canvas, boxMin, boxMax, "matrix", true);
-    text(canvas, fonts.body, size, ImVec2(at.x, at.y + 0.5f * lineHeight), kOverlayText, kMatrixLabel);
+    text(canvas, fonts.body, size, ImVec2(at.x, at.y + 0.5f * lineHeight), ink().text, kMatrixLabel);
     const float x0 = at.x + labelSize.x + 8.0f * s;
     const float x1 = at.x + extent.box.x - 2.0f * s;
     // Brackets as lines, so they span both rows.
     for (float x : {x0, x1}) {
         const float hook = x == x0 ? 4.0f * s : -4.0f * s;
-        list->AddLine(ImVec2(x, at.y), ImVec2(x, at.y + 2.0f * lineHeight), kOverlayText, 1.5f * s);
-        list->AddLine(ImVec2(x, at.y), ImVec2(x + hook, at.y), kOverlayText, 1.5f * s);
-        list->AddLine(ImVec2(x, at.y + 2.0f * lineHeight), ImVec2(x + hook, at.y + 2.0f * lineHeight), kOverlayText,
+        list->AddLine(ImVec2(x, at.y), ImVec2(x, at.y + 2.0f * lineHeight), ink().text, 1.5f * s);
+        list->AddLine(ImVec2(x, at.y), ImVec2(x + hook, at.y), ink().text, 1.5f * s);
+        list->AddLine(ImVec2(x, at.y + 2.0f * lineHeight), ImVec2(x + hook, at.y + 2.0f * lineHeight), ink().text,
                       1.5f * s);
     }
     for (int r = 0; r < 2; ++r)
         text(canvas, fonts.mono, size, ImVec2(x0 + 8.0f * s, at.y + static_cast<float>(r) * lineHeight + 1.0f * s),
-             kOverlayText, rows[r]);
+             ink().text, rows[r]);
 }
 
 void drawRotation2D(const FrameDescription& frame, const UiFonts& fonts, float s, const LessonSpace& space) {
@@ -157,10 +156,10 @@ void drawRotation2D(const FrameDescription& frame, const UiFonts& fonts, float s
     const double step = niceStep(plane.extent, 4);
     for (double g = step; g < plane.extent; g += step) {
         const float d = static_cast<float>(g * plane.pixelsPerUnit);
-        list->AddLine(ImVec2(c.x - r, c.y - d), ImVec2(c.x + r, c.y - d), kOverlayGrid, 1.0f);
-        list->AddLine(ImVec2(c.x - r, c.y + d), ImVec2(c.x + r, c.y + d), kOverlayGrid, 1.0f);
-        list->AddLine(ImVec2(c.x - d, c.y - r), ImVec2(c.x - d, c.y + r), kOverlayGrid, 1.0f);
-        list->AddLine(ImVec2(c.x + d, c.y - r), ImVec2(c.x + d, c.y + r), kOverlayGrid, 1.0f);
+        list->AddLine(ImVec2(c.x - r, c.y - d), ImVec2(c.x + r, c.y - d), ink().grid, 1.0f);
+        list->AddLine(ImVec2(c.x - r, c.y + d), ImVec2(c.x + r, c.y + d), ink().grid, 1.0f);
+        list->AddLine(ImVec2(c.x - d, c.y - r), ImVec2(c.x - d, c.y + r), ink().grid, 1.0f);
+        list->AddLine(ImVec2(c.x + d, c.y - r), ImVec2(c.x + d, c.y + r), ink().grid, 1.0f);
     }
     const ImU32 xColor = imColor(axisColor(Axis::X));
     const ImU32 yColor = imColor(axisColor(Axis::Y));

@@ -19,7 +19,6 @@ namespace gimbal {
 
 namespace {
 
-const ImU32 kPlotBox = IM_COL32(10, 12, 18, 170);
 // Errors below the runs' tolerance are drawn on the floor of the scale.
 constexpr double kFloorRad = 1e-9;
 
@@ -36,7 +35,7 @@ void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, floa
     if (boxMax.y - boxMin.y < 5.0f * size) return;
     draw::Canvas canvas = space.canvas(OverlayArea::QuatView, space.firstGroup);
     ImDrawList* list = canvas.list;
-    list->AddRectFilled(boxMin, boxMax, kPlotBox, 4.0f * s);
+    list->AddRectFilled(boxMin, boxMax, ink().box, 4.0f * s);
     draw::mark(canvas, boxMin, boxMax, "optimiser plot", true);
 
     // The title, then which curve is which, in the colours of the tip paths,
@@ -52,7 +51,7 @@ void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, floa
         draw::text(canvas, fonts.body, size, at, color, text);
         at.x += width + 2.0f * size;
     };
-    words("error against iteration (log)", kOverlayText);
+    words("error against iteration (log)", ink().text);
     words("— Euler angles", imColor(eulerTrailColor()));
     words("— on the rotation", imColor(rightTrailColor()));
     const float left = boxMin.x + pad + draw::textSize(fonts.mono, size, "1e-9").x + pad;
@@ -79,9 +78,9 @@ void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, floa
         std::max(3.0, static_cast<double>(std::ceil((size + draw::gap(s)) / std::max(perDecade, 1.0f))));
     for (double decade = floorLog; decade <= topLog; decade += every) {
         const float y = yOf(std::pow(10.0, decade));
-        list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), kOverlayGrid, 1.0f);
+        list->AddLine(ImVec2(plotMin.x, y), ImVec2(plotMax.x, y), ink().grid, 1.0f);
         std::snprintf(label, sizeof label, "1e%.0f", decade);
-        draw::text(canvas, fonts.mono, size, ImVec2(boxMin.x + pad, y - 0.5f * size), kOverlayDimText, label);
+        draw::text(canvas, fonts.mono, size, ImVec2(boxMin.x + pad, y - 0.5f * size), ink().dimText, label);
     }
     const auto curve = [&](const std::vector<double>& errors, const glm::vec4& color) {
         for (std::size_t k = 1; k < errors.size(); ++k)
@@ -98,7 +97,7 @@ void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, floa
     std::snprintf(footer, sizeof footer, "Euler %zu, rotation %zu iterations (of %.0f)",
                   lesson.eulerErrorRad.size() - 1, lesson.tangentErrorRad.size() - 1, iterations);
     if (draw::textSize(fonts.mono, size, footer).x <= boxMax.x - pad - plotMin.x)
-        draw::text(canvas, fonts.mono, size, ImVec2(plotMin.x, plotMax.y + pad), kOverlayDimText, footer);
+        draw::text(canvas, fonts.mono, size, ImVec2(plotMin.x, plotMax.y + pad), ink().dimText, footer);
 }
 
 void drawOptimiserControls(const Scene& scene, float labelWidth, const CommandSink& act) {

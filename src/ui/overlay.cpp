@@ -86,6 +86,13 @@ bool project(const ViewDescription& view, const glm::vec3& world, ImVec2& out) {
     return true;
 }
 
+// A mark's colour (a label, a gizmo letter) as text on the picture's
+// ground: the same hue, darker on the light theme's pale ground.
+ImU32 markInk(const glm::vec4& color) {
+    const bool light = UiContext::current() != nullptr && UiContext::current()->theme() == Theme::Light;
+    return imColor(light ? glm::vec4(glm::vec3(color) * 0.62f, color.a) : color);
+}
+
 // The fonts' sizes at the frame's scale.
 struct Sizes {
     float s = 1.0f;
@@ -113,7 +120,7 @@ float drawBadge(ViewPlace& place, const UiFonts& fonts, const Sizes& z, const st
                   ImVec2(right, place.area.min.y + margin(z.s) + extent.y + 0.5f * pad)};
     if (!inside(box, place.area)) return right;
     place.canvas.list->AddRectFilled(box.min, box.max, IM_COL32(40, 70, 120, 220), 5.0f * z.s);
-    draw::text(place.canvas, fonts.heading, z.heading, ImVec2(box.min.x + pad, box.min.y + 0.5f * pad), kOverlayText,
+    draw::text(place.canvas, fonts.heading, z.heading, ImVec2(box.min.x + pad, box.min.y + 0.5f * pad), ink().text,
                badge);
     place.taken.add(box);
     return box.min.x - gap(z.s);
@@ -130,7 +137,7 @@ void drawTextBlock(ViewPlace& place, const UiFonts& fonts, const Sizes& z, float
         return x + textSize(fonts.heading, z.heading, s).x <= headingRight;
     });
     if (!heading.empty()) {
-        draw::text(place.canvas, fonts.heading, z.heading, ImVec2(x, y), kOverlayText, heading);
+        draw::plated(place.canvas, fonts.heading, z.heading, ImVec2(x, y), ink().text, heading);
         const ImVec2 extent = textSize(fonts.heading, z.heading, heading);
         place.taken.add({ImVec2(x, y), ImVec2(x + extent.x, y + extent.y)});
     }
@@ -142,7 +149,7 @@ void drawTextBlock(ViewPlace& place, const UiFonts& fonts, const Sizes& z, float
         const ImVec2 extent = textSize(fonts.mono, z.body, readout);
         const Box box{ImVec2(x, top), ImVec2(x + extent.x, top + extent.y)};
         if (box.max.x > right || box.max.y > bottom || !place.taken.free(box, gap(z.s))) continue;
-        draw::text(place.canvas, fonts.mono, z.body, box.min, kOverlayDimText, readout);
+        draw::plated(place.canvas, fonts.mono, z.body, box.min, ink().dimText, readout);
         place.taken.add(box);
     }
     place.textBottom = draw::textBlockBottom(view.viewport, static_cast<int>(view.readout.size()), z.s);
@@ -177,18 +184,18 @@ void drawLockMeter(ViewPlace& place, const UiFonts& fonts, const Sizes& z) {
         const float fill = static_cast<float>(std::clamp(1.0 - view.lockDistanceDeg / 90.0, 0.0, 1.0));
         const float warning = lockWarningWeight(view.lockDistanceDeg);
         const glm::vec4 calm(0.35f, 0.75f, 0.70f, 1.0f);
-        const glm::vec4 locked(0.95f, 0.22f, 0.18f, 1.0f);
+        const glm::vec4 locked(0.95f, 0.22f, 0.18f, 1.0f);  // the bar; the status is text, in the ink's lock colour
         const glm::vec4 color = view.atLock ? locked : calm + (warningColor() - calm) * warning;
         Canvas& canvas = place.canvas;
-        draw::text(canvas, fonts.body, z.body, at, kOverlayDimText, kMeterLabel);
+        draw::plated(canvas, fonts.body, z.body, at, ink().dimText, kMeterLabel);
         const ImVec2 bar(at.x, at.y + z.body + gap(z.s));
         const float barWidth = 190.0f * z.s;
         canvas.list->AddRectFilled(bar, ImVec2(bar.x + barWidth, bar.y + barHeight), IM_COL32(255, 255, 255, 40),
                                    3.0f * z.s);
         canvas.list->AddRectFilled(bar, ImVec2(bar.x + barWidth * fill, bar.y + barHeight), imColor(color), 3.0f * z.s);
         draw::mark(canvas, bar, ImVec2(bar.x + barWidth, bar.y + barHeight), "lock meter bar");
-        draw::text(canvas, fonts.body, z.body, ImVec2(at.x, bar.y + barHeight + gap(z.s)),
-                   view.atLock ? imColor(locked) : kOverlayText, status);
+        draw::plated(canvas, fonts.body, z.body, ImVec2(at.x, bar.y + barHeight + gap(z.s)),
+                     view.atLock ? ImGui::ColorConvertFloat4ToU32(ink().lockText) : ink().text, status);
         place.taken.add(box);
         return;
     }
@@ -218,7 +225,7 @@ void drawAxesGizmo(ViewPlace& place, const UiFonts& fonts, const Sizes& z, int g
     for (int axis : order) {
         const glm::vec3 d = rotation * glm::vec3(axis == 0, axis == 1, axis == 2);
         const ImVec2 tip(origin.x + d.x * length, origin.y - d.y * length);
-        const ImU32 color = imColor(axisColor(static_cast<Axis>(axis)));
+        const ImU32 color = markInk(axisColor(static_cast<Axis>(axis)));
         canvas.list->AddLine(origin, tip, color, 3.0f * z.s);
         const ImVec2 extent = textSize(fonts.body, z.body, names[axis]);
         // The letter just beyond the tip, inside the gizmo's box.
@@ -253,7 +260,7 @@ void drawLabels(ViewPlace& place, const UiFonts& fonts, const Sizes& z) {
                                            : point.y - 0.5f * extent.y;
                 const Box box{ImVec2(x, y), ImVec2(x + extent.x, y + extent.y)};
                 if (!inside(box, inner) || !place.taken.free(box, gap(z.s))) continue;
-                draw::text(place.canvas, fonts.body, z.body, box.min, imColor(label.color), label.text);
+                draw::text(place.canvas, fonts.body, z.body, box.min, markInk(label.color), label.text);
                 place.taken.add(box);
                 placed = true;
                 break;
@@ -269,13 +276,13 @@ void drawCaption(Canvas canvas, const FrameDescription& frame, const UiFonts& fo
     const glm::ivec4 band = frame.captionBand;
     if (band.z <= 0 || band.w <= 0) return;
     std::string line = captionText(frame.title, frame.caption);
-    ImU32 color = kOverlayText;
+    ImU32 color = ink().text;
     if (line.empty() && !frame.euler.lockSentence.empty()) {
         line = frame.euler.lockSentence;
-        color = imColor(frame.euler.atLock ? glm::vec4(1.0f, 0.55f, 0.35f, 1.0f) : warningColor());
+        color = ImGui::ColorConvertFloat4ToU32(ink().lockText);
     } else if (line.empty()) {
         line = frame.euler.lockHint;
-        color = kOverlayDimText;
+        color = ink().dimText;
     }
     if (line.empty()) return;
     const float pad = 6.0f * z.s;
@@ -289,8 +296,8 @@ void drawCaption(Canvas canvas, const FrameDescription& frame, const UiFonts& fo
                     static_cast<float>(band.y) + 0.5f * (static_cast<float>(band.w) - extent.y));
     canvas.area = OverlayArea::Caption;
     canvas.list->AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + extent.x + pad, at.y + extent.y + pad),
-                               IM_COL32(10, 12, 18, 170), 5.0f * z.s);
-    draw::text(canvas, fonts.body, z.body, at, color, line, wrap);
+                               ink().box, 5.0f * z.s);
+    draw::text(canvas, fonts.body, z.body, at, color, line, wrap, true);
 }
 
 }  // namespace

@@ -63,7 +63,7 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
     const std::shared_ptr<const PathMeasures> measures = pathMeasures(scene);
     const PathMeasures& m = *measures;
     const char* right = interpolationLabel(scene.path.interpolation);
-    ImGui::TextColored(kDimText, "angular speed");
+    ImGui::TextColored(ink().panelDim, "angular speed");
     ImGui::SameLine();
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(eulerTrailColor())), " — Euler-LERP");
     ImGui::SameLine();
@@ -103,7 +103,7 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
     // The scale in the plot's corner; the line across is the geodesic's speed.
     char scale[48];
     std::snprintf(scale, sizeof scale, "%.0f°/t", top);
-    list->AddText(ImVec2(topLeft.x + 4.0f * s, topLeft.y + 2.0f * s), ImGui::GetColorU32(kDimText), scale);
+    list->AddText(ImVec2(topLeft.x + 4.0f * s, topLeft.y + 2.0f * s), ImGui::GetColorU32(ink().panelDim), scale);
     ImGui::PushFont(fonts.mono);
     ImGui::Text("turned %.1f° and %.1f°; geodesic %.1f°", m.totals.eulerTravelledDeg, m.totals.rightTravelledDeg,
                 m.totals.geodesicDeg);

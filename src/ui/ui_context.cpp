@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "scene/frame.h"
+#include "ui/im_color.h"
 
 #include <cassert>
 #include <cstdlib>
@@ -56,9 +57,59 @@ void* allocateOrThrow(std::size_t bytes, void*) {
 
 void release(void* memory, void*) { std::free(memory); }
 
+const UiContext* currentContext = nullptr;
+
+// ImGui's style in the picture's colours, with every text colour at 7:1 or
+// more against what it is drawn on (buttons, frames, the chosen tab).
+void applyTheme(Theme theme) {
+    ImGuiStyle& style = ImGui::GetStyle();
+    const glm::vec4 panel = panelColor(theme);
+    if (theme == Theme::Light) {
+        ImGui::StyleColorsLight();
+        style.Colors[ImGuiCol_FrameBg] = ImVec4(1.0f, 1.0f, 1.0f, 1.0f);
+        style.Colors[ImGuiCol_Button] = ImVec4(0.74f, 0.81f, 0.92f, 1.0f);
+        style.Colors[ImGuiCol_ButtonHovered] = ImVec4(0.66f, 0.76f, 0.92f, 1.0f);
+        style.Colors[ImGuiCol_ButtonActive] = ImVec4(0.58f, 0.70f, 0.90f, 1.0f);
+        style.Colors[ImGuiCol_SliderGrab] = ImVec4(0.55f, 0.68f, 0.90f, 1.0f);
+        style.Colors[ImGuiCol_SliderGrabActive] = ImVec4(0.45f, 0.60f, 0.88f, 1.0f);
+        style.Colors[ImGuiCol_TextDisabled] = ImVec4(0.33f, 0.35f, 0.39f, 1.0f);  // a field's hint
+    } else {
+        ImGui::StyleColorsDark();
+        style.Colors[ImGuiCol_FrameBg] = ImVec4(0.10f, 0.15f, 0.24f, 1.0f);
+        style.Colors[ImGuiCol_TextDisabled] = ImVec4(0.72f, 0.74f, 0.78f, 1.0f);  // a field's hint
+        style.Colors[ImGuiCol_FrameBgHovered] = ImVec4(0.15f, 0.24f, 0.38f, 1.0f);
+        style.Colors[ImGuiCol_FrameBgActive] = ImVec4(0.17f, 0.27f, 0.42f, 1.0f);
+        style.Colors[ImGuiCol_Button] = ImVec4(0.14f, 0.27f, 0.45f, 1.0f);
+        style.Colors[ImGuiCol_ButtonHovered] = ImVec4(0.17f, 0.32f, 0.53f, 1.0f);
+        style.Colors[ImGuiCol_ButtonActive] = ImVec4(0.19f, 0.35f, 0.58f, 1.0f);
+        style.Colors[ImGuiCol_SliderGrab] = ImVec4(0.11f, 0.28f, 0.56f, 1.0f);
+        style.Colors[ImGuiCol_SliderGrabActive] = ImVec4(0.20f, 0.45f, 0.82f, 1.0f);
+        style.Colors[ImGuiCol_CheckMark] = ImVec4(0.45f, 0.70f, 1.0f, 1.0f);
+    }
+    style.Colors[ImGuiCol_WindowBg] = ImVec4(panel.r, panel.g, panel.b, 0.96f);
+}
+
 }  // namespace
 
-UiContext::UiContext(float uiScale) : uiScale_(uiScale) {
+const Ink& inkFor(Theme theme) {
+    static const Ink dark{
+        IM_COL32(232, 236, 242, 255),      IM_COL32(176, 184, 198, 255),     IM_COL32(0, 0, 0, 160),
+        IM_COL32(255, 255, 255, 26),       IM_COL32(10, 12, 18, 170),        IM_COL32(16, 19, 26, 235),
+        ImVec4(0.69f, 0.72f, 0.78f, 1.0f), ImVec4(1.0f, 0.64f, 0.52f, 1.0f), ImVec4(1.0f, 0.86f, 0.30f, 1.0f),
+        ImVec4(0.13f, 0.25f, 0.43f, 1.0f)};
+    static const Ink light{IM_COL32(14, 16, 22, 255),         IM_COL32(46, 50, 60, 255),
+                           IM_COL32(255, 255, 255, 170),      IM_COL32(0, 0, 0, 30),
+                           IM_COL32(255, 255, 255, 200),      IM_COL32(250, 250, 247, 235),
+                           ImVec4(0.18f, 0.19f, 0.22f, 1.0f), ImVec4(0.55f, 0.08f, 0.02f, 1.0f),
+                           ImVec4(0.40f, 0.26f, 0.0f, 1.0f),  ImVec4(0.62f, 0.74f, 0.93f, 1.0f)};
+    return theme == Theme::Light ? light : dark;
+}
+
+const Ink& ink() { return inkFor(UiContext::current() != nullptr ? UiContext::current()->theme() : Theme::Dark); }
+
+const UiContext* UiContext::current() { return currentContext; }
+
+UiContext::UiContext(float uiScale, Theme theme) : uiScale_(uiScale), theme_(theme) {
     IMGUI_CHECKVERSION();
     ImGui::SetAllocatorFunctions(allocateOrThrow, release, nullptr);
     ImGui::CreateContext();
@@ -78,17 +129,19 @@ UiContext::UiContext(float uiScale) : uiScale_(uiScale) {
     io.FontDefault = fonts_.body;
     io.Fonts->Build();
 
-    ImGui::StyleColorsDark();
+    applyTheme(theme);
     ImGuiStyle& style = ImGui::GetStyle();
     style.WindowRounding = 6.0f;
     style.FrameRounding = 4.0f;
     style.WindowBorderSize = 0.0f;
-    const glm::vec4 panel = panelColor();
-    style.Colors[ImGuiCol_WindowBg] = ImVec4(panel.r, panel.g, panel.b, 0.96f);
     style.ScaleAllSizes(uiScale);
+    currentContext = this;
 }
 
-UiContext::~UiContext() { ImGui::DestroyContext(); }
+UiContext::~UiContext() {
+    ImGui::DestroyContext();
+    if (currentContext == this) currentContext = nullptr;
+}
 
 void UiContext::fontAtlas(unsigned char** pixels, int* width, int* height) const {
     ImGui::GetIO().Fonts->GetTexDataAsRGBA32(pixels, width, height);

@@ -8,6 +8,8 @@
 // readouts use. No GL here: the renderer uploads fontAtlas().
 #pragma once
 
+#include "scene/frame.h"
+
 struct ImFont;
 
 namespace gimbal {
@@ -30,18 +32,22 @@ struct UiFonts {
 
 class UiContext {
 public:
-    explicit UiContext(float uiScale);
+    explicit UiContext(float uiScale, Theme theme = Theme::Dark);
     ~UiContext();
     UiContext(const UiContext&) = delete;
     UiContext& operator=(const UiContext&) = delete;
 
     float uiScale() const { return uiScale_; }
+    Theme theme() const { return theme_; }
+    // The context alive now; null when there is none.
+    static const UiContext* current();
     const UiFonts& fonts() const { return fonts_; }
     // RGBA8 pixels of the font atlas, owned by ImGui.
     void fontAtlas(unsigned char** pixels, int* width, int* height) const;
 
 private:
     float uiScale_ = 1.0f;
+    Theme theme_ = Theme::Dark;
     UiFonts fonts_;
 };
 

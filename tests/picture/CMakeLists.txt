@@ -14,3 +14,10 @@ add_executable(gimbal_layout_tests test_layout.cpp)
 target_link_libraries(gimbal_layout_tests PRIVATE gimbal_picture gimbal_app_lib GTest::gtest_main)
 gimbal_warnings(gimbal_layout_tests)
 gimbal_gtests(gimbal_layout_tests PREFIX "layout.")
+
+# Body text at 7:1 or more in both themes, on rendered pixels (OSMesa).
+add_executable(gimbal_contrast_tests test_contrast.cpp)
+target_link_libraries(gimbal_contrast_tests PRIVATE gimbal_picture gimbal_app_lib gimbal_headless_context gimbal_assets
+                                                    GTest::gtest_main)
+gimbal_warnings(gimbal_contrast_tests)
+gimbal_gtests(gimbal_contrast_tests PREFIX "contrast." PROPERTIES LABELS render)
