@@ -7,6 +7,7 @@ add_library(gimbal_scene STATIC
   lesson_frame.cpp
   lesson_rotation2d.cpp
   optimiser_frame.cpp
+  palette.cpp
   path.cpp
   scene_edit.cpp
   scene_json.cpp)

@@ -111,17 +111,59 @@ glm::vec3 ringNormal(int k, const LockAnalysis& lock) {
     }
 }
 
-void addRings(const LockAnalysis& lock, float warning, ViewDescription& view) {
+// Each ring's label ("1st X") lies in the ring's plane, on a line from the
+// pivot through a point of its rim, just outside the outer ring (so that a
+// ring's label never sits on a ring outside it when they share a plane). The
+// point is one of those every kRingLabelStepDeg round the rim: the one that
+// reaches farthest from the pivot on the screen (a ring seen edge-on is
+// labelled beside the gimbal, not over the sword), at least
+// kRingLabelPinClearanceDeg from its pins, and kRingLabelSeparation (in the
+// view's plane, sword lengths) from the labels placed before it, so the three
+// stay apart at the lock.
+constexpr float kRingLabelGap = 0.14f;
+constexpr int kRingLabelStepDeg = 15;
+constexpr int kRingLabelPinClearanceDeg = 30;
+constexpr float kRingLabelSeparation = 0.8f;
+// Label text is the ring's colour lightened this much towards white, so
+// that a dark ring colour still reads as text on the dark background.
+constexpr float kRingLabelLightening = 0.3f;
+
+glm::vec3 ringLabelPosition(const glm::vec3& axis, const glm::vec3& across, float radius, const glm::mat3& toCamera,
+                            const std::vector<glm::vec2>& taken) {
+    glm::vec3 best = across * radius;
+    float bestScore = -1e9f;
+    for (int deg = kRingLabelPinClearanceDeg; deg < 360; deg += kRingLabelStepDeg) {
+        const int fromPins = deg % 180;
+        if (fromPins < kRingLabelPinClearanceDeg || fromPins > 180 - kRingLabelPinClearanceDeg) continue;
+        const float angle = static_cast<float>(degToRad(deg));
+        const glm::vec3 at = (std::cos(angle) * axis + std::sin(angle) * across) * radius;
+        const glm::vec2 onScreen(toCamera * at);
+        float score = glm::length(onScreen);
+        for (const glm::vec2& other : taken)
+            if (glm::length(onScreen - other) < kRingLabelSeparation) score -= 100.0f;
+        if (score > bestScore) {
+            bestScore = score;
+            best = at;
+        }
+    }
+    return best;
+}
+
+void addRings(const EulerSeq& sequence, const LockAnalysis& lock, float warning, const PaletteColors& colors,
+              ViewDescription& view) {
     constexpr MeshKind kRings[3] = {MeshKind::RingOuter, MeshKind::RingMiddle, MeshKind::RingInner};
     constexpr float kStandLength = 0.16f;
+    const glm::mat3 toCamera(view.view);
+    std::vector<glm::vec2> labelsOnScreen;
     for (int k = 0; k < 3; ++k) {
         const GimbalRing& ring = lock.rings[static_cast<std::size_t>(k)];
         const glm::mat3 frame(ring.frame);
-        glm::vec4 color = axisColor(ring.axis);
+        const int order = ringAngleIndex(sequence, k);
+        const glm::vec4 own = colors.rings[static_cast<std::size_t>(order)];
         // The outer and middle rings are the two that fall into one plane.
-        if (k != 2) color = mix(color, warningColor(), warning);
-        view.items.push_back(
-            {kRings[k], placed(frame * frameAlong(ringNormal(k, lock)), glm::vec3(0.0f), glm::vec3(1.0f)), color});
+        const glm::vec4 color = k != 2 ? mix(own, colors.warning, warning) : own;
+        const glm::vec3 normal = ringNormal(k, lock);
+        view.items.push_back({kRings[k], placed(frame * frameAlong(normal), glm::vec3(0.0f), glm::vec3(1.0f)), color});
         // Pins on the ring's own axis, from its rim out to its parent (or, for
         // the outer ring, to the fixed stand).
         const glm::vec3 axis = glm::normalize(glm::vec3(ring.axisWorld));
@@ -129,7 +171,7 @@ void addRings(const LockAnalysis& lock, float warning, ViewDescription& view) {
         const float outer = k == 0 ? kRingRadius[0] + kStandLength : kRingRadius[k - 1];
         // The outer ring's stand and the inner ring's pins are the two axes
         // that line up at the lock.
-        const glm::vec4 pinColor = k != 1 ? mix(axisColor(ring.axis), warningColor(), warning) : axisColor(ring.axis);
+        const glm::vec4 pinColor = k != 1 ? mix(own, colors.warning, warning) : own;
         for (float side : {1.0f, -1.0f}) {
             view.items.push_back({MeshKind::Pin,
                                   placed(frameAlong(side * axis), side * axis * (inner - kRingTubeRadius),
@@ -140,8 +182,14 @@ void addRings(const LockAnalysis& lock, float warning, ViewDescription& view) {
                                       glm::vec4(0.55f, 0.57f, 0.62f, 1.0f)});
             }
         }
-        const glm::vec3 labelAt = axis * (kRingRadius[0] + kStandLength + 0.12f);
-        if (k == 0) view.labels.push_back({labelAt, axisName(ring.axis), axisColor(ring.axis)});
+        // The label, in the ring's own colour (lightened, never tinted): the
+        // words say which ring it is whatever the warning does.
+        const glm::vec3 across = glm::normalize(glm::cross(glm::normalize(frame * normal), axis));
+        const glm::vec3 labelAt =
+            ringLabelPosition(axis, across, kRingRadius[0] + kRingLabelGap, toCamera, labelsOnScreen);
+        labelsOnScreen.emplace_back(toCamera * labelAt);
+        view.labels.push_back({labelAt, std::string(ordinalName(order)) + " " + axisName(ring.axis),
+                               mix(own, glm::vec4(1.0f), kRingLabelLightening)});
     }
 }
 
@@ -174,13 +222,14 @@ void describeEulerView(const Scene& scene, const glm::dvec3& anglesDeg, ViewDesc
     view.atLock = lock.atLock;
     view.showLockMeter = scene.view.showLockMeter;
     const float warning = scene.view.showLockMeter ? lockWarningWeight(view.lockDistanceDeg) : 0.0f;
-    if (scene.view.showRings) addRings(lock, warning, view);
+    const PaletteColors& colors = paletteColors(scene.view.palette);
+    if (scene.view.showRings) addRings(scene.sequence, lock, warning, colors, view);
 
     // At (and very near) the lock: the direction no slider can turn about.
     if (scene.view.showLostDirection && view.lockDistanceDeg < 10.0) {
         const glm::vec3 lost = glm::vec3(lock.lostDirectionWorld);
         const float length = kRingRadius[0] + 0.3f;
-        const glm::vec4 color(0.95f, 0.35f, 0.85f, 1.0f);
+        const glm::vec4 color = colors.lostDirection;
         for (float side : {1.0f, -1.0f}) {
             view.items.push_back({MeshKind::Arrow,
                                   placed(frameAlong(side * lost), glm::vec3(0.0f), glm::vec3(1.0f, 1.0f, length)),
@@ -231,7 +280,7 @@ void describeQuatView(const Scene& scene, const glm::dmat3& rotation, ViewDescri
     if (scene.view.showRotationAxis && angleDeg >= 0.5) {
         const glm::vec3 axis = glm::vec3(axisAngle.axis);
         const float length = kRingRadius[1];
-        const glm::vec4 color(0.98f, 0.82f, 0.25f, 1.0f);
+        const glm::vec4 color = paletteColors(scene.view.palette).rotationAxis;
         view.items.push_back(
             {MeshKind::Arrow, placed(frameAlong(axis), glm::vec3(0.0f), glm::vec3(1.0f, 1.0f, length)), color});
         view.labels.push_back({axis * (length + 0.15f), "θ = " + degrees(angleDeg), color});
@@ -246,34 +295,50 @@ void addTrails(const Scene& scene, FrameDescription& frame) {
         euler.emplace_back(sample.eulerTip);
         right.emplace_back(sample.rightTip);
     }
-    addTipTrail(euler, eulerTrailColor(), "A", "B", frame.euler);
-    addTipTrail(right, rightTrailColor(), "A", "B", frame.quat);
+    const PaletteColors& colors = paletteColors(scene.view.palette);
+    addTipTrail(euler, colors.eulerTrail, kEulerTrailStyle, "A", "B", frame.euler);
+    addTipTrail(right, colors.rightTrail, kRightTrailStyle, "A", "B", frame.quat);
 }
 
 }  // namespace
 
 glm::vec4 axisColor(Axis axis) {
+    // The standard palette's ring colours are the textbook x, y, z.
+    const PaletteColors& standard = paletteColors(Palette::Standard);
     switch (axis) {
-        case Axis::X: return {0.93f, 0.30f, 0.27f, 1.0f};
-        case Axis::Y: return {0.38f, 0.80f, 0.33f, 1.0f};
-        case Axis::Z: return {0.30f, 0.52f, 0.96f, 1.0f};
+        case Axis::X: return standard.rings[0];
+        case Axis::Y: return standard.rings[1];
+        case Axis::Z: return standard.rings[2];
     }
     return glm::vec4(1.0f);
 }
 
+const char* ordinalName(int index) {
+    constexpr const char* kOrdinals[3] = {"1st", "2nd", "3rd"};
+    assert(index >= 0 && index < 3);
+    return kOrdinals[index];
+}
+
+int ringAngleIndex(const EulerSeq& sequence, int ring) {
+    assert(ring >= 0 && ring < 3);
+    return sequence.isIntrinsic() ? ring : 2 - ring;
+}
+
 glm::vec4 panelColor() { return {0.075f, 0.085f, 0.11f, 1.0f}; }
 
-glm::vec4 warningColor() { return {1.0f, 0.62f, 0.10f, 1.0f}; }
+glm::vec4 warningColor(Palette palette) { return paletteColors(palette).warning; }
 
 float lockWarningWeight(double lockDistanceDeg) {
     const double w = 1.0 - std::clamp(lockDistanceDeg / 30.0, 0.0, 1.0);
     return static_cast<float>(w * w * (3.0 - 2.0 * w));  // smoothstep
 }
 
-void addTipTrail(const std::vector<glm::vec3>& points, const glm::vec4& color, const std::string& startLabel,
-                 const std::string& endLabel, ViewDescription& view) {
+void addTipTrail(const std::vector<glm::vec3>& points, const glm::vec4& color, LineStyle style,
+                 const std::string& startLabel, const std::string& endLabel, ViewDescription& view) {
     if (points.empty()) return;
+    constexpr std::size_t kDash = static_cast<std::size_t>(kTrailDashPieces);
     for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+        if (style == LineStyle::Dashed && (k / kDash) % 2 == 1) continue;
         const glm::vec3 step = points[k + 1] - points[k];
         const float length = glm::length(step);
         if (length < 1e-6f) continue;
@@ -291,9 +356,6 @@ void addTipTrail(const std::vector<glm::vec3>& points, const glm::vec4& color, c
     view.items.push_back({MeshKind::Sphere, placed(glm::mat3(1.0f), tip, glm::vec3(0.04f)), glm::vec4(1.0f)});
     view.items.push_back({MeshKind::Globe, glm::mat4(1.0f), glm::vec4(0.70f, 0.76f, 0.88f, 0.10f)});
 }
-
-glm::vec4 eulerTrailColor() { return {0.36f, 0.84f, 1.0f, 1.0f}; }
-glm::vec4 rightTrailColor() { return {1.0f, 0.72f, 0.30f, 1.0f}; }
 
 glm::dmat3 eulerViewRotation(const Scene& scene) {
     if (!scene.path.enabled)
@@ -319,6 +381,7 @@ FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) 
         frame.caption = cutText(scene.caption, kMaxSceneCaptionBytes);
     }
     frame.background = {0.105f, 0.122f, 0.160f, 1.0f};
+    frame.palette = scene.view.palette;
     frame.panelBackground = panelColor();
     const FrameLayout layout = layoutFrame(options);
     frame.euler.viewport = layout.euler;

@@ -18,6 +18,7 @@
 #include "core/euler.h"
 #include "core/lock.h"
 #include "scene/lesson_frame.h"
+#include "scene/palette.h"
 #include "scene/scene.h"
 
 #include <glm/mat4x4.hpp>
@@ -46,9 +47,14 @@ struct DrawItem {
         // alpha < 1: see-through, drawn after the opaque items
 };
 
-// The colours of the two paths' trails, and of their curves in the panel.
-glm::vec4 eulerTrailColor();
-glm::vec4 rightTrailColor();
+// How the two paths' trails and their curves in the panel are drawn, in
+// every palette, so the two never depend on colour alone: the Euler path
+// solid, the right view's dashed.
+enum class LineStyle { Solid, Dashed };
+inline constexpr LineStyle kEulerTrailStyle = LineStyle::Solid;
+inline constexpr LineStyle kRightTrailStyle = LineStyle::Dashed;
+// A dashed trail: this many pieces drawn, then as many left out.
+inline constexpr int kTrailDashPieces = 2;
 // Pieces of the sword tip's trail drawn per view.
 inline constexpr int kTrailSegments = 64;
 
@@ -126,11 +132,20 @@ struct FrameDescription {
     glm::vec4 background{0.0f};
     glm::vec4 panelBackground{0.0f};  // the renderer clears frame.panel to this
     LessonDescription lesson;  // a tour step's lesson (scene/lesson_frame.h)
+    Palette palette = Palette::Standard;  // the scene's, for the overlay and the plots
 };
 
 // Colours used in the picture and the panel, chosen to read on a projector.
+// axisColor: the standard colour of an axis letter (x red, y green, z blue),
+// for the world axes; rings take theirs from the palette, by order.
 glm::vec4 axisColor(Axis axis);
-glm::vec4 warningColor();
+glm::vec4 warningColor(Palette palette = Palette::Standard);
+// "1st", "2nd", "3rd": a ring's place in the sequence (index 0, 1, 2).
+const char* ordinalName(int index);
+// The sequence's angle (0 for α, 1 for β, 2 for γ) that turns ring k (0
+// outer, 1 middle, 2 inner): the same index for intrinsic sequences, the
+// reverse for extrinsic ones (core/lock.h).
+int ringAngleIndex(const EulerSeq& sequence, int ring);
 // The panel strip's background: the renderer clears the strip to it (a clear
 // costs far less than ImGui blending a window-sized rectangle on software
 // GL), so the panel windows are drawn without a background of their own.
@@ -148,10 +163,11 @@ glm::dmat3 quatViewRotation(const Scene& scene);
 FrameDescription describeFrame(const Scene& scene, const FrameOptions& options);
 
 // Draws a path of the sword tip into a view: pieces of trail between the
-// points, the two ends marked (and labelled unless the label is empty), the
+// points (every piece when solid; kTrailDashPieces on, as many off, when
+// dashed), the two ends marked (and labelled unless the label is empty), the
 // current point at the view's sword tip (set bodyRotation first), all on a
 // faint unit sphere.
-void addTipTrail(const std::vector<glm::vec3>& points, const glm::vec4& color, const std::string& startLabel,
-                 const std::string& endLabel, ViewDescription& view);
+void addTipTrail(const std::vector<glm::vec3>& points, const glm::vec4& color, LineStyle style,
+                 const std::string& startLabel, const std::string& endLabel, ViewDescription& view);
 
 }  // namespace gimbal

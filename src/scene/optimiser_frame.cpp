@@ -94,26 +94,27 @@ void adaptOptimiser(const LessonState& state, const OptimiserLesson& lesson, Fra
     const OptimiserProblem& problem = optimiserProblem(state);
     const char* method = lesson.gaussNewton ? "Gauss–Newton" : "gradient descent";
     const glm::vec3 target = glm::vec3(quatToMatrix(problem.target) * glm::dvec3(1.0, 0.0, 0.0));
+    const PaletteColors& colors = paletteColors(frame.palette);
     const auto describe = [&](ViewDescription& view, const OptimiserRun& run, int shown, bool converged,
-                              const glm::vec4& color, const std::string& what) {
+                              const glm::vec4& color, LineStyle style, const std::string& what) {
         view.heading = what + " · " + method;
         const double errorDeg = radToDeg(run.trace[static_cast<std::size_t>(shown)].errorRad);
         view.readout.insert(view.readout.begin(),
                             formatted("iteration %d of %d   error %.3g°", shown, run.iterations, errorDeg) +
                                 (converged && shown == run.iterations ? "   converged" : ""));
-        addTipTrail(tipPath(run, shown), color, "start", "", view);
+        addTipTrail(tipPath(run, shown), color, style, "start", "", view);
         glm::mat4 marker(0.035f);
         marker[3] = glm::vec4(target, 1.0f);
         view.items.push_back({MeshKind::Sphere, marker, color});
         view.labels.push_back({target * 1.14f, "target", color});
     };
-    describe(frame.euler, runs.euler, lesson.eulerShown, lesson.eulerConverged, eulerTrailColor(),
+    describe(frame.euler, runs.euler, lesson.eulerShown, lesson.eulerConverged, colors.eulerTrail, kEulerTrailStyle,
              "Euler angles " + problem.seq.name());
     frame.euler.readout.insert(frame.euler.readout.begin() + 1,
                                formatted("Jacobian σ = %.3f, %.3f, %.3f   condition %.3g", lesson.singularValues.x,
                                          lesson.singularValues.y, lesson.singularValues.z, lesson.conditionNumber));
-    describe(frame.quat, runs.tangent, lesson.tangentShown, lesson.tangentConverged, rightTrailColor(),
-             "Steps on the rotation");
+    describe(frame.quat, runs.tangent, lesson.tangentShown, lesson.tangentConverged, colors.rightTrail,
+             kRightTrailStyle, "Steps on the rotation");
 
     const glm::ivec4& vp = frame.quat.viewport;
     const int top = static_cast<int>(std::round(kPlotTop * static_cast<float>(vp.w)));

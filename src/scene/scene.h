@@ -36,6 +36,16 @@ inline constexpr NameTable<SliderAxes, 2> kSliderAxesNames{{{
     {SliderAxes::Body, "body"},
 }}};
 
+// The colours of the picture and the panel (scene/palette.h holds them):
+// the lecture's own, or one whose rings stay apart for deuteranopia and
+// protanopia (docs/colour.md). Labels and line styles carry the same
+// information in both, so colour is never the only cue.
+enum class Palette { Standard, Safe };
+inline constexpr NameTable<Palette, 2> kPaletteNames{{{
+    {Palette::Standard, "standard"},
+    {Palette::Safe, "safe"},
+}}};
+
 struct Camera {
     double yawDeg = 35.0;  // about the world z-axis (z is up on screen)
     double pitchDeg = 25.0;  // elevation above the xy-plane, in [−89°, 89°]
@@ -50,6 +60,7 @@ struct ViewOptions {
     bool showLostDirection = true;  // the arrow that cannot be reached at the lock
     bool showRotationAxis = true;  // the quaternion's axis and angle (right view)
     bool showTrail = true;  // the sword tip's trail along a path
+    Palette palette = Palette::Standard;
 };
 
 struct PathMeasures;  // scene/path.h

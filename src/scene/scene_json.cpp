@@ -489,6 +489,7 @@ const Fields<Scene>& sceneFields() {
         flag("lost_direction", &ViewOptions::showLostDirection),
         flag("rotation_axis", &ViewOptions::showRotationAxis),
         flag("trail", &ViewOptions::showTrail),
+        choice("palette", &ViewOptions::palette, kPaletteNames, ChoiceWording::EitherOr),
     };
     static const Fields<PathState> path = {
         flag("enabled", &PathState::enabled),

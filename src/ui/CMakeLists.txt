@@ -5,6 +5,7 @@ add_library(gimbal_ui STATIC
   lesson_drift_view.cpp
   lesson_rotation2d_view.cpp
   lesson_view.cpp
+  line_style.cpp
   optimiser_view.cpp
   overlay.cpp
   path_panel.cpp

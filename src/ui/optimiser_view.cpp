@@ -2,6 +2,7 @@
 
 #include "ui/im_color.h"
 #include "ui/lesson_view.h"
+#include "ui/line_style.h"
 
 #include <imgui.h>
 
@@ -21,6 +22,9 @@ namespace {
 const ImU32 kPlotBox = IM_COL32(10, 12, 18, 170);
 // Errors below the runs' tolerance are drawn on the floor of the scale.
 constexpr double kFloorRad = 1e-9;
+// The curves' dashes and the legend's line samples, in pixels at UI scale 1.
+constexpr float kDashLength = 6.0f;
+constexpr float kLegendLineWidth = 5.0f * kDashLength;  // ends on a whole dash
 
 }  // namespace
 
@@ -34,15 +38,24 @@ void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const Ui
 
     const float size = 14.0f * s;
     const float pad = 6.0f * s;
-    // The title, then which curve is which, in the colours of the tip paths.
+    // The title, then which curve is which, in the colours and line styles
+    // of the tip paths.
+    const PaletteColors& colors = paletteColors(frame.palette);
     ImVec2 at(boxMin.x + pad, boxMin.y + pad);
     const auto words = [&](const char* text, ImU32 color) {
         list->AddText(fonts.body, size, at, color, text);
         at.x += fonts.body->CalcTextSizeA(size, FLT_MAX, 0.0f, text).x;
     };
+    const auto line = [&](const glm::vec4& color, LineStyle style) {
+        addLegendLine(list, ImVec2(at.x, at.y + 0.55f * size), kLegendLineWidth * s, imColor(color), 2.0f * s, style,
+                      kDashLength * s);
+        at.x += kLegendLineWidth * s;
+    };
     words("error against iteration (log)    ", kOverlayText);
-    words("— Euler angles    ", imColor(eulerTrailColor()));
-    words("— on the rotation", imColor(rightTrailColor()));
+    line(colors.eulerTrail, kEulerTrailStyle);
+    words(" Euler angles    ", imColor(colors.eulerTrail));
+    line(colors.rightTrail, kRightTrailStyle);
+    words(" on the rotation", imColor(colors.rightTrail));
     const float left = boxMin.x + pad + fonts.mono->CalcTextSizeA(size, FLT_MAX, 0.0f, "1e-9").x + pad;
     const ImVec2 plotMin(left, boxMin.y + 2.0f * pad + size);
     const ImVec2 plotMax(boxMax.x - pad, boxMax.y - 2.0f * pad - size);
@@ -67,13 +80,14 @@ void drawOptimiserPlot(ImDrawList* list, const FrameDescription& frame, const Ui
         std::snprintf(label, sizeof label, "1e%.0f", decade);
         list->AddText(fonts.mono, size, ImVec2(boxMin.x + pad, y - 0.5f * size), kOverlayDimText, label);
     }
-    const auto curve = [&](const std::vector<double>& errors, const glm::vec4& color) {
-        for (std::size_t k = 1; k < errors.size(); ++k)
-            list->AddLine(ImVec2(xOf(static_cast<double>(k - 1)), yOf(errors[k - 1])),
-                          ImVec2(xOf(static_cast<double>(k)), yOf(errors[k])), imColor(color), 2.0f * s);
+    const auto curve = [&](const std::vector<double>& errors, const glm::vec4& color, LineStyle style) {
+        std::vector<ImVec2> points;
+        for (std::size_t k = 0; k < errors.size(); ++k)
+            points.emplace_back(xOf(static_cast<double>(k)), yOf(errors[k]));
+        addStyledPolyline(list, points, imColor(color), 2.0f * s, style, kDashLength * s);
     };
-    curve(lesson.tangentErrorRad, rightTrailColor());
-    curve(lesson.eulerErrorRad, eulerTrailColor());
+    curve(lesson.tangentErrorRad, colors.rightTrail, kRightTrailStyle);
+    curve(lesson.eulerErrorRad, colors.eulerTrail, kEulerTrailStyle);
     const float shown =
         xOf(static_cast<double>(std::min<std::size_t>(static_cast<std::size_t>(lesson.iteration), last - 1)));
     list->AddLine(ImVec2(shown, plotMin.y), ImVec2(shown, plotMax.y), IM_COL32(255, 255, 255, 150), 1.5f * s);

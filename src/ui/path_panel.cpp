@@ -1,6 +1,7 @@
 #include "ui/path_panel.h"
 
 #include "ui/im_color.h"
+#include "ui/line_style.h"
 
 #include <imgui.h>
 
@@ -23,6 +24,9 @@ constexpr double kTMin = 0.0;
 constexpr double kTMax = 1.0;
 constexpr double kKeyMinDeg = -180.0;
 constexpr double kKeyMaxDeg = 180.0;
+// The plot's dashes and legend samples, in pixels at UI scale 1.
+constexpr float kDashLength = 6.0f;
+constexpr float kLegendLineWidth = 5.0f * kDashLength;  // ends on a whole dash
 
 // Three angles of one keyframe and the button that captures it.
 void keyframeRow(const Scene& scene, Keyframe which, float labelWidth, const CommandSink& act) {
@@ -61,11 +65,21 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
     const std::shared_ptr<const PathMeasures> measures = pathMeasures(scene);
     const PathMeasures& m = *measures;
     const char* right = interpolationLabel(scene.path.interpolation);
+    const PaletteColors& colors = paletteColors(scene.view.palette);
     ImGui::TextColored(kDimText, "angular speed");
-    ImGui::SameLine();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(eulerTrailColor())), " — Euler-LERP");
-    ImGui::SameLine();
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(rightTrailColor())), " — %s", right);
+    // Each curve's line, in its colour and style, then its name.
+    const auto legend = [&](const glm::vec4& color, LineStyle style, const char* name) {
+        ImGui::SameLine();
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        const float lineHeight = ImGui::GetTextLineHeight();
+        ImGui::Dummy(ImVec2(kLegendLineWidth * s, lineHeight));
+        addLegendLine(ImGui::GetWindowDrawList(), ImVec2(at.x, at.y + 0.5f * lineHeight), kLegendLineWidth * s,
+                      imColor(color), 2.0f * s, style, kDashLength * s);
+        ImGui::SameLine();
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(imColor(color)), "%s", name);
+    };
+    legend(colors.eulerTrail, kEulerTrailStyle, "Euler-LERP");
+    legend(colors.rightTrail, kRightTrailStyle, right);
 
     double top = 1.0;
     for (const PathSample& sample : m.samples) top = std::max({top, sample.eulerSpeedDeg, sample.rightSpeedDeg});
@@ -85,16 +99,14 @@ void drawPathSummary(const Scene& scene, const UiFonts& fonts, float s) {
     // The geodesic's constant speed: a path on it travels A→B in the least angle.
     list->AddLine(ImVec2(topLeft.x, yOf(m.totals.geodesicDeg)), ImVec2(bottomRight.x, yOf(m.totals.geodesicDeg)),
                   IM_COL32(255, 255, 255, 60), 1.0f);
-    const auto curve = [&](bool rightView, ImU32 color) {
-        for (std::size_t k = 1; k < m.samples.size(); ++k) {
-            const PathSample& a = m.samples[k - 1];
-            const PathSample& b = m.samples[k];
-            list->AddLine(ImVec2(xOf(a.t), yOf(rightView ? a.rightSpeedDeg : a.eulerSpeedDeg)),
-                          ImVec2(xOf(b.t), yOf(rightView ? b.rightSpeedDeg : b.eulerSpeedDeg)), color, 2.0f * s);
-        }
+    const auto curve = [&](bool rightView, const glm::vec4& color, LineStyle style) {
+        std::vector<ImVec2> points;
+        for (const PathSample& sample : m.samples)
+            points.emplace_back(xOf(sample.t), yOf(rightView ? sample.rightSpeedDeg : sample.eulerSpeedDeg));
+        addStyledPolyline(list, points, imColor(color), 2.0f * s, style, kDashLength * s);
     };
-    curve(false, imColor(eulerTrailColor()));
-    curve(true, imColor(rightTrailColor()));
+    curve(false, colors.eulerTrail, kEulerTrailStyle);
+    curve(true, colors.rightTrail, kRightTrailStyle);
     list->AddLine(ImVec2(xOf(scene.path.t), topLeft.y), ImVec2(xOf(scene.path.t), bottomRight.y),
                   IM_COL32(255, 255, 255, 170), 1.5f * s);
 

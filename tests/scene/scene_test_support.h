@@ -58,6 +58,7 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.view.showLostDirection, b.view.showLostDirection);
     EXPECT_EQ(a.view.showRotationAxis, b.view.showRotationAxis);
     EXPECT_EQ(a.view.showTrail, b.view.showTrail);
+    EXPECT_EQ(a.view.palette, b.view.palette);
     EXPECT_EQ(a.path.enabled, b.path.enabled);
     EXPECT_EQ(a.path.interpolation, b.path.interpolation);
     expectSameDouble("path.t", a.path.t, b.path.t);
@@ -96,6 +97,7 @@ inline Scene nonDefaultScene() {
     s.view.showLostDirection = false;
     s.view.showRotationAxis = false;
     s.view.showTrail = false;
+    s.view.palette = Palette::Safe;
     s.path.enabled = true;
     s.path.keyADeg = {-1e6, 1e-300, 4.9406564584124654e-324};
     s.path.keyBDeg = {1e6, 0.1, -45.5};

@@ -90,6 +90,24 @@ Scene sceneAt(const char* sequence, double alphaDeg, double betaDeg, double gamm
     return scene;
 }
 
+// Where the label `text` is; fails the test when there is none.
+glm::vec3 labelAt(const ViewDescription& view, const std::string& text) {
+    for (const Label& label : view.labels)
+        if (label.text == text) return label.positionWorld;
+    ADD_FAILURE() << "no label \"" << text << "\"";
+    return glm::vec3(0.0f);
+}
+
+// How far the direction of `at` leaves the plane of the ring drawn as
+// `ring` (the cosine of its angle with the ring's normal; 0 in the plane).
+float offPlane(const ViewDescription& view, MeshKind ring, const glm::vec3& at) {
+    for (const DrawItem& item : view.items)
+        if (item.mesh == ring)
+            return std::abs(glm::dot(glm::normalize(at), glm::normalize(glm::vec3(item.transform[2]))));
+    ADD_FAILURE() << "no ring of mesh kind " << static_cast<int>(ring);
+    return 1.0f;
+}
+
 bool hasLabel(const ViewDescription& view, const std::string& text) {
     return std::any_of(view.labels.begin(), view.labels.end(), [&](const Label& label) { return label.text == text; });
 }
@@ -254,8 +272,137 @@ TEST(FrameEulerView, ForAnExtrinsicSequenceTheOuterRingIsTheLastAxis) {
     EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), kRingZ));
     EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), kRingY));
     EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), kRingX));
-    // And the outer ring's axis label names it.
-    EXPECT_TRUE(hasLabel(frame.euler, "Z"));
+    // And the labels say so: z is the sequence's 3rd axis, x its 1st.
+    EXPECT_NEAR(offPlane(frame.euler, MeshKind::RingOuter, labelAt(frame.euler, "3rd Z")), 0.0f, 1e-4f);
+    EXPECT_NEAR(offPlane(frame.euler, MeshKind::RingInner, labelAt(frame.euler, "1st X")), 0.0f, 1e-4f);
+}
+
+// --- Rings: colours by order, labels, and the colours of the right view ----
+
+TEST(FrameRings, InAProperSequenceTheThreeRingsHaveThreeColours) {
+    // ZXZ turns the outer and the inner ring about z; colours by axis made
+    // them the same blue.
+    for (const char* sequence : {"ZXZ", "zxz", "XYX", "YZY"}) {
+        for (const Palette palette : {Palette::Standard, Palette::Safe}) {
+            SCOPED_TRACE(std::string(sequence) + " " + kPaletteNames.nameOf(palette));
+            Scene scene = sceneAt(sequence, 10.0, 45.0, 20.0);
+            scene.view.palette = palette;
+            const FrameDescription frame = describeFrame(scene, FrameOptions{});
+            const glm::vec4 outer = onlyColorOf(frame.euler, MeshKind::RingOuter);
+            const glm::vec4 middle = onlyColorOf(frame.euler, MeshKind::RingMiddle);
+            const glm::vec4 inner = onlyColorOf(frame.euler, MeshKind::RingInner);
+            EXPECT_FALSE(sameColor(outer, middle));
+            EXPECT_FALSE(sameColor(outer, inner));
+            EXPECT_FALSE(sameColor(middle, inner));
+        }
+    }
+}
+
+TEST(FrameRings, ARingsColourIsThatOfItsAngle) {
+    // The ring α turns has the first colour: the outer ring for intrinsic
+    // ZXZ, the inner one for extrinsic zxz.
+    for (const Palette palette : {Palette::Standard, Palette::Safe}) {
+        SCOPED_TRACE(kPaletteNames.nameOf(palette));
+        const PaletteColors& colors = paletteColors(palette);
+        Scene scene = sceneAt("ZXZ", 10.0, 45.0, 20.0);
+        scene.view.palette = palette;
+        FrameDescription frame = describeFrame(scene, FrameOptions{});
+        EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), colors.rings[0]));
+        EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), colors.rings[1]));
+        EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), colors.rings[2]));
+        scene.sequence = *EulerSeq::parse("zxz");
+        frame = describeFrame(scene, FrameOptions{});
+        EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), colors.rings[2]));
+        EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), colors.rings[0]));
+    }
+}
+
+TEST(FrameRings, EachRingIsLabelledWithItsPlaceInTheSequenceAndItsAxis) {
+    struct Case {
+        const char* sequence;
+        const char* outer;
+        const char* middle;
+        const char* inner;
+    };
+    // Intrinsic ABC: the outer ring is the 1st rotation (R = R_A·R_B·R_C, the
+    // body's axes move); extrinsic abc = R_C·R_B·R_A: the 1st rotation, about
+    // a fixed axis, is the inner ring's.
+    const Case cases[] = {
+        {"XYZ", "1st X", "2nd Y", "3rd Z"},
+        {"xyz", "3rd Z", "2nd Y", "1st X"},
+        {"ZXZ", "1st Z", "2nd X", "3rd Z"},
+        {"zyx", "3rd X", "2nd Y", "1st Z"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.sequence);
+        const FrameDescription frame = describeFrame(sceneAt(c.sequence, 10.0, 30.0, 20.0), FrameOptions{});
+        const char* names[3] = {c.outer, c.middle, c.inner};
+        constexpr MeshKind kRings[3] = {MeshKind::RingOuter, MeshKind::RingMiddle, MeshKind::RingInner};
+        for (int k = 0; k < 3; ++k) {
+            SCOPED_TRACE(names[k]);
+            // In its own ring's plane, just outside the outer ring.
+            const glm::vec3 at = labelAt(frame.euler, names[k]);
+            EXPECT_NEAR(glm::length(at), kRingRadius[0] + 0.14f, 1e-4f);
+            EXPECT_NEAR(offPlane(frame.euler, kRings[k], at), 0.0f, 1e-4f);
+        }
+    }
+}
+
+TEST(FrameRings, RingLabelsStayApartOnTheScreenAndOffThePins) {
+    // At the lock two rings share a plane; their labels must not share a
+    // place on the screen, and none sits on its ring's pins.
+    for (const char* name : {"XYZ", "ZXZ", "xyz", "YXZ"}) {
+        for (const double fromLockDeg : {0.0, 20.0, 60.0}) {
+            SCOPED_TRACE(std::string(name) + ", " + std::to_string(fromLockDeg) + "° from the lock");
+            const EulerSeq sequence = *EulerSeq::parse(name);
+            const double beta = sequence.isProper() ? fromLockDeg : 90.0 - fromLockDeg;
+            const FrameDescription frame = describeFrame(sceneAt(name, 10.0, beta, 25.0), FrameOptions{});
+            const LockAnalysis lock = analyseLock(sequence, glm::dvec3(degToRad(10.0), degToRad(beta), degToRad(25.0)));
+            const glm::mat3 toCamera(frame.euler.view);
+            std::vector<glm::vec2> onScreen;
+            for (int k = 0; k < 3; ++k) {
+                const GimbalRing& ring = lock.rings[static_cast<std::size_t>(k)];
+                const std::string text =
+                    std::string(ordinalName(ringAngleIndex(sequence, k))) + " " + axisLetter(ring.axis);
+                const glm::vec3 at = labelAt(frame.euler, text);
+                onScreen.emplace_back(toCamera * at);
+                const float cosine = glm::dot(glm::normalize(at), glm::normalize(glm::vec3(ring.axisWorld)));
+                EXPECT_LE(std::abs(cosine), std::cos(glm::radians(30.0f)) + 1e-5f) << text << " is on its pins";
+            }
+            for (std::size_t i = 0; i < 3; ++i)
+                for (std::size_t j = i + 1; j < 3; ++j) EXPECT_GE(glm::length(onScreen[i] - onScreen[j]), 0.8f);
+        }
+    }
+}
+
+TEST(FrameRings, TheRotationAxisHasAColourOfItsOwnNotTheHiltsBrass) {
+    // The guard and pommel's base colour (docs/sword.md).
+    const glm::vec3 brass(0.95f, 0.70f, 0.26f);
+    for (const Palette palette : {Palette::Standard, Palette::Safe}) {
+        SCOPED_TRACE(kPaletteNames.nameOf(palette));
+        Scene scene = sceneAt("XYZ", 0.0, 0.0, 0.0);
+        scene.quatState = Quat(std::cos(0.3), std::sin(0.3), 0.0, 0.0);
+        scene.view.palette = palette;
+        const FrameDescription frame = describeFrame(scene, FrameOptions{});
+        const glm::vec4 arrow = onlyColorOf(frame.quat, MeshKind::Arrow);
+        const PaletteColors& colors = paletteColors(palette);
+        EXPECT_TRUE(sameColor(arrow, colors.rotationAxis));
+        EXPECT_GT(glm::length(glm::vec3(arrow) - brass), 0.3f) << arrow;
+        // Nor that of anything else in the right view.
+        EXPECT_GT(glm::length(arrow - colors.rightTrail), 0.3f) << arrow;
+        EXPECT_GT(glm::length(arrow - colors.lostDirection), 0.3f) << arrow;
+    }
+}
+
+TEST(FrameRings, TheSafePaletteTintsTheRingsWithItsOwnWarning) {
+    Scene scene = sceneAt("XYZ", 20.0, 90.0, 30.0);
+    scene.view.palette = Palette::Safe;
+    const FrameDescription frame = describeFrame(scene, FrameOptions{});
+    EXPECT_EQ(frame.palette, Palette::Safe);
+    const PaletteColors& colors = paletteColors(Palette::Safe);
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), colors.warning));
+    EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), colors.rings[2]));
+    EXPECT_FALSE(sameColor(colors.warning, kWarning)) << "the safe palette has a warning of its own";
 }
 
 TEST(FrameEulerView, AtTheExtrinsicLockGammaDrivesTheOuterRing) {

@@ -48,6 +48,10 @@ TEST(NameTables, EveryValueOfEveryEnumRoundTrips) {
         expectEveryValueRoundTrips(kLessonKindNames, LessonKind::Optimiser);
     }
     {
+        SCOPED_TRACE("Palette");
+        expectEveryValueRoundTrips(kPaletteNames, Palette::Safe);
+    }
+    {
         SCOPED_TRACE("OptimiserMethod");
         expectEveryValueRoundTrips(kOptimiserMethodNames, OptimiserMethod::GaussNewton);
     }
@@ -69,6 +73,8 @@ TEST(NameTables, NamesAreTheOnesFilesAndCommandLinesUse) {
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Rotation2D), "rotation_2d");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Drift), "drift");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Optimiser), "optimiser");
+    EXPECT_STREQ(kPaletteNames.nameOf(Palette::Standard), "standard");
+    EXPECT_STREQ(kPaletteNames.nameOf(Palette::Safe), "safe");
     EXPECT_STREQ(kOptimiserMethodNames.nameOf(OptimiserMethod::GradientDescent), "gd");
     EXPECT_STREQ(kOptimiserMethodNames.nameOf(OptimiserMethod::GaussNewton), "gn");
     EXPECT_STREQ(kEulerFrameNames.nameOf(EulerFrame::Intrinsic), "intrinsic");

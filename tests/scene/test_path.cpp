@@ -165,7 +165,6 @@ TEST(PathFrame, FollowedPathDrawsTheTipTrailOnAFaintSphereInBothViews) {
     scene.path.t = 0.25;
     const FrameDescription frame = describeFrame(scene, FrameOptions{});
     for (const ViewDescription* view : {&frame.euler, &frame.quat}) {
-        EXPECT_EQ(itemCount(*view, MeshKind::Trail), kTrailSegments);
         ASSERT_EQ(itemCount(*view, MeshKind::Globe), 1);
         for (const DrawItem& item : view->items) {
             if (item.mesh == MeshKind::Globe) {
@@ -181,6 +180,38 @@ TEST(PathFrame, FollowedPathDrawsTheTipTrailOnAFaintSphereInBothViews) {
         int keyLabels = 0;
         for (const Label& label : view->labels) keyLabels += label.text == "A" || label.text == "B";
         EXPECT_EQ(keyLabels, 2);
+    }
+}
+
+// The two trails differ by more than colour: the Euler path's is one solid
+// line, the right view's is dashed (every other run of pieces left out).
+TEST(PathFrame, TheEulerTrailIsSolidAndTheRightTrailDashed) {
+    Scene scene = pathScene({0, 0, 0}, {90, 45, 90}, PathInterpolation::Slerp);
+    for (const Palette palette : {Palette::Standard, Palette::Safe}) {
+        SCOPED_TRACE(kPaletteNames.nameOf(palette));
+        scene.view.palette = palette;
+        const FrameDescription frame = describeFrame(scene, FrameOptions{});
+        EXPECT_EQ(itemCount(frame.euler, MeshKind::Trail), kTrailSegments);
+        EXPECT_EQ(itemCount(frame.quat, MeshKind::Trail), kTrailSegments / 2);
+        // The dashes: the first piece starts at A, the next drawn one
+        // kTrailDashPieces pieces later leaves a gap of as many.
+        std::vector<glm::vec3> starts;
+        for (const DrawItem& item : frame.quat.items)
+            if (item.mesh == MeshKind::Trail) starts.emplace_back(item.transform[3]);
+        ASSERT_GE(starts.size(), 2u + kTrailDashPieces);
+        const std::vector<PathSample> samples = samplePath(scene, kTrailSegments + 1);
+        EXPECT_LT(glm::length(starts[0] - glm::vec3(samples[0].rightTip)), 1e-5f);
+        EXPECT_LT(glm::length(starts[kTrailDashPieces] - glm::vec3(samples[2 * kTrailDashPieces].rightTip)), 1e-5f);
+        for (const DrawItem& item : frame.euler.items) {
+            if (item.mesh == MeshKind::Trail) {
+                EXPECT_EQ(item.color, paletteColors(palette).eulerTrail);
+            }
+        }
+        for (const DrawItem& item : frame.quat.items) {
+            if (item.mesh == MeshKind::Trail) {
+                EXPECT_EQ(item.color, paletteColors(palette).rightTrail);
+            }
+        }
     }
 }
 

@@ -188,6 +188,10 @@ TEST(SceneErrors, View) {
     EXPECT_EQ(errorOf(scene(R"("view": {"rings": 1})")), "s.json: view.rings: expected true or false, got 1");
     EXPECT_EQ(errorOf(scene(R"("view": {"trail": "yes"})")),
               "s.json: view.trail: expected true or false, got a string");
+    EXPECT_EQ(errorOf(scene(R"("view": {"palette": "deuteranopia"})")),
+              "s.json: view.palette: unknown value \"deuteranopia\" (expected \"standard\" or \"safe\")");
+    EXPECT_EQ(errorOf(scene(R"("view": {"palette": 2})")),
+              "s.json: view.palette: expected \"standard\" or \"safe\", got 2");
 }
 
 TEST(SceneErrors, Path) {

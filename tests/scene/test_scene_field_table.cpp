@@ -41,7 +41,7 @@ TEST(SceneFieldTable, EveryWrittenKeyIsReadByItsOwnEntry) {
     const OrderedJson written = OrderedJson::parse(sceneToJson(test::nonDefaultScene()));
     std::vector<std::vector<std::string>> keyPaths;
     collectKeyPaths(written, {}, keyPaths);
-    ASSERT_EQ(keyPaths.size(), 11u + 2u + 4u + 6u + 8u + 9u) << "top level, euler, camera, view, path, lesson";
+    ASSERT_EQ(keyPaths.size(), 11u + 2u + 4u + 7u + 8u + 9u) << "top level, euler, camera, view, path, lesson";
     for (const auto& keys : keyPaths) {
         std::string dotted;
         for (const std::string& key : keys) dotted += (dotted.empty() ? "" : ".") + key;
@@ -78,8 +78,10 @@ TEST(SceneFieldTable, ChoicesAreReadAndWrittenThroughTheNameTables) {
     scene.path.interpolation = PathInterpolation::QuatLerp;
     scene.lesson.kind = LessonKind::Rotation2D;
     scene.lesson.optimiserGaussNewton = true;
+    scene.view.palette = Palette::Safe;
     const OrderedJson written = OrderedJson::parse(sceneToJson(scene));
     EXPECT_EQ(written["slider_axes"], "body");
+    EXPECT_EQ(written["view"]["palette"], "safe");
     EXPECT_EQ(written["path"]["interpolation"], "lerp");
     EXPECT_EQ(written["lesson"]["kind"], "rotation_2d");
     EXPECT_EQ(written["lesson"]["optimiser_method"], "gn");
@@ -89,6 +91,7 @@ TEST(SceneFieldTable, ChoicesAreReadAndWrittenThroughTheNameTables) {
     EXPECT_EQ(load.value().scene.path.interpolation, PathInterpolation::QuatLerp);
     EXPECT_EQ(load.value().scene.lesson.kind, LessonKind::Rotation2D);
     EXPECT_TRUE(load.value().scene.lesson.optimiserGaussNewton);
+    EXPECT_EQ(load.value().scene.view.palette, Palette::Safe);
 }
 
 }  // namespace

@@ -1,0 +1,52 @@
+#include "ui/line_style.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gimbal {
+
+namespace {
+
+ImVec2 along(const ImVec2& a, const ImVec2& b, float w) { return ImVec2(a.x + (b.x - a.x) * w, a.y + (b.y - a.y) * w); }
+
+}  // namespace
+
+std::vector<std::array<ImVec2, 2>> styledPieces(const std::vector<ImVec2>& points, LineStyle style, float dashLength) {
+    std::vector<std::array<ImVec2, 2>> pieces;
+    const bool dashed = style == LineStyle::Dashed && dashLength > 0.0f;
+    float travelled = 0.0f;  // along the curve, up to the start of this segment
+    for (std::size_t k = 1; k < points.size(); ++k) {
+        const ImVec2& a = points[k - 1];
+        const ImVec2& b = points[k];
+        if (!dashed) {
+            pieces.push_back({a, b});
+            continue;
+        }
+        const float length = std::hypot(b.x - a.x, b.y - a.y);
+        if (!(length > 0.0f)) continue;
+        float from = 0.0f;
+        while (from < length) {
+            const float phase = std::fmod(travelled + from, 2.0f * dashLength);
+            const bool on = phase < dashLength;
+            // A step of at least a thousandth of a pixel, whatever round-off does to the phase.
+            const float to = std::min(length, from + std::max(1e-3f, (on ? dashLength : 2.0f * dashLength) - phase));
+            if (on) pieces.push_back({along(a, b, from / length), along(a, b, to / length)});
+            from = to;
+        }
+        travelled += length;
+    }
+    return pieces;
+}
+
+void addStyledPolyline(ImDrawList* list, const std::vector<ImVec2>& points, ImU32 color, float thickness,
+                       LineStyle style, float dashLength) {
+    for (const std::array<ImVec2, 2>& piece : styledPieces(points, style, dashLength))
+        list->AddLine(piece[0], piece[1], color, thickness);
+}
+
+void addLegendLine(ImDrawList* list, ImVec2 from, float width, ImU32 color, float thickness, LineStyle style,
+                   float dashLength) {
+    addStyledPolyline(list, {from, ImVec2(from.x + width, from.y)}, color, thickness, style, dashLength);
+}
+
+}  // namespace gimbal

@@ -1,0 +1,29 @@
+// line_style.h — the two paths' curves drawn in their line styles (frame.h:
+// the Euler path solid, the right view's dashed), in the panel's plots and
+// their legends, so that the curves never differ by colour alone.
+// Dashes are measured along the curve, in pixels, and carry on from one
+// piece of the polyline to the next, so a curve sampled finely is dashed as
+// evenly as a straight line.
+#pragma once
+
+#include "scene/frame.h"
+
+#include <imgui.h>
+
+#include <array>
+#include <vector>
+
+namespace gimbal {
+
+// The pieces of `points` that are drawn: every segment when solid; when
+// dashed, runs of dashLength pixels on and as many off, from the first point.
+std::vector<std::array<ImVec2, 2>> styledPieces(const std::vector<ImVec2>& points, LineStyle style, float dashLength);
+
+void addStyledPolyline(ImDrawList* list, const std::vector<ImVec2>& points, ImU32 color, float thickness,
+                       LineStyle style, float dashLength);
+
+// A legend's sample of a line: `width` pixels from `from`, to the right.
+void addLegendLine(ImDrawList* list, ImVec2 from, float width, ImU32 color, float thickness, LineStyle style,
+                   float dashLength);
+
+}  // namespace gimbal
