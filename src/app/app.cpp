@@ -139,6 +139,8 @@ int LectureWindow::run() {
         printLine(started.error());
         return 1;
     }
+    // Set, not executed as V would be: the start shows no note for it.
+    if (options_.palette) lab_.scene().view.palette = *options_.palette;
     if (!openWindow()) return exitStatus_;
     if (options_.tourStep > 0) {
         execute(cmd::TourStep{options_.tourStep - 1});

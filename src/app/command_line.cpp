@@ -31,7 +31,7 @@ bool parseWindowSize(const std::string& text, int& width, int& height) {
 
 const char* usageText() {
     return "usage: gimbal-lab [SCENE.json | --tour [STEP]] [--model FILE.glb] [--fullscreen] [--ui-scale S]\n"
-           "                  [--window-size WxH] [--frames N] [--screenshot OUT.png]\n"
+           "                  [--palette standard|safe] [--window-size WxH] [--frames N] [--screenshot OUT.png]\n"
            "                  [--bench-frames N] [--script FILE] [--dump-orientations OUT.json]\n"
            "  SCENE.json            a scene to open (docs/scene-format.md)\n"
            "  --tour [STEP]         start the lecture tour at STEP (from 1; default 1); in the tour\n"
@@ -39,6 +39,7 @@ const char* usageText() {
            "  --model FILE          a .glb or .gltf to show instead of the sword\n"
            "  --fullscreen          start fullscreen (F11 toggles)\n"
            "  --ui-scale S          text and panel size, 0.25 to 4, times the automatic scale\n"
+           "  --palette P           the colours: standard, or safe (colour-blind safe); V switches\n"
            "  --window-size WxH     window size in screen pixels (default: from the monitor)\n"
            "  --frames N            draw N frames (after the script), then exit\n"
            "  --screenshot OUT.png  with --frames: save the last frame, panel included (default N: 2)\n"
@@ -60,9 +61,9 @@ Result<AppOptions> parseCommandLine(const std::vector<std::string>& args) {
             return true;
         };
         std::string v;
-        const bool takesValue = arg == "--model" || arg == "--ui-scale" || arg == "--window-size" ||
-                                arg == "--frames" || arg == "--screenshot" || arg == "--bench-frames" ||
-                                arg == "--script" || arg == "--dump-orientations";
+        const bool takesValue = arg == "--model" || arg == "--ui-scale" || arg == "--palette" ||
+                                arg == "--window-size" || arg == "--frames" || arg == "--screenshot" ||
+                                arg == "--bench-frames" || arg == "--script" || arg == "--dump-orientations";
         if (takesValue && !value(v)) return Parsed::failure(arg + ": missing value");
         if (arg == "-h" || arg == "--help") {
             options.help = true;
@@ -87,6 +88,10 @@ Result<AppOptions> parseCommandLine(const std::vector<std::string>& args) {
         } else if (arg == "--ui-scale") {
             if (!parseScale(v, options.uiScale))
                 return Parsed::failure("--ui-scale: expected a number from 0.25 to 4, got \"" + v + "\"");
+        } else if (arg == "--palette") {
+            options.palette = kPaletteNames.parse(v);
+            if (!options.palette)
+                return Parsed::failure("--palette: expected " + kPaletteNames.orList() + ", got \"" + v + "\"");
         } else if (arg == "--window-size") {
             if (!parseWindowSize(v, options.windowWidth, options.windowHeight))
                 return Parsed::failure("--window-size: expected WxH from 200x200 to 16384x16384, got \"" + v + "\"");

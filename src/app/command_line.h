@@ -1,14 +1,16 @@
 // command_line.h — gimbal-lab's command line (DESIGN.md, "Command lines"):
 //
 //   gimbal-lab [SCENE.json | --tour [STEP]] [--model FILE.glb] [--fullscreen] [--ui-scale S]
-//              [--window-size WxH] [--frames N] [--screenshot OUT.png]
+//              [--palette standard|safe] [--window-size WxH] [--frames N] [--screenshot OUT.png]
 //              [--bench-frames N] [--script FILE] [--dump-orientations OUT.json]
 //
 // Parsing only, no window: the tests check every rule here directly.
 #pragma once
 
 #include "core/result.h"
+#include "scene/scene.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,7 @@ struct AppOptions {
     std::string modelPath;
     bool fullscreen = false;
     float uiScale = 1.0f;  // multiplies the automatic scale (DPI and window size)
+    std::optional<Palette> palette;  // over the scene's own, and kept through presets and the tour
     int windowWidth = 0;  // 0: chosen from the monitor
     int windowHeight = 0;
     int frames = 0;  // > 0: draw this many frames (after the script), then exit

@@ -127,6 +127,7 @@ std::optional<Command> commandForKey(int key, int mods, bool keyboardTaken, bool
         case GLFW_KEY_TAB: return cmd::TogglePanel{};
         case GLFW_KEY_H: return cmd::ToggleCaption{};
         case GLFW_KEY_P: return cmd::Screenshot{};
+        case GLFW_KEY_V: return cmd::NextPalette{};
         case GLFW_KEY_PAGE_DOWN: return cmd::NextPreset{};
         case GLFW_KEY_PAGE_UP: return cmd::PreviousPreset{};
         default: break;

@@ -259,6 +259,13 @@ void Lab::execute(const Command& command) {
             [&](const cmd::ScaleUi& c) {
                 userScale_ = std::clamp(static_cast<float>(userScale_ * c.factor), kMinUiScale, kMaxUiScale);
             },
+            [&](const cmd::SetPalette& c) { setPalette(c.palette); },
+            [&](const cmd::NextPalette&) {
+                const std::size_t n = kPaletteNames.size();
+                std::size_t at = 0;
+                while (at + 1 < n && kPaletteNames.entries[at].value != scene_.view.palette) ++at;
+                setPalette(kPaletteNames.entries[(at + 1) % n].value);
+            },
             [&](const cmd::Quit&) { emit(effect::Quit{}); },
         },
         command);
@@ -348,8 +355,11 @@ void Lab::applyPreset(int index) {
         return;
     }
     // A preset sets the orientation, sequence and camera; the model the
-    // lecturer dropped stays, since presets are about rotations, not bodies.
+    // lecturer dropped stays, since presets are about rotations, not bodies,
+    // and so does the palette chosen for the audience.
+    const Palette palette = scene_.view.palette;
     scene_ = preset.value();
+    scene_.view.palette = palette;
     homeCamera_ = scene_.camera;
     panel_.presetIndex = index;
     leaveTour();  // PageDown / PageUp step through the presets again
@@ -362,13 +372,21 @@ void Lab::showTourStep(int index) {
         error(step.ok() ? "there is no tour step " + std::to_string(index + 1) : step.error());
         return;
     }
-    // As a preset: the model the lecturer dropped stays.
+    // As a preset: the model the lecturer dropped and the palette stay.
+    const Palette palette = scene_.view.palette;
     scene_ = step.value();
+    scene_.view.palette = palette;
     homeCamera_ = scene_.camera;
     panel_.presetIndex = -1;
     tourIndex_ = index;
     lastTourIndex_ = index;
     history_.clear();
+}
+
+void Lab::setPalette(Palette palette) {
+    if (palette == scene_.view.palette) return;
+    scene_.view.palette = palette;
+    note(std::string("Palette: ") + paletteLabel(palette) + " (V changes it)");
 }
 
 void Lab::leaveTour() {

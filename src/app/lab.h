@@ -98,6 +98,7 @@ private:
     void applyPreset(int index);
     void showTourStep(int index);
     void leaveTour();
+    void setPalette(Palette palette);
     void setTitle();
     void emit(Effect effect) { effects_.push_back(std::move(effect)); }
 

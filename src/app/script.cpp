@@ -144,6 +144,12 @@ ParsedLine parseLine(const std::vector<std::string>& w, const std::string& folde
         if (!axes) return bad("expected " + kSliderAxesNames.orList() + ", got \"" + w[1] + "\"");
         return ParsedLine::success(cmd::SetSliderAxes{*axes});
     }
+    if (verb == "palette") {
+        if (!(error = needArgs(1)).empty()) return bad(error);
+        const auto palette = kPaletteNames.parse(w[1]);
+        if (!palette) return bad("expected " + kPaletteNames.orList() + ", got \"" + w[1] + "\"");
+        return ParsedLine::success(cmd::SetPalette{*palette});
+    }
     if (verb == "sync" || verb == "reset" || verb == "reset-camera" || verb == "quit") {
         if (!(error = needArgs(0)).empty()) return bad(error);
         if (verb == "sync") return ParsedLine::success(cmd::SyncQuatToEuler{});

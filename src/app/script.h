@@ -6,6 +6,7 @@
 //   move alpha 10          the slider by +10° from where it is
 //   sequence ZXZ           one of the 24 conventions
 //   axes body              the quaternion side turns about world or body axes
+//   palette safe           the colours: standard or safe (colour-blind safe)
 //   sync | reset           quaternion side ← Euler side | both to the identity
 //   preset lock_xyz        by file name, or by number from 1 as in the panel
 //   path follow on|off     follow the path between keyframes A and B, or not

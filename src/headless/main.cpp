@@ -60,6 +60,7 @@ struct Options {
     int bench = 0;
     std::string videoPath;
     AntiAliasing antiAliasing = AntiAliasing::Auto;
+    std::optional<Palette> palette;  // over the scene's own
     bool glInfo = false;
     bool help = false;
 };
@@ -67,6 +68,7 @@ struct Options {
 const char* kUsage =
     "usage: gimbal-render [SCENE.json] -o OUT.png [--size WxH] [--t T] [--ui] [--model FILE]\n"
     "                     [--frames N] [--video OUT.mp4|OUT.gif] [--bench N] [--aa auto|none|edges|fxaa|msaa]\n"
+    "                     [--palette standard|safe]\n"
     "  -o OUT.png     output file; with --frames, a pattern with one %d (e.g. out_%03d.png)\n"
     "  --size WxH     image size, 16x16 to 8192x8192 (default 1280x720)\n"
     "  --t T          position on the scene's path, in [0, 1]\n"
@@ -77,6 +79,7 @@ const char* kUsage =
     "                 60 frames at 30 per second unless --frames N)\n"
     "  --bench N      render N frames without writing files; print timings as JSON\n"
     "  --aa MODE      anti-aliasing (auto: edge strips on software GL, 4x MSAA on hardware)\n"
+    "  --palette P    the colours, over the scene's: standard, or safe (colour-blind safe)\n"
     "  --gl-info      print the OpenGL vendor, renderer and version, then exit\n";
 
 // A failure anywhere ends the run in main, the one place that prints it and
@@ -168,6 +171,11 @@ Options parseArguments(int argc, char** argv) {
             const auto parsed = kAntiAliasingNames.parse(mode);
             if (!parsed) usageError("--aa: expected " + kAntiAliasingNames.orList() + ", got \"" + mode + "\"");
             options.antiAliasing = *parsed;
+        } else if (arg == "--palette") {
+            const std::string name = value(i, arg);
+            options.palette = kPaletteNames.parse(name);
+            if (!options.palette)
+                usageError("--palette: expected " + kPaletteNames.orList() + ", got \"" + name + "\"");
         } else if (!arg.empty() && arg[0] == '-') {
             usageError("unknown option " + arg);
         } else if (options.scenePath.empty()) {
@@ -442,6 +450,7 @@ int render(const Options& options) {
              "--video needs ffmpeg, which is not on PATH; install it, or write a PNG sequence with --frames N -o "
              "'frame_%03d.png'");
     if (options.t) scene.path.t = *options.t;
+    if (options.palette) scene.view.palette = *options.palette;
     refreshDerived(scene);  // once: the frames differ in t only
     bool fit = false;
     const Model body = loadBody(modelPath, fit);

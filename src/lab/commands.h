@@ -140,6 +140,11 @@ struct Escape {};  // closes the help, else dismisses an error, else leaves full
 struct ScaleUi {
     double factor = 1.0;
 };
+// The colours (scene.h's Palette): set one, or go on to the next (V).
+struct SetPalette {
+    Palette palette = Palette::Standard;
+};
+struct NextPalette {};
 struct Quit {};
 
 }  // namespace cmd
@@ -152,7 +157,7 @@ using Command =
                  cmd::SetPathLoop, cmd::SetPathSpeed, cmd::SetInterpolation, cmd::Open, cmd::Drop, cmd::Save,
                  cmd::Screenshot, cmd::SetCamera, cmd::Orbit, cmd::Zoom, cmd::ResetCamera, cmd::Key, cmd::Wait,
                  cmd::TogglePanel, cmd::ToggleCaption, cmd::ToggleHelp, cmd::ToggleFullscreen, cmd::DismissMessage,
-                 cmd::Escape, cmd::ScaleUi, cmd::Quit>;
+                 cmd::Escape, cmd::ScaleUi, cmd::SetPalette, cmd::NextPalette, cmd::Quit>;
 
 // Where the panel sends what the lecturer asked for; the lab carries it out
 // at once, so the frame being drawn shows it.

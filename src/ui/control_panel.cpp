@@ -64,7 +64,9 @@ void sliders(const Scene& scene, float s, const CommandSink& act) {
         ImGui::AlignTextToFramePadding();
         ImGui::TextUnformatted(kAngleNames[i]);
         ImGui::SameLine(22.0f * s);
-        ImGui::TextColored(toImVec4(axisColor(axis)), "%c", axisLetter(axis));
+        // In the colour of the ring this slider turns (scene/palette.h).
+        ImGui::TextColored(toImVec4(paletteColors(scene.view.palette).rings[static_cast<std::size_t>(i)]), "%c",
+                           axisLetter(axis));
         ImGui::SameLine(44.0f * s);
         ImGui::SetNextItemWidth(-FLT_MIN);
         const SliderRange range = sliderRange(scene.sequence, i);
@@ -472,6 +474,14 @@ void helpOverlay(const PanelState& state, const PanelInputs& in, PanelDrawn& dra
 
 }  // namespace
 
+const char* paletteLabel(Palette palette) {
+    switch (palette) {
+        case Palette::Standard: return "standard";
+        case Palette::Safe: return "colour-blind safe";
+    }
+    return "standard";
+}
+
 const std::vector<Shortcut>& shortcuts() {
     static const std::vector<Shortcut> list = {
         {"drag in a view", "orbit the camera (both views)"},
@@ -491,6 +501,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"in the tour: PageDown, →, Space", "next step (PageUp, ←: previous)"},
         {"Tab", "show / hide the panel"},
         {"H", "show / hide the scene's title and caption"},
+        {"V", "palette: standard / colour-blind safe"},
         {"Ctrl+O / Ctrl+S", "open / save the file named in the panel"},
         {"drop a file", ".json scene, .glb or .gltf model"},
         {"F12 or P", "screenshot: gimbal-lab-<time>.png in the current folder"},

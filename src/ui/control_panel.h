@@ -44,6 +44,9 @@ struct Shortcut {
 // overlay lists them (and docs/window.md repeats them).
 const std::vector<Shortcut>& shortcuts();
 
+// A palette as the window names it to the audience ("colour-blind safe").
+const char* paletteLabel(Palette palette);
+
 // How long the jump highlight stays after the last jump, and how long a note
 // (not an error) stays on screen.
 inline constexpr double kJumpHighlightSeconds = 2.5;

@@ -70,6 +70,14 @@ TEST(CommandLine, EveryFlag) {
     EXPECT_TRUE(o.automated());
 }
 
+TEST(CommandLine, PaletteIsOptionalAndNamedByTheTable) {
+    EXPECT_FALSE(parse({}).value().palette.has_value()) << "without the flag the scene's own palette is shown";
+    const auto safe = parse({"--palette", "safe"});
+    ASSERT_TRUE(safe.ok()) << safe.error();
+    EXPECT_EQ(safe.value().palette, std::optional<Palette>(Palette::Safe));
+    EXPECT_EQ(parse({"--palette", "standard"}).value().palette, std::optional<Palette>(Palette::Standard));
+}
+
 TEST(CommandLine, ScreenshotAloneDrawsTwoFrames) {
     const auto options = parse({"--screenshot", "x.png"});
     ASSERT_TRUE(options.ok());
@@ -86,6 +94,8 @@ TEST(CommandLine, Errors) {
         {{"--bench-frames", "x"}, "--bench-frames: expected a whole number from 1 to 1000000, got \"x\""},
         {{"--bench-frames", "10", "--frames", "2"},
          "--bench-frames only measures: drop --frames, --screenshot and --dump-orientations"},
+        {{"--palette", "protan"}, "--palette: expected standard or safe, got \"protan\""},
+        {{"--palette"}, "--palette: missing value"},
         {{"--wobble"}, "unknown option --wobble"},
         {{"a.json", "b.json"}, "more than one scene given: a.json and b.json"},
     };
@@ -194,6 +204,8 @@ TEST(Script, ErrorsNameTheLine) {
         {"move gamma nan\n", "m.txt:1: expected a number within ±1e6, got \"nan\""},
         {"sequence XXY\n", "m.txt:1: expected one of the 24 sequences (XYZ, zxz, ...), got \"XXY\""},
         {"axes sideways\n", "m.txt:1: expected world or body, got \"sideways\""},
+        {"palette deuteranopia\n", "m.txt:1: expected standard or safe, got \"deuteranopia\""},
+        {"palette\n", "m.txt:1: palette takes 1 value, got 0"},
         {"open \"unclosed\n", "m.txt:1: a quoted name has no closing \""},
         {"camera 0 95 8\n", "m.txt:1: camera pitch must lie in [-89, 89], got 95"},
         {"wait 0\n", "m.txt:1: expected a whole number of frames from 1 to 100000, got \"0\""},
@@ -237,6 +249,8 @@ TEST(Keys, Shortcuts) {
     EXPECT_EQ(kind(GLFW_KEY_F11, 0, false), indexOf<cmd::ToggleFullscreen>());
     EXPECT_EQ(kind(GLFW_KEY_F12, 0, false), indexOf<cmd::Screenshot>());
     EXPECT_EQ(kind(GLFW_KEY_P, 0, false), indexOf<cmd::Screenshot>());
+    EXPECT_EQ(kind(GLFW_KEY_V, 0, false), indexOf<cmd::NextPalette>());
+    EXPECT_EQ(kind(GLFW_KEY_V, 0, true), indexOf<cmd::Wait>()) << "V is a letter while a field is typed in";
     EXPECT_EQ(kind(GLFW_KEY_C, 0, false), indexOf<cmd::ResetCamera>());
     EXPECT_EQ(kind(GLFW_KEY_HOME, 0, false), indexOf<cmd::ResetCamera>());
     EXPECT_EQ(kind(GLFW_KEY_SPACE, 0, false), indexOf<cmd::SyncQuatToEuler>());
@@ -264,7 +278,7 @@ TEST(Keys, TheHelpListsEveryKeyThatActs) {
     std::string help;
     for (const Shortcut& s : shortcuts()) help += std::string(s.keys) + "\n";
     for (const char* key : {"F1", "F11", "F12", "Esc", "Space", "Backspace", "Tab", "Home", "PageDown", "Ctrl+Q",
-                            "Ctrl+S", "Q / A", "W / S", "E / D", "B", "I", "1 … 9", "P"})
+                            "Ctrl+S", "Q / A", "W / S", "E / D", "B", "I", "1 … 9", "P", "V"})
         EXPECT_NE(help.find(key), std::string::npos) << key;
 }
 

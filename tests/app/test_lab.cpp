@@ -120,6 +120,29 @@ TEST_F(LabCore, TheTourWalksWithTheClickerAndLeavesWithT) {
     EXPECT_EQ(lab.tourIndex(), 2);
 }
 
+TEST_F(LabCore, ThePaletteFromAKeyAScriptLineOrACommandAndItStaysThroughPresetsAndTheTour) {
+    labs_[0].execute(cmd::SetPalette{Palette::Safe});  // what --palette safe asks for
+    labs_[1].execute(key(GLFW_KEY_V));
+    labs_[2].execute(scriptLine("palette safe"));
+    labs_[3].execute(scriptLine("key V"));
+    expectAllTheSame("the safe palette");
+    EXPECT_EQ(labs_[0].scene().view.palette, Palette::Safe);
+    EXPECT_EQ(labs_[0].panel().message, "Palette: colour-blind safe (V changes it)");
+    // The lecturer's choice outlives the scenes the lab brings in itself.
+    Lab& lab = labs_[1];
+    lab.execute(key(GLFW_KEY_2));
+    EXPECT_EQ(lab.scene().view.palette, Palette::Safe);
+    lab.execute(key(GLFW_KEY_T));
+    ASSERT_TRUE(lab.touring());
+    EXPECT_EQ(lab.scene().view.palette, Palette::Safe);
+    lab.execute(key(GLFW_KEY_PAGE_DOWN, 0, true));
+    EXPECT_EQ(lab.scene().view.palette, Palette::Safe);
+    // V goes round: back to the standard colours.
+    lab.execute(key(GLFW_KEY_V, 0, true));
+    EXPECT_EQ(lab.scene().view.palette, Palette::Standard);
+    EXPECT_EQ(lab.panel().message, "Palette: standard (V changes it)");
+}
+
 TEST_F(LabCore, WhatTheShellMustDoComesOutAsEffects) {
     Lab& lab = labs_[0];
     lab.execute(key(GLFW_KEY_F12));

@@ -115,6 +115,34 @@ TEST_F(GimbalRender, UnknownFlagIsAUsageError) {
     expectNoImages();
 }
 
+// --palette draws the scene in other colours, exactly as the scene file's own
+// view.palette does; a palette that does not exist is a usage error.
+TEST_F(GimbalRender, ThePaletteFlagActsAsTheScenesField) {
+    const auto write = [&](const std::string& name, const std::string& view) {
+        std::ofstream file(path(name));
+        file << R"({"gimbal_lab_scene": 1, "euler": {"deg": [20, 30, 40]}, "view": {)" + view + "}}";
+    };
+    write("plain.json", "");
+    write("safe.json", R"("palette": "safe")");
+    const auto render = [&](const std::string& scene, const std::string& out, const std::string& extra) {
+        const ProcessResult r = run(quote(path(scene)) + " -o " + quote(path(out)) + " --size 320x180" + extra);
+        EXPECT_EQ(r.status, 0) << r.err;
+        return slurp(path(out));
+    };
+    const std::string standard = render("plain.json", "standard.png", "");
+    const std::string flag = render("plain.json", "flag.png", " --palette safe");
+    const std::string field = render("safe.json", "field.png", "");
+    EXPECT_FALSE(flag == standard) << "--palette safe changed nothing";
+    EXPECT_TRUE(flag == field) << "--palette safe and the scene's \"palette\": \"safe\" differ";
+    // And the flag wins over the file.
+    EXPECT_TRUE(render("safe.json", "back.png", " --palette standard") == standard);
+
+    const ProcessResult bad = run("-o " + quote(path("bad.png")) + " --palette deuteranopia");
+    EXPECT_EQ(bad.status, 2);
+    expectOneLineError(bad, "--palette: expected standard or safe, got \"deuteranopia\"");
+    EXPECT_FALSE(fs::exists(path("bad.png")));
+}
+
 TEST_F(GimbalRender, MissingOutputIsAUsageError) { expectOneLineError(run(scene("identity.json")), "-o"); }
 
 TEST_F(GimbalRender, MissingSceneFailsWithoutOutput) {
