@@ -100,3 +100,11 @@ target_link_libraries(gimbal_render_tests PRIVATE gimbal_render GTest::gtest_mai
 target_compile_definitions(gimbal_render_tests PRIVATE GIMBAL_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gimbal_warnings(gimbal_render_tests)
 gimbal_gtests(gimbal_render_tests PREFIX "render." PROPERTIES LABELS unit)
+
+# The colour-blind-safe palette on rendered pixels (test_palette_pixels.cpp),
+# and the colour science it rests on: CIEDE2000 against Sharma et al.'s test
+# pairs, the Machado et al. simulation (colour_vision.h).
+add_executable(gimbal_palette_tests colour_vision.cpp test_colour_vision.cpp test_palette_pixels.cpp)
+target_link_libraries(gimbal_palette_tests PRIVATE gimbal_render gimbal_headless_context GTest::gtest_main)
+gimbal_warnings(gimbal_palette_tests)
+gimbal_gtests(gimbal_palette_tests PREFIX "palette." PROPERTIES LABELS render)

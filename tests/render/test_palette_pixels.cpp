@@ -32,8 +32,8 @@ constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
 // The palette's promise (docs/colour.md).
 constexpr double kMinDeltaE = 20.0;
-// A pixel belongs to a ring when its channels differ from the empty picture
-// by more than this in all (of 255); only pixels whose neighbours within
+// A pixel belongs to a ring when a channel differs from the empty picture
+// by more than this (of 255); only pixels whose neighbours within
 // kEdgeMargin do too are averaged, which leaves out the anti-aliased rim.
 constexpr int kCoveredDifference = 24;
 constexpr int kEdgeMargin = 2;
@@ -101,7 +101,8 @@ protected:
             if (x < 0 || y < 0 || x >= width || y >= height) return false;
             const std::size_t at = (static_cast<std::size_t>(y) * width + x) * 4;
             for (int c = 0; c < 3; ++c)
-                if (std::abs(int(drawn[at + c]) - int(empty[at + c])) > kCoveredDifference) return true;
+                if (std::abs(static_cast<int>(drawn[at + c]) - static_cast<int>(empty[at + c])) > kCoveredDifference)
+                    return true;
             return false;
         };
         glm::dvec3 sum(0.0);
@@ -159,8 +160,8 @@ TEST_F(PalettePixels, TheSafeRingsStayApartForDeuteranopesAndProtanopes) {
         const char* name;
         glm::dvec3 linear;
     };
-    const Named colours[4] = {{kRingNames[0], rings[0]}, {kRingNames[1], rings[1]}, {kRingNames[2], rings[2]},
-                              {"warning tint", warning}};
+    const Named colours[4] = {
+        {kRingNames[0], rings[0]}, {kRingNames[1], rings[1]}, {kRingNames[2], rings[2]}, {"warning tint", warning}};
     for (const ColourVision vision : {ColourVision::Normal, ColourVision::Deuteranopia, ColourVision::Protanopia}) {
         for (int i = 0; i < 4; ++i) {
             for (int j = i + 1; j < 4; ++j) {
@@ -168,8 +169,8 @@ TEST_F(PalettePixels, TheSafeRingsStayApartForDeuteranopesAndProtanopes) {
                 // The measured table of docs/colour.md.
                 std::printf("safe  %-13s %-12s / %-12s  ΔE00 %5.1f\n", test::colourVisionName(vision), colours[i].name,
                             colours[j].name, deltaE);
-                EXPECT_GE(deltaE, kMinDeltaE) << test::colourVisionName(vision) << ": " << colours[i].name << " and "
-                                              << colours[j].name;
+                EXPECT_GE(deltaE, kMinDeltaE)
+                    << test::colourVisionName(vision) << ": " << colours[i].name << " and " << colours[j].name;
             }
         }
     }
