@@ -119,8 +119,11 @@ glm::vec3 ringNormal(int k, const LockAnalysis& lock) {
 // labelled beside the gimbal, not over the sword), at least
 // kRingLabelPinClearanceDeg from its pins, and kRingLabelSeparation (in the
 // view's plane, sword lengths) from the labels placed before it, so the three
-// stay apart at the lock.
+// stay apart at the lock. It is then lifted kRingLabelLift off the ring's
+// plane, to the side away from the pivot on the screen, so that a ring seen
+// edge-on (a line on the screen) is not written over.
 constexpr float kRingLabelGap = 0.14f;
+constexpr float kRingLabelLift = 0.2f;
 constexpr int kRingLabelStepDeg = 15;
 constexpr int kRingLabelPinClearanceDeg = 30;
 constexpr float kRingLabelSeparation = 0.8f;
@@ -184,10 +187,12 @@ void addRings(const EulerSeq& sequence, const LockAnalysis& lock, float warning,
         }
         // The label, in the ring's own colour (lightened, never tinted): the
         // words say which ring it is whatever the warning does.
-        const glm::vec3 across = glm::normalize(glm::cross(glm::normalize(frame * normal), axis));
-        const glm::vec3 labelAt =
-            ringLabelPosition(axis, across, kRingRadius[0] + kRingLabelGap, toCamera, labelsOnScreen);
-        labelsOnScreen.emplace_back(toCamera * labelAt);
+        const glm::vec3 normalWorld = glm::normalize(frame * normal);
+        const glm::vec3 across = glm::normalize(glm::cross(normalWorld, axis));
+        const glm::vec3 rim = ringLabelPosition(axis, across, kRingRadius[0] + kRingLabelGap, toCamera, labelsOnScreen);
+        labelsOnScreen.emplace_back(toCamera * rim);
+        const float outwards = glm::dot(glm::vec2(toCamera * normalWorld), glm::vec2(toCamera * rim));
+        const glm::vec3 labelAt = rim + (outwards < 0.0f ? -kRingLabelLift : kRingLabelLift) * normalWorld;
         view.labels.push_back({labelAt, std::string(ordinalName(order)) + " " + axisName(ring.axis),
                                mix(own, glm::vec4(1.0f), kRingLabelLightening)});
     }

@@ -98,14 +98,26 @@ glm::vec3 labelAt(const ViewDescription& view, const std::string& text) {
     return glm::vec3(0.0f);
 }
 
-// How far the direction of `at` leaves the plane of the ring drawn as
-// `ring` (the cosine of its angle with the ring's normal; 0 in the plane).
-float offPlane(const ViewDescription& view, MeshKind ring, const glm::vec3& at) {
-    for (const DrawItem& item : view.items)
-        if (item.mesh == ring)
-            return std::abs(glm::dot(glm::normalize(at), glm::normalize(glm::vec3(item.transform[2]))));
+// A point as seen from the plane of the ring drawn as `ring`: its distance
+// from the pivot within the plane (x) and its distance from the plane (y).
+glm::vec2 inRingPlane(const ViewDescription& view, MeshKind ring, const glm::vec3& at) {
+    for (const DrawItem& item : view.items) {
+        if (item.mesh != ring) continue;
+        const glm::vec3 normal = glm::normalize(glm::vec3(item.transform[2]));
+        const float off = glm::dot(at, normal);
+        return {glm::length(at - off * normal), std::abs(off)};
+    }
     ADD_FAILURE() << "no ring of mesh kind " << static_cast<int>(ring);
-    return 1.0f;
+    return glm::vec2(-1.0f);
+}
+
+// A ring's label lies just outside the outer ring (0.14 beyond its radius)
+// over a point of the ring's own plane, lifted 0.2 off it.
+::testing::AssertionResult labelsRing(const ViewDescription& view, MeshKind ring, const glm::vec3& at) {
+    const glm::vec2 parts = inRingPlane(view, ring, at);
+    if (std::abs(parts.x - (kRingRadius[0] + 0.14f)) < 1e-4f && std::abs(parts.y - 0.2f) < 1e-4f)
+        return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "in the ring's plane at " << parts.x << ", " << parts.y << " off it";
 }
 
 bool hasLabel(const ViewDescription& view, const std::string& text) {
@@ -273,8 +285,8 @@ TEST(FrameEulerView, ForAnExtrinsicSequenceTheOuterRingIsTheLastAxis) {
     EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingMiddle), kRingY));
     EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingInner), kRingX));
     // And the labels say so: z is the sequence's 3rd axis, x its 1st.
-    EXPECT_NEAR(offPlane(frame.euler, MeshKind::RingOuter, labelAt(frame.euler, "3rd Z")), 0.0f, 1e-4f);
-    EXPECT_NEAR(offPlane(frame.euler, MeshKind::RingInner, labelAt(frame.euler, "1st X")), 0.0f, 1e-4f);
+    EXPECT_TRUE(labelsRing(frame.euler, MeshKind::RingOuter, labelAt(frame.euler, "3rd Z")));
+    EXPECT_TRUE(labelsRing(frame.euler, MeshKind::RingInner, labelAt(frame.euler, "1st X")));
 }
 
 // --- Rings: colours by order, labels, and the colours of the right view ----
@@ -340,10 +352,7 @@ TEST(FrameRings, EachRingIsLabelledWithItsPlaceInTheSequenceAndItsAxis) {
         constexpr MeshKind kRings[3] = {MeshKind::RingOuter, MeshKind::RingMiddle, MeshKind::RingInner};
         for (int k = 0; k < 3; ++k) {
             SCOPED_TRACE(names[k]);
-            // In its own ring's plane, just outside the outer ring.
-            const glm::vec3 at = labelAt(frame.euler, names[k]);
-            EXPECT_NEAR(glm::length(at), kRingRadius[0] + 0.14f, 1e-4f);
-            EXPECT_NEAR(offPlane(frame.euler, kRings[k], at), 0.0f, 1e-4f);
+            EXPECT_TRUE(labelsRing(frame.euler, kRings[k], labelAt(frame.euler, names[k])));
         }
     }
 }
