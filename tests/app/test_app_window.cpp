@@ -475,6 +475,29 @@ TEST_F(AppWindow, KeysPresetsAndCamera) {
     EXPECT_EQ(steps[14]["caption_shown"], false);
 }
 
+// --palette is the lecturer's choice for the whole run: it outlives the tour's
+// steps and is saved with the scene; V changes it.
+TEST_F(AppWindow, ThePaletteFromTheCommandLineStaysThroughTheTourAndIsSaved) {
+    REQUIRE_XVFB();
+    const fs::path scriptFile = folder_ / "palette.txt";
+    const fs::path safe = folder_ / "safe.json";
+    const fs::path standard = folder_ / "standard.json";
+    writeWhole(scriptFile, "key PageDown\nsave " + safe.string() + "\nkey V\nsave " + standard.string() + "\n");
+    const RunResult r = run({"--tour", "4", "--palette", "safe", "--window-size", kWindowSize, "--frames", "1",
+                             "--script", scriptFile.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto first = readSceneFile(safe.string());
+    ASSERT_TRUE(first.ok()) << first.error();
+    EXPECT_EQ(first.value().scene.view.palette, Palette::Safe);
+    // Step 5, the one PageDown went on to.
+    const auto step = readSceneFile(std::string(GIMBAL_SCENES_DIR) + "/../lecture/05_gimbal_lock.json");
+    ASSERT_TRUE(step.ok()) << step.error();
+    EXPECT_EQ(first.value().scene.title, step.value().scene.title);
+    const auto second = readSceneFile(standard.string());
+    ASSERT_TRUE(second.ok()) << second.error();
+    EXPECT_EQ(second.value().scene.view.palette, Palette::Standard);
+}
+
 TEST_F(AppWindow, TheTourStartsAtItsStepAndTheClickerKeysWalkThroughIt) {
     REQUIRE_XVFB();
     const fs::path scriptFile = folder_ / "clicker.txt";
