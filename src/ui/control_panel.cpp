@@ -34,8 +34,6 @@ constexpr std::size_t kPlotMinSlots = 24;
 // do not claim an axis (proper sequences use one axis letter twice).
 const ImU32 kPlotColors[3] = {IM_COL32(255, 196, 70, 255), IM_COL32(90, 220, 255, 255), IM_COL32(255, 110, 200, 255)};
 
-ImVec4 toImVec4(const glm::vec4& c) { return ImVec4(c.r, c.g, c.b, c.a); }
-
 // Rounds −0 and print noise to 0, so readouts never show "-0.0000".
 double clean(double v) { return std::abs(v) < 5e-5 ? 0.0 : v; }
 
@@ -60,9 +58,20 @@ void sliders(const Scene& scene, float s, const CommandSink& act) {
         const Axis axis = scene.sequence.axis(i);
         ImGui::AlignTextToFramePadding();
         ImGui::TextUnformatted(kAngleNames[i]);
-        ImGui::SameLine(22.0f * s);
-        ImGui::TextColored(toImVec4(axisColor(axis)), "%c", axisLetter(axis));
-        ImGui::SameLine(44.0f * s);
+        ImGui::SameLine(20.0f * s);
+        // A swatch in the colour of the ring this slider turns
+        // (scene/palette.h), then its axis letter in the text's own colour:
+        // ring colours are marks, too faint for text on the panel.
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        const float side = 0.55f * ImGui::GetFontSize();
+        const float top = at.y + 0.5f * (ImGui::GetFrameHeight() - side);
+        ImGui::GetWindowDrawList()->AddRectFilled(
+            ImVec2(at.x, top), ImVec2(at.x + side, top + side),
+            imColor(paletteColors(scene.view.palette).rings[static_cast<std::size_t>(i)]), 0.2f * side);
+        ImGui::Dummy(ImVec2(side, ImGui::GetFrameHeight()));
+        ImGui::SameLine(0.0f, 0.25f * side);
+        ImGui::Text("%c", axisLetter(axis));
+        ImGui::SameLine(50.0f * s);
         ImGui::SetNextItemWidth(-FLT_MIN);
         const SliderRange range = sliderRange(scene.sequence, i);
         double value = scene.eulerDeg[i];
@@ -591,6 +600,14 @@ void helpOverlay(const PanelState& state, const PanelInputs& in, PanelDrawn& dra
 
 }  // namespace
 
+const char* paletteLabel(Palette palette) {
+    switch (palette) {
+        case Palette::Standard: return "standard";
+        case Palette::Safe: return "colour-blind safe";
+    }
+    return "standard";
+}
+
 const std::vector<Shortcut>& shortcuts() {
     static const std::vector<Shortcut> list = {
         {"drag in a view", "orbit the camera (both views)"},
@@ -610,6 +627,7 @@ const std::vector<Shortcut>& shortcuts() {
         {"in the tour: PageDown, →, Space", "next step (PageUp, ←: previous)"},
         {"Tab", "show / hide the panel"},
         {"H", "show / hide the scene's title and caption"},
+        {"V", "palette: standard / colour-blind safe"},
         {"Ctrl+O / Ctrl+S", "open / save the file named in the panel"},
         {"drop a file", ".json scene, .glb or .gltf model"},
         {"F12 or P", "screenshot: gimbal-lab-<time>.png in the current folder"},

@@ -3,6 +3,7 @@
 #include "ui/im_color.h"
 #include "ui/lesson_draw.h"
 #include "ui/lesson_view.h"
+#include "ui/line_style.h"
 
 #include <imgui.h>
 
@@ -21,6 +22,9 @@ namespace {
 
 // Errors below the runs' tolerance are drawn on the floor of the scale.
 constexpr double kFloorRad = 1e-9;
+// The curves' dashes and the legend's line samples, in pixels at UI scale 1.
+constexpr float kDashLength = 6.0f;
+constexpr float kLegendLineWidth = 5.0f * kDashLength;  // ends on a whole dash
 
 }  // namespace
 
@@ -38,22 +42,28 @@ void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, floa
     list->AddRectFilled(boxMin, boxMax, ink().box, 4.0f * s);
     draw::mark(canvas, boxMin, boxMax, "optimiser plot", true);
 
-    // The title, then which curve is which, in the colours of the tip paths,
-    // flowing onto a second line when the box is narrow.
+    // The title, then which curve is which, in the colours and line styles
+    // of the tip paths, each entry flowing onto the next line when the box
+    // is narrow (left out when it is narrower than the entry).
+    const PaletteColors& colors = paletteColors(frame.palette);
     ImVec2 at(boxMin.x + pad, boxMin.y + pad);
-    const auto words = [&](const char* text, ImU32 color) {
-        const float width = draw::textSize(fonts.body, size, text).x;
-        if (width > boxMax.x - boxMin.x - 2.0f * pad) return;  // narrower than one entry: left out
+    const auto entry = [&](const char* text, ImU32 color, const glm::vec4* lineColor, LineStyle style) {
+        const float lineWidth = lineColor != nullptr ? kLegendLineWidth * s + 0.3f * size : 0.0f;
+        const float width = lineWidth + draw::textSize(fonts.body, size, text).x;
+        if (width > boxMax.x - boxMin.x - 2.0f * pad) return;
         if (at.x > boxMin.x + pad && at.x + width > boxMax.x - pad) {
             at.x = boxMin.x + pad;
             at.y += size + draw::gap(s);
         }
-        draw::text(canvas, fonts.body, size, at, color, text);
-        at.x += width + 2.0f * size;
+        if (lineColor != nullptr)
+            addLegendLine(list, ImVec2(at.x, at.y + 0.55f * size), kLegendLineWidth * s, imColor(*lineColor), 2.0f * s,
+                          style, kDashLength * s);
+        draw::text(canvas, fonts.body, size, ImVec2(at.x + lineWidth, at.y), color, text);
+        at.x += width + 1.5f * size;
     };
-    words("error against iteration (log)", ink().text);
-    words("— Euler angles", imColor(eulerTrailColor()));
-    words("— on the rotation", imColor(rightTrailColor()));
+    entry("error against iteration (log)", ink().text, nullptr, kEulerTrailStyle);
+    entry("Euler angles", imColor(colors.eulerTrail), &colors.eulerTrail, kEulerTrailStyle);
+    entry("on the rotation", imColor(colors.rightTrail), &colors.rightTrail, kRightTrailStyle);
     const float left = boxMin.x + pad + draw::textSize(fonts.mono, size, "1e-9").x + pad;
     const ImVec2 plotMin(left, at.y + size + pad + 0.5f * size);
     const ImVec2 plotMax(boxMax.x - pad, boxMax.y - 2.0f * pad - size);
@@ -82,13 +92,14 @@ void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, floa
         std::snprintf(label, sizeof label, "1e%.0f", decade);
         draw::text(canvas, fonts.mono, size, ImVec2(boxMin.x + pad, y - 0.5f * size), ink().dimText, label);
     }
-    const auto curve = [&](const std::vector<double>& errors, const glm::vec4& color) {
-        for (std::size_t k = 1; k < errors.size(); ++k)
-            list->AddLine(ImVec2(xOf(static_cast<double>(k - 1)), yOf(errors[k - 1])),
-                          ImVec2(xOf(static_cast<double>(k)), yOf(errors[k])), imColor(color), 2.0f * s);
+    const auto curve = [&](const std::vector<double>& errors, const glm::vec4& color, LineStyle style) {
+        std::vector<ImVec2> points;
+        for (std::size_t k = 0; k < errors.size(); ++k)
+            points.emplace_back(xOf(static_cast<double>(k)), yOf(errors[k]));
+        addStyledPolyline(list, points, imColor(color), 2.0f * s, style, kDashLength * s);
     };
-    curve(lesson.tangentErrorRad, rightTrailColor());
-    curve(lesson.eulerErrorRad, eulerTrailColor());
+    curve(lesson.tangentErrorRad, colors.rightTrail, kRightTrailStyle);
+    curve(lesson.eulerErrorRad, colors.eulerTrail, kEulerTrailStyle);
     const float shown =
         xOf(static_cast<double>(std::min<std::size_t>(static_cast<std::size_t>(lesson.iteration), last - 1)));
     list->AddLine(ImVec2(shown, plotMin.y), ImVec2(shown, plotMax.y), IM_COL32(255, 255, 255, 150), 1.5f * s);

@@ -167,7 +167,7 @@ constexpr const char* kMeterLabel = "lock meter";
 
 // In the top right corner when that is free, else under the text block at
 // the left; left out when neither fits.
-void drawLockMeter(ViewPlace& place, const UiFonts& fonts, const Sizes& z) {
+void drawLockMeter(ViewPlace& place, const UiFonts& fonts, const Sizes& z, Palette palette) {
     const ViewDescription& view = *place.view;
     if (!view.showLockMeter) return;
     const std::string status = meterStatus(view);
@@ -185,7 +185,7 @@ void drawLockMeter(ViewPlace& place, const UiFonts& fonts, const Sizes& z) {
         const float warning = lockWarningWeight(view.lockDistanceDeg);
         const glm::vec4 calm(0.35f, 0.75f, 0.70f, 1.0f);
         const glm::vec4 locked(0.95f, 0.22f, 0.18f, 1.0f);  // the bar; the status is text, in the ink's lock colour
-        const glm::vec4 color = view.atLock ? locked : calm + (warningColor() - calm) * warning;
+        const glm::vec4 color = view.atLock ? locked : calm + (warningColor(palette) - calm) * warning;
         Canvas& canvas = place.canvas;
         draw::plated(canvas, fonts.body, z.body, at, ink().dimText, kMeterLabel);
         const ImVec2 bar(at.x, at.y + z.body + gap(z.s));
@@ -337,7 +337,7 @@ std::vector<OverlayBox> drawOverlay(const FrameDescription& frame, const UiFonts
         place.area = boxOf(place.view->viewport);
         const float headingRight = drawBadge(place, fonts, z, &place == &places[1] ? extras.badge : std::string());
         drawTextBlock(place, fonts, z, headingRight);
-        drawLockMeter(place, fonts, z);
+        drawLockMeter(place, fonts, z, frame.palette);
         drawAxesGizmo(place, fonts, z, group++);
     }
     drawCaption({list, &boxes, OverlayArea::Caption}, frame, fonts, z);

@@ -72,11 +72,11 @@ void applyTheme(Theme theme) {
         style.Colors[ImGuiCol_ButtonActive] = ImVec4(0.58f, 0.70f, 0.90f, 1.0f);
         style.Colors[ImGuiCol_SliderGrab] = ImVec4(0.55f, 0.68f, 0.90f, 1.0f);
         style.Colors[ImGuiCol_SliderGrabActive] = ImVec4(0.45f, 0.60f, 0.88f, 1.0f);
-        style.Colors[ImGuiCol_TextDisabled] = ImVec4(0.33f, 0.35f, 0.39f, 1.0f);  // a field's hint
+        style.Colors[ImGuiCol_TextDisabled] = ImVec4(0.25f, 0.27f, 0.31f, 1.0f);  // a field's hint
     } else {
         ImGui::StyleColorsDark();
         style.Colors[ImGuiCol_FrameBg] = ImVec4(0.10f, 0.15f, 0.24f, 1.0f);
-        style.Colors[ImGuiCol_TextDisabled] = ImVec4(0.72f, 0.74f, 0.78f, 1.0f);  // a field's hint
+        style.Colors[ImGuiCol_TextDisabled] = ImVec4(0.78f, 0.80f, 0.84f, 1.0f);  // a field's hint
         style.Colors[ImGuiCol_FrameBgHovered] = ImVec4(0.15f, 0.24f, 0.38f, 1.0f);
         style.Colors[ImGuiCol_FrameBgActive] = ImVec4(0.17f, 0.27f, 0.42f, 1.0f);
         style.Colors[ImGuiCol_Button] = ImVec4(0.14f, 0.27f, 0.45f, 1.0f);
