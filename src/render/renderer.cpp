@@ -45,7 +45,7 @@ void Renderer::SurfaceUniforms::lookUp(GLuint program) {
 
 namespace {
 
-constexpr int kMeshKinds = 9;
+constexpr int kMeshKinds = 10;
 
 struct Vertex {
     glm::vec3 position;
@@ -102,6 +102,7 @@ Primitive shapeFor(MeshKind kind) {
         case MeshKind::Sphere: return makeSphere(1.0f, 8, 12);
         case MeshKind::Trail: return openTube(6);
         case MeshKind::Globe: return makeSphere(1.0f, 24, 48);
+        case MeshKind::Line: return makeCylinder(1.0f, 1.0f, 8);
         case MeshKind::Body: break;
     }
     return {};
@@ -228,8 +229,8 @@ void Renderer::setBody(const Model& model, bool fit) {
         }
         bodyMeshes_.push_back(std::move(gpu));
     }
-    // The inner ring's inside radius, less a margin, holds the whole model.
-    bodyTransform_ = fit ? fitTransform(model, kRingRadius[2] - kRingTubeRadius - 0.1f) : glm::mat4(1.0f);
+    // Either way the body reaches kBodyReach, inside the inner ring.
+    bodyTransform_ = fit ? fitTransform(model, kBodyReach) : swordPlacement();
     bodyBoundsMin_ = model.boundsMin;
     bodyBoundsMax_ = model.boundsMax;
 }

@@ -56,8 +56,9 @@ public:
     const GlInfo& info() const { return info_; }
     AntiAliasing antiAliasing() const { return antiAliasing_; }
 
-    // The body drawn in both views. `fit`: centre and scale the model so it
-    // sits inside the inner ring (for user models; the sword is made to fit).
+    // The body drawn in both views. `fit`: centre and scale the model by its
+    // bounds so it reaches kBodyReach (user models); otherwise it is the
+    // built-in sword, placed by its known axes (swordPlacement, frame.h).
     void setBody(const Model& model, bool fit);
 
     // While something moves (a drag, a playing path), a window may ask for

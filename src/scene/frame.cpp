@@ -43,6 +43,23 @@ glm::mat4 placed(const glm::mat3& rotation, const glm::vec3& offset, const glm::
 glm::vec4 mix(const glm::vec4& a, const glm::vec4& b, float w) { return a + (b - a) * w; }
 
 constexpr float kTrailRadius = 0.012f;
+// The lost direction's arrows start this far from the pivot, clear of the body.
+constexpr float kLostArrowStart = kBodyReach + 0.08f;
+// The right view's axes at the pivot reach past the body; the θ arc is a
+// little thicker than they are, so it reads as the thing that moved.
+constexpr float kPivotAxisLength = 1.3f;
+constexpr float kPivotAxisRadius = 0.008f;
+constexpr float kArcRadius = 0.014f;
+// Below this distance of the tip from the rotation axis the tip hardly
+// moves: no arc, the θ label goes to the axis's end.
+constexpr float kMinArcRadius = 0.05f;
+
+// A thin rod of `mesh` (Line or Trail) from a to b, which must differ.
+DrawItem rod(MeshKind mesh, const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec4& color) {
+    const glm::vec3 step = b - a;
+    const float length = glm::length(step);
+    return {mesh, placed(frameAlong(step / length), a, glm::vec3(radius, radius, length)), color};
+}
 
 std::string axisName(Axis axis) { return std::string(1, axisLetter(axis)); }
 
@@ -177,16 +194,19 @@ void describeEulerView(const Scene& scene, const glm::dvec3& anglesDeg, ViewDesc
     if (scene.view.showRings) addRings(lock, warning, view);
 
     // At (and very near) the lock: the direction no slider can turn about.
+    // Its two arrows start beyond the body's reach: at the XYZ lock the sword
+    // lies along this direction, and an arrow through the pivot hid it.
     if (scene.view.showLostDirection && view.lockDistanceDeg < 10.0) {
         const glm::vec3 lost = glm::vec3(lock.lostDirectionWorld);
-        const float length = kRingRadius[0] + 0.3f;
+        const float end = kRingRadius[0] + 0.15f;
         const glm::vec4 color(0.95f, 0.35f, 0.85f, 1.0f);
         for (float side : {1.0f, -1.0f}) {
             view.items.push_back({MeshKind::Arrow,
-                                  placed(frameAlong(side * lost), glm::vec3(0.0f), glm::vec3(1.0f, 1.0f, length)),
+                                  placed(frameAlong(side * lost), side * lost * kLostArrowStart,
+                                         glm::vec3(1.0f, 1.0f, end - kLostArrowStart)),
                                   color});
         }
-        view.labels.push_back({lost * (length + 0.15f), "cannot turn about this axis", color});
+        view.labels.push_back({lost * (end + 0.15f), "cannot turn about this axis", color});
     }
 
     const std::string frameName = kEulerFrameNames.nameOf(scene.sequence.frame());
@@ -196,10 +216,59 @@ void describeEulerView(const Scene& scene, const glm::dvec3& anglesDeg, ViewDesc
     view.lockSentence = lockSentence(scene.sequence, lock, view.lockDistanceDeg, anglesDeg.y);
 }
 
+// The right view's own world axes, thin lines from the pivot with their letters:
+// the frame its sword's turn is read against, as the rings are on the left.
+void addPivotAxes(ViewDescription& view) {
+    // Lower case, as the corner gizmo writes the fixed axes.
+    constexpr const char* kNames[3] = {"x", "y", "z"};
+    for (Axis axis : {Axis::X, Axis::Y, Axis::Z}) {
+        const glm::vec3 along = glm::vec3(unitVector(axis));
+        view.items.push_back(
+            rod(MeshKind::Line, glm::vec3(0.0f), along * kPivotAxisLength, kPivotAxisRadius, axisColor(axis)));
+        view.labels.push_back({along * (kPivotAxisLength + 0.12f), kNames[axisIndex(axis)], axisColor(axis)});
+    }
+}
+
+// The rotation axis, and the arc the tip sweeps about it from where it starts
+// (x̂, the identity) to where it is: q turns the sword by θ about ê in one go.
+void addRotationAxis(const AxisAngle& axisAngle, const std::string& thetaText, ViewDescription& view) {
+    const glm::vec3 axis = glm::vec3(axisAngle.axis);
+    const float length = kRingRadius[1];
+    const glm::vec4 color = rotationAxisColor();
+    view.items.push_back(
+        {MeshKind::Arrow, placed(frameAlong(axis), glm::vec3(0.0f), glm::vec3(1.0f, 1.0f, length)), color});
+    const glm::vec3 start(kBodyReach, 0.0f, 0.0f);
+    const glm::vec3 centre = glm::dot(start, axis) * axis;
+    const glm::vec3 fromCentre = start - centre;
+    const float radius = glm::length(fromCentre);
+    if (radius < kMinArcRadius) {
+        view.labels.push_back({axis * (length + 0.15f), thetaText, color});
+        return;
+    }
+    const glm::vec3 across = glm::cross(axis, fromCentre);
+    const auto at = [&](double angleRad) {
+        return centre + fromCentre * static_cast<float>(std::cos(angleRad)) +
+               across * static_cast<float>(std::sin(angleRad));
+    };
+    // About one piece every 5°, so the arc looks round at any θ.
+    const int pieces = std::clamp(static_cast<int>(std::ceil(radToDeg(axisAngle.angleRad) / 5.0)), 2, kTrailSegments);
+    glm::vec3 previous = start;
+    for (int k = 1; k <= pieces; ++k) {
+        const glm::vec3 next = at(axisAngle.angleRad * k / pieces);
+        view.items.push_back(rod(MeshKind::Line, previous, next, kArcRadius, color));
+        previous = next;
+    }
+    view.items.push_back({MeshKind::Sphere, placed(glm::mat3(1.0f), start, glm::vec3(0.03f)), color});
+    // The label just outside the arc's middle.
+    const glm::vec3 middle = at(0.5 * axisAngle.angleRad);
+    view.labels.push_back({middle + glm::normalize(middle - centre) * 0.18f, thetaText, color});
+}
+
 void describeQuatView(const Scene& scene, const glm::dmat3& rotation, ViewDescription& view) {
     view.bodyRotation = rotation;
     view.items.push_back({MeshKind::Body, glm::mat4(glm::mat3(rotation)), glm::vec4(1.0f)});
     view.heading = "Quaternion";
+    if (scene.view.showWorldAxes) addPivotAxes(view);
 
     const auto exact = asRotation(rotation, 1e-6);
     if (!exact.ok()) {
@@ -228,14 +297,7 @@ void describeQuatView(const Scene& scene, const glm::dmat3& rotation, ViewDescri
                   clean(axisAngle.axis.y, 1e-2), clean(axisAngle.axis.z, 1e-2), degrees(angleDeg).c_str());
     view.readout.push_back(line);
 
-    if (scene.view.showRotationAxis && angleDeg >= 0.5) {
-        const glm::vec3 axis = glm::vec3(axisAngle.axis);
-        const float length = kRingRadius[1];
-        const glm::vec4 color(0.98f, 0.82f, 0.25f, 1.0f);
-        view.items.push_back(
-            {MeshKind::Arrow, placed(frameAlong(axis), glm::vec3(0.0f), glm::vec3(1.0f, 1.0f, length)), color});
-        view.labels.push_back({axis * (length + 0.15f), "θ = " + degrees(angleDeg), color});
-    }
+    if (scene.view.showRotationAxis && angleDeg >= 0.5) addRotationAxis(axisAngle, "θ = " + degrees(angleDeg), view);
 }
 
 void addTrails(const Scene& scene, FrameDescription& frame) {
@@ -261,6 +323,14 @@ glm::vec4 axisColor(Axis axis) {
     return glm::vec4(1.0f);
 }
 
+glm::vec4 rotationAxisColor() { return {0.78f, 0.60f, 1.0f, 1.0f}; }
+
+glm::mat4 swordPlacement() {
+    const float middle = 0.5f * (kSwordTipX + kSwordPommelX);
+    const float scale = kBodyReach / (kSwordTipX - middle);
+    return glm::scale(glm::mat4(1.0f), glm::vec3(scale)) * glm::translate(glm::mat4(1.0f), glm::vec3(-middle, 0, 0));
+}
+
 glm::vec4 panelColor() { return {0.075f, 0.085f, 0.11f, 1.0f}; }
 
 glm::vec4 warningColor() { return {1.0f, 0.62f, 0.10f, 1.0f}; }
@@ -274,12 +344,8 @@ void addTipTrail(const std::vector<glm::vec3>& points, const glm::vec4& color, c
                  const std::string& endLabel, ViewDescription& view) {
     if (points.empty()) return;
     for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-        const glm::vec3 step = points[k + 1] - points[k];
-        const float length = glm::length(step);
-        if (length < 1e-6f) continue;
-        view.items.push_back(
-            {MeshKind::Trail,
-             placed(frameAlong(step / length), points[k], glm::vec3(kTrailRadius, kTrailRadius, length)), color});
+        if (glm::length(points[k + 1] - points[k]) < 1e-6f) continue;
+        view.items.push_back(rod(MeshKind::Trail, points[k], points[k + 1], kTrailRadius, color));
     }
     for (std::size_t k : {std::size_t{0}, points.size() - 1}) {
         view.items.push_back({MeshKind::Sphere, placed(glm::mat3(1.0f), points[k], glm::vec3(0.025f)), color});

@@ -30,14 +30,30 @@ namespace gimbal {
 
 // The meshes a view is built from; the renderer owns one of each.
 // Trail: a thin open tube along +z from 0 to 1 (one piece of a path's trail);
-// Globe: a smooth unit sphere, drawn see-through under a trail.
-enum class MeshKind { Body, RingOuter, RingMiddle, RingInner, Pin, Arrow, Sphere, Trail, Globe };
+// Globe: a smooth unit sphere, drawn see-through under a trail;
+// Line: a closed rod of radius 1 along +z from 0 to 1, scaled thin (the
+// right view's axes at the pivot and its θ arc).
+enum class MeshKind { Body, RingOuter, RingMiddle, RingInner, Pin, Arrow, Sphere, Trail, Globe, Line };
 
-// Sizes shared by the frame description and the renderer's meshes, in sword
-// lengths (the sword reaches from −0.3 to 1.0 along its x-axis).
+// Sizes shared by the frame description and the renderer's meshes. The unit
+// is the body's reach: every point of the drawn body lies within distance 1
+// of the pivot, the sword's tip and pommel end on that sphere, which is
+// where the tip's trails run. The rings turn just outside it.
+inline constexpr float kBodyReach = 1.0f;
 inline constexpr float kRingRadius[3] = {1.58f, 1.36f, 1.14f};  // outer, middle, inner
 inline constexpr float kRingTubeRadius = 0.04f;
 inline constexpr float kPinRadius = 0.03f;
+
+// The built-in sword's model (docs/sword.md: the guard's centre at the
+// origin, the tip at x = 1.0, the pommel's end at x = −0.3) as the views draw
+// it: the middle of its length on the pivot and both ends at kBodyReach, so
+// x ↦ (x − 0.35) / 0.65. Drawn so it is 2.0 long, 88 % of the inner ring's
+// diameter (about the guard it could reach 57 % at most: its tip lies in the
+// inner ring's plane), and it turns about its middle. Models of other files
+// are fitted to kBodyReach by their bounds instead (assets/model.h).
+inline constexpr float kSwordTipX = 1.0f;
+inline constexpr float kSwordPommelX = -0.3f;
+glm::mat4 swordPlacement();
 
 struct DrawItem {
     MeshKind mesh = MeshKind::Body;
@@ -131,6 +147,9 @@ struct FrameDescription {
 // Colours used in the picture and the panel, chosen to read on a projector.
 glm::vec4 axisColor(Axis axis);
 glm::vec4 warningColor();
+// The right view's rotation axis and θ arc: apart from the axes' colours,
+// the trails' and the hilt's brass.
+glm::vec4 rotationAxisColor();
 // The panel strip's background: the renderer clears the strip to it (a clear
 // costs far less than ImGui blending a window-sized rectangle on software
 // GL), so the panel windows are drawn without a background of their own.

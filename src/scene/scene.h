@@ -39,7 +39,7 @@ inline constexpr NameTable<SliderAxes, 2> kSliderAxesNames{{{
 struct Camera {
     double yawDeg = 35.0;  // about the world z-axis (z is up on screen)
     double pitchDeg = 25.0;  // elevation above the xy-plane, in [−89°, 89°]
-    double distance = 8.0;  // from the pivot, in sword lengths
+    double distance = 8.0;  // from the pivot, in units of the drawn sword's reach (kBodyReach)
     double fovDeg = 30.0;  // field of view across the shorter side of a view
 };
 

@@ -1,11 +1,14 @@
 // Unit tests of describeFrame: how the picture is split into the two views
 // and the panel strip (side by side, stacked in portrait, the panel's
-// height), and what the Euler view shows at and away from gimbal lock (the
-// lock flag and sentence, the rings' colours, the lost-direction arrow).
+// height), what the Euler view shows at and away from gimbal lock (the
+// lock flag and sentence, the rings' colours, the lost-direction arrow), and
+// what the quaternion view shows round its sword (its world axes, the
+// rotation axis and the θ arc).
 
 #include "scene/frame.h"
 
 #include "core/angles.h"
+#include "core/lock.h"
 #include "core/quaternion.h"
 #include "scene/scene_json.h"
 
@@ -265,6 +268,135 @@ TEST(FrameEulerView, AtTheExtrinsicLockGammaDrivesTheOuterRing) {
     // "... γ and α now turn the sword about the same axis."
     const auto gamma = sentence.find("γ and α");
     EXPECT_NE(gamma, std::string::npos) << sentence;
+}
+
+TEST(FrameEulerView, TheLostDirectionsArrowsLieOutsideTheBodysReach) {
+    // At the XYZ lock the sword lies near the lost direction (30° from it
+    // here): arrows drawn through the pivot covered it.
+    const Scene scene = sceneAt("XYZ", 20.0, 90.0, 30.0);
+    const FrameDescription frame = describeFrame(scene, FrameOptions{});
+    const glm::vec3 lost = glm::vec3(
+        analyseLock(scene.sequence, glm::dvec3(degToRad(20.0), degToRad(90.0), degToRad(30.0))).lostDirectionWorld);
+    for (const DrawItem& item : frame.euler.items) {
+        if (item.mesh != MeshKind::Arrow) continue;
+        const glm::vec3 start = glm::vec3(item.transform[3]);
+        const glm::vec3 end = glm::vec3(item.transform * glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+        EXPECT_GT(glm::length(start), kBodyReach) << "an arrow starts inside the sword";
+        EXPECT_GT(glm::length(end), kRingRadius[0]) << "it still reaches past the outer ring";
+        // On the lost direction's line, one each way.
+        EXPECT_NEAR(std::abs(glm::dot(glm::normalize(end - start), lost)), 1.0f, 1e-5f);
+        EXPECT_NEAR(std::abs(glm::dot(glm::normalize(start), lost)), 1.0f, 1e-5f);
+    }
+}
+
+// --- What the quaternion view shows ---------------------------------------
+
+// The view's thin lines (MeshKind::Line) that start at the pivot, and the others.
+std::vector<const DrawItem*> lines(const ViewDescription& view, bool fromPivot) {
+    std::vector<const DrawItem*> out;
+    for (const DrawItem& item : view.items) {
+        if (item.mesh != MeshKind::Line) continue;
+        if ((glm::length(glm::vec3(item.transform[3])) < 1e-6f) == fromPivot) out.push_back(&item);
+    }
+    return out;
+}
+
+glm::vec3 startOf(const DrawItem& item) { return glm::vec3(item.transform[3]); }
+glm::vec3 endOf(const DrawItem& item) { return glm::vec3(item.transform * glm::vec4(0.0f, 0.0f, 1.0f, 1.0f)); }
+
+const Label* labelStartingWith(const ViewDescription& view, const std::string& prefix) {
+    for (const Label& label : view.labels)
+        if (label.text.rfind(prefix, 0) == 0) return &label;
+    return nullptr;
+}
+
+Scene turnedAbout(const glm::dvec3& axis, double angleDeg) {
+    Scene scene;
+    scene.quatState = quatFromAxisAngle(glm::normalize(axis), degToRad(angleDeg));
+    return scene;
+}
+
+TEST(FrameQuatView, ThePivotCarriesItsOwnWorldAxesWithTheirLetters) {
+    const FrameDescription frame = describeFrame(turnedAbout({1, 2, 2}, 100.0), FrameOptions{});
+    const std::vector<const DrawItem*> axes = lines(frame.quat, true);
+    ASSERT_EQ(axes.size(), 3u);
+    const glm::vec3 expected[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const glm::vec4 colors[3] = {kRingX, kRingY, kRingZ};
+    const char* letters[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+        SCOPED_TRACE(letters[k]);
+        const glm::vec3 end = endOf(*axes[static_cast<std::size_t>(k)]);
+        EXPECT_NEAR(glm::dot(glm::normalize(end), expected[k]), 1.0f, 1e-5f);
+        EXPECT_GT(glm::length(end), kBodyReach) << "past the tip, so it shows beside the sword";
+        EXPECT_TRUE(sameColor(axes[static_cast<std::size_t>(k)]->color, colors[k]));
+        EXPECT_TRUE(hasLabel(frame.quat, letters[k]));
+    }
+    Scene bare = turnedAbout({1, 2, 2}, 100.0);
+    bare.view.showWorldAxes = false;
+    EXPECT_TRUE(lines(describeFrame(bare, FrameOptions{}).quat, true).empty());
+}
+
+TEST(FrameQuatView, TheRotationAxisHasAColourOfItsOwnNotTheHiltsBrass) {
+    const FrameDescription frame = describeFrame(turnedAbout({1, 2, 2}, 100.0), FrameOptions{});
+    const glm::vec4 axis = onlyColorOf(frame.quat, MeshKind::Arrow);
+    EXPECT_TRUE(sameColor(axis, rotationAxisColor()));
+    // docs/sword.md: the guard's and the pommel's baseColorFactor.
+    const glm::vec4 brass(0.95f, 0.70f, 0.26f, 1.0f);
+    for (const glm::vec4& other : {brass, kRingX, kRingY, kRingZ, eulerTrailColor(), rightTrailColor()})
+        EXPECT_GT(glm::length(glm::vec3(axis - other)), 0.3f) << axis << " is close to " << other;
+}
+
+TEST(FrameQuatView, TheThetaArcRunsFromTheStartingTipToTheCurrentTipThroughTheta) {
+    for (const double angleDeg : {100.0, 30.0, 179.0}) {
+        SCOPED_TRACE(angleDeg);
+        const glm::dvec3 axisD = glm::normalize(glm::dvec3(1, 2, 2));
+        const FrameDescription frame = describeFrame(turnedAbout(axisD, angleDeg), FrameOptions{});
+        const std::vector<const DrawItem*> arc = lines(frame.quat, false);
+        ASSERT_GE(arc.size(), 2u);
+        const glm::vec3 axis = glm::vec3(axisD);
+        const glm::vec3 tip = glm::mat3(frame.quat.bodyRotation) * glm::vec3(1.0f, 0.0f, 0.0f);
+        // One chain from x̂ (the tip at the identity) to the tip now.
+        EXPECT_LT(glm::length(startOf(*arc.front()) - glm::vec3(1.0f, 0.0f, 0.0f)), 1e-5f);
+        EXPECT_LT(glm::length(endOf(*arc.back()) - tip), 1e-4f) << "the arc ends on the sword's tip";
+        double sweptRad = 0.0;
+        const glm::vec3 centre = glm::dot(tip, axis) * axis;
+        for (std::size_t k = 0; k < arc.size(); ++k) {
+            if (k > 0) {
+                EXPECT_LT(glm::length(startOf(*arc[k]) - endOf(*arc[k - 1])), 1e-5f);
+            }
+            // Every piece about the axis, on the tip's circle round it.
+            const glm::vec3 a = startOf(*arc[k]) - centre;
+            const glm::vec3 b = endOf(*arc[k]) - centre;
+            EXPECT_NEAR(glm::dot(a, axis), 0.0f, 1e-5f);
+            EXPECT_NEAR(glm::length(a), glm::length(b), 1e-5f);
+            sweptRad += std::atan2(glm::dot(glm::cross(a, b), axis), glm::dot(a, b));
+            EXPECT_TRUE(sameColor(arc[k]->color, rotationAxisColor()));
+        }
+        EXPECT_NEAR(radToDeg(sweptRad), angleDeg, 1e-3) << "the arc turns by θ, the right way about the axis";
+        const Label* theta = labelStartingWith(frame.quat, "θ = ");
+        ASSERT_NE(theta, nullptr);
+        EXPECT_EQ(theta->text, "θ = " + std::to_string(static_cast<int>(angleDeg)) + ".0°");
+    }
+}
+
+TEST(FrameQuatView, WithoutTheRotationAxisThereIsNoArrowArcOrThetaLabel) {
+    Scene scene = turnedAbout({1, 2, 2}, 100.0);
+    scene.view.showRotationAxis = false;
+    const FrameDescription frame = describeFrame(scene, FrameOptions{});
+    EXPECT_EQ(countOf(frame.quat, MeshKind::Arrow), 0);
+    EXPECT_TRUE(lines(frame.quat, false).empty());
+    EXPECT_EQ(labelStartingWith(frame.quat, "θ = "), nullptr);
+    EXPECT_EQ(lines(frame.quat, true).size(), 3u) << "the world axes stay";
+}
+
+TEST(FrameQuatView, ATurnAboutTheSwordsOwnLineHasNoArcButKeepsItsThetaLabel) {
+    // The tip does not move: an arc would be a dot.
+    const FrameDescription frame = describeFrame(turnedAbout({1, 0, 0}, 60.0), FrameOptions{});
+    EXPECT_EQ(countOf(frame.quat, MeshKind::Arrow), 1);
+    EXPECT_TRUE(lines(frame.quat, false).empty());
+    const Label* theta = labelStartingWith(frame.quat, "θ = ");
+    ASSERT_NE(theta, nullptr);
+    EXPECT_EQ(theta->text, "θ = 60.0°");
 }
 
 // A Scene made in code is not checked like a file: the frame bounds the text

@@ -1,0 +1,150 @@
+// The sword as the views draw it: the drawn sword (the built-in model,
+// placed by swordPlacement) is most of the inner ring's diameter, turns clear
+// of every ring and pin, and the lost direction's arrows stay clear of it at
+// the lock.
+
+#include "assets/builtin_sword.h"
+#include "core/angles.h"
+#include "scene/frame.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace gimbal {
+namespace {
+
+const DrawItem* bodyOf(const ViewDescription& view) {
+    const auto body = std::find_if(view.items.begin(), view.items.end(),
+                                   [](const DrawItem& item) { return item.mesh == MeshKind::Body; });
+    return body == view.items.end() ? nullptr : &*body;
+}
+
+// --- The drawn sword and the rings -----------------------------------------
+
+std::vector<glm::vec3> drawnSwordVertices() {
+    auto sword = loadBuiltinSword();
+    EXPECT_TRUE(sword.ok()) << sword.error();
+    std::vector<glm::vec3> vertices;
+    if (!sword.ok()) return vertices;
+    const glm::mat4 placement = swordPlacement();
+    for (const Primitive& primitive : sword.value().primitives)
+        for (const glm::vec3& p : primitive.positions) vertices.emplace_back(placement * glm::vec4(p, 1.0f));
+    return vertices;
+}
+
+float reachOf(const std::vector<glm::vec3>& vertices) {
+    float reach = 0.0f;
+    for (const glm::vec3& v : vertices) reach = std::max(reach, glm::length(v));
+    return reach;
+}
+
+TEST(SwordViews, TheDrawnSwordIsMostOfTheInnerRingsDiameterAndReachesTheTipsSphere) {
+    const std::vector<glm::vec3> vertices = drawnSwordVertices();
+    ASSERT_FALSE(vertices.empty());
+    float low = 1e9f;
+    float high = -1e9f;
+    for (const glm::vec3& v : vertices) {
+        low = std::min(low, v.x);
+        high = std::max(high, v.x);
+    }
+    EXPECT_GE((high - low) / (2.0f * kRingRadius[2]), 0.70f) << "drawn from " << low << " to " << high;
+    // Its tip is where the trails put it, and nothing reaches farther.
+    EXPECT_NEAR(high, kBodyReach, 1e-5f);
+    EXPECT_NEAR(low, -kBodyReach, 1e-5f) << "the middle of its length on the pivot";
+    EXPECT_LE(reachOf(vertices), kBodyReach + 1e-5f);
+}
+
+// Distance from p to a ring's tube surface (negative inside the tube), the
+// ring a torus of `radius` about its item's local z; `toLocal` is the
+// inverse of the item's transform.
+float toRing(const glm::mat4& toLocal, float radius, const glm::vec3& p) {
+    const glm::vec3 local = glm::vec3(toLocal * glm::vec4(p, 1.0f));
+    const float inPlane = std::hypot(local.x, local.y) - radius;
+    return std::hypot(inPlane, local.z) - kRingTubeRadius;
+}
+
+// Distance from p to a pin: a cylinder of kPinRadius from a to b.
+float toPin(const glm::vec3& a, const glm::vec3& b, const glm::vec3& p) {
+    const float s = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0f, 1.0f);
+    return glm::length(p - (a + s * (b - a))) - kPinRadius;
+}
+
+// The closest the drawn sword comes to a ring or a pin of the Euler view.
+float closestGap(const ViewDescription& view, const std::vector<glm::vec3>& sword) {
+    const DrawItem* body = bodyOf(view);
+    EXPECT_NE(body, nullptr);
+    if (body == nullptr) return 0.0f;
+    std::vector<glm::vec3> placed;
+    placed.reserve(sword.size());
+    for (const glm::vec3& v : sword) placed.emplace_back(body->transform * glm::vec4(v, 1.0f));
+    float closest = 1e9f;
+    for (const DrawItem& item : view.items) {
+        if (item.mesh == MeshKind::Pin) {
+            const glm::vec3 a = glm::vec3(item.transform * glm::vec4(0, 0, 0, 1));
+            const glm::vec3 b = glm::vec3(item.transform * glm::vec4(0, 0, 1, 1));
+            for (const glm::vec3& p : placed) closest = std::min(closest, toPin(a, b, p));
+            continue;
+        }
+        const int ring = item.mesh == MeshKind::RingOuter    ? 0
+                         : item.mesh == MeshKind::RingMiddle ? 1
+                         : item.mesh == MeshKind::RingInner  ? 2
+                                                             : -1;
+        if (ring < 0) continue;
+        const glm::mat4 toLocal = glm::inverse(item.transform);
+        for (const glm::vec3& p : placed) closest = std::min(closest, toRing(toLocal, kRingRadius[ring], p));
+    }
+    return closest;
+}
+
+TEST(SwordViews, TheSwordTurnsClearOfEveryRingAndPinInEverySequence) {
+    const std::vector<glm::vec3> sword = drawnSwordVertices();
+    ASSERT_FALSE(sword.empty());
+    // A twentieth of the tip's reach: a gap one sees on screen.
+    constexpr float kMinGap = 0.05f;
+    // Both locks (0° and 90°) among them.
+    const double angles[] = {-120.0, -45.0, 0.0, 60.0, 90.0};
+    for (const char* name : {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+                             "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"}) {
+        Scene scene;
+        scene.sequence = *EulerSeq::parse(name);
+        for (double a1 : angles)
+            for (double a2 : angles)
+                for (double a3 : angles) {
+                    scene.eulerDeg = {a1, a2, a3};
+                    const float gap = closestGap(describeFrame(scene, FrameOptions{}).euler, sword);
+                    EXPECT_GE(gap, kMinGap) << name << " (" << a1 << ", " << a2 << ", " << a3 << ")";
+                }
+    }
+}
+
+TEST(SwordViews, AtTheLockTheLostDirectionsArrowsStartBeyondTheSword) {
+    const float reach = reachOf(drawnSwordVertices());
+    ASSERT_GT(reach, 0.0f);
+    for (const char* name : {"XYZ", "ZXZ", "xyz", "YXZ", "ZYX"}) {
+        Scene scene;
+        scene.sequence = *EulerSeq::parse(name);
+        // Tait–Bryan sequences lock at a2 = 90°, proper ones at 0°.
+        scene.eulerDeg = {20.0, scene.sequence.isProper() ? 0.0 : 90.0, 30.0};
+        const FrameDescription frame = describeFrame(scene, FrameOptions{});
+        ASSERT_TRUE(frame.euler.atLock) << name;
+        int arrows = 0;
+        for (const DrawItem& item : frame.euler.items) {
+            if (item.mesh != MeshKind::Arrow) continue;
+            ++arrows;
+            const glm::vec3 start = glm::vec3(item.transform[3]);
+            EXPECT_GE(glm::length(start), reach + 0.05f) << name << ": an arrow starts inside the sword's reach";
+        }
+        EXPECT_EQ(arrows, 2) << name;
+    }
+}
+
+}  // namespace
+}  // namespace gimbal
