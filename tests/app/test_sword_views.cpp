@@ -1,8 +1,13 @@
-// The sword as the views draw it: the drawn sword (the built-in model,
-// placed by swordPlacement) is most of the inner ring's diameter, turns clear
-// of every ring and pin, and the lost direction's arrows stay clear of it at
-// the lock.
+// The sword as the views draw it, checked over what the lecturer can open:
+// every tour step and every preset, at the window's size. Each view's
+// default camera shows the sword's turn side-on (never nearly along the
+// line of sight, along a path too) and the sword large on screen; the drawn
+// sword (the built-in model, placed by swordPlacement) is most of the inner
+// ring's diameter, turns clear of every ring and pin, and the lost
+// direction's arrows stay clear of it at the lock.
 
+#include "app/presets.h"
+#include "app/tour.h"
 #include "assets/builtin_sword.h"
 #include "core/angles.h"
 #include "scene/frame.h"
@@ -143,6 +148,111 @@ TEST(SwordViews, AtTheLockTheLostDirectionsArrowsStartBeyondTheSword) {
             EXPECT_GE(glm::length(start), reach + 0.05f) << name << ": an arrow starts inside the sword's reach";
         }
         EXPECT_EQ(arrows, 2) << name;
+    }
+}
+
+// --- What every step and preset shows -------------------------------------
+
+// A sword that points within this angle of the line of sight is foreshortened
+// to sin(45°) ≈ 71 % of its length or less, and its turn with it: the tour's
+// first steps, at 25°, showed a stub whose turn one could not see.
+constexpr double kMinAngleFromSightDeg = 45.0;
+// The sword's drawn length, tip to pommel, as a share of its view's height
+// (side-on it is about 0.47 at the cameras' distance of 8).
+constexpr double kMinScreenShare = 0.30;
+// The window's size at its first start on a 1920×1080 screen, with the panel.
+FrameOptions windowOptions() {
+    FrameOptions options;
+    options.width = 1632;
+    options.height = 918;
+    options.showPanel = true;
+    return options;
+}
+
+struct NamedScene {
+    std::string name;
+    Scene scene;
+};
+
+std::vector<NamedScene> everyStepAndPreset() {
+    std::vector<NamedScene> all;
+    for (std::size_t i = 0; i < tourSteps().size(); ++i) {
+        auto step = loadTourStep(i);
+        EXPECT_TRUE(step.ok()) << step.error();
+        if (step.ok()) all.push_back({"tour step " + tourSteps()[i].fileName, step.value()});
+    }
+    for (std::size_t i = 0; i < presets().size(); ++i) {
+        auto preset = loadPreset(i);
+        EXPECT_TRUE(preset.ok()) << preset.error();
+        if (preset.ok()) all.push_back({"preset " + presets()[i].fileName, preset.value()});
+    }
+    return all;
+}
+
+// The states a scene shows: itself, or along its path from A to B.
+std::vector<Scene> statesOf(const Scene& scene) {
+    if (!scene.path.enabled) return {scene};
+    std::vector<Scene> states;
+    constexpr int kSamples = 16;
+    for (int k = 0; k <= kSamples; ++k) {
+        Scene state = scene;
+        state.path.t = static_cast<double>(k) / kSamples;
+        states.push_back(state);
+    }
+    return states;
+}
+
+glm::vec3 drawnPoint(const DrawItem& body, float swordX) {
+    return glm::vec3(body.transform * swordPlacement() * glm::vec4(swordX, 0.0f, 0.0f, 1.0f));
+}
+
+// Pixels from the view's top-left corner.
+glm::vec2 onScreen(const ViewDescription& view, const glm::vec3& world) {
+    const glm::vec4 clip = view.projection * view.view * glm::vec4(world, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    return {(ndc.x * 0.5f + 0.5f) * static_cast<float>(view.viewport.z),
+            (0.5f - ndc.y * 0.5f) * static_cast<float>(view.viewport.w)};
+}
+
+struct SwordOnScreen {
+    double angleFromSightDeg = 0.0;
+    double lengthPx = 0.0;
+    double share = 0.0;  // of the view's height
+};
+
+SwordOnScreen measure(const ViewDescription& view, const DrawItem& body) {
+    const glm::vec3 tip = drawnPoint(body, kSwordTipX);
+    const glm::vec3 pommel = drawnPoint(body, kSwordPommelX);
+    const glm::vec3 eye = glm::vec3(glm::inverse(view.view)[3]);
+    const glm::vec3 sight = glm::normalize(0.5f * (tip + pommel) - eye);
+    const glm::vec3 along = glm::normalize(tip - pommel);
+    SwordOnScreen out;
+    out.angleFromSightDeg = radToDeg(std::acos(std::min(1.0, std::abs(static_cast<double>(glm::dot(sight, along))))));
+    out.lengthPx = glm::length(onScreen(view, tip) - onScreen(view, pommel));
+    out.share = out.lengthPx / view.viewport.w;
+    return out;
+}
+
+TEST(SwordViews, EveryStepAndPresetShowsTheSwordSideOnAndLarge) {
+    const std::vector<NamedScene> all = everyStepAndPreset();
+    ASSERT_EQ(all.size(), tourSteps().size() + presets().size());
+    for (const NamedScene& named : all) {
+        for (const Scene& state : statesOf(named.scene)) {
+            const FrameDescription frame = describeFrame(state, windowOptions());
+            for (const ViewDescription* view : {&frame.euler, &frame.quat}) {
+                const DrawItem* body = bodyOf(*view);
+                if (body == nullptr) continue;  // a flat lesson picture (the R² step's left view)
+                const SwordOnScreen seen = measure(*view, *body);
+                SCOPED_TRACE(named.name + (view == &frame.euler ? ", Euler view" : ", quaternion view") +
+                             (state.path.enabled ? ", t = " + std::to_string(state.path.t) : ""));
+                EXPECT_GE(seen.angleFromSightDeg, kMinAngleFromSightDeg) << "the sword points nearly at the camera";
+                // Matrix LERP's product shrinks the sword on purpose (the lesson): the
+                // share asked of it shrinks as its x̂ does.
+                const double shrink = glm::length(view->bodyRotation * glm::dvec3(1.0, 0.0, 0.0));
+                EXPECT_GE(seen.share, kMinScreenShare * std::min(1.0, shrink))
+                    << "the sword is " << seen.lengthPx << " px long";
+            }
+        }
     }
 }
 
