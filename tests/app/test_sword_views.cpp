@@ -1,10 +1,11 @@
 // The sword as the views draw it, checked over what the lecturer can open:
 // every tour step and every preset, at the window's size. Each view's
 // default camera shows the sword's turn side-on (never nearly along the
-// line of sight, along a path too) and the sword large on screen; the drawn
-// sword (the built-in model, placed by swordPlacement) is most of the inner
-// ring's diameter, turns clear of every ring and pin, and the lost
-// direction's arrows stay clear of it at the lock.
+// line of sight, along a path too) and the sword large on screen, as large
+// on the right as on the left; the drawn sword (the built-in model, placed
+// by swordPlacement) is most of the inner ring's diameter, turns clear of
+// every ring and pin, and the lost direction's arrows stay clear of it at
+// the lock.
 
 #include "app/presets.h"
 #include "app/tour.h"
@@ -254,6 +255,25 @@ TEST(SwordViews, EveryStepAndPresetShowsTheSwordSideOnAndLarge) {
             }
         }
     }
+}
+
+// Both views share the scene's camera: where they show the same rotation,
+// the right sword is as large on screen as the left one.
+TEST(SwordViews, WhereBothViewsShowTheSameRotationBothSwordsAreTheSameSize) {
+    int compared = 0;
+    for (const NamedScene& named : everyStepAndPreset()) {
+        const FrameDescription frame = describeFrame(named.scene, windowOptions());
+        const DrawItem* left = bodyOf(frame.euler);
+        const DrawItem* right = bodyOf(frame.quat);
+        if (left == nullptr || right == nullptr) continue;
+        double apart = 0.0;
+        for (int c = 0; c < 3; ++c)
+            apart = std::max(apart, glm::length(frame.euler.bodyRotation[c] - frame.quat.bodyRotation[c]));
+        if (apart > 1e-9) continue;
+        ++compared;
+        EXPECT_NEAR(measure(frame.euler, *left).lengthPx, measure(frame.quat, *right).lengthPx, 1.0) << named.name;
+    }
+    EXPECT_GE(compared, 5) << "the lock presets, at least, show one rotation on both sides";
 }
 
 }  // namespace
