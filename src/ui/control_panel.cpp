@@ -228,14 +228,16 @@ float readoutLabelWidth(const UiFonts& fonts) {
     return width;
 }
 
+// Behind a jump's numbers: a red dark enough for white text at 7:1.
+constexpr ImU32 kJumpFill = IM_COL32(150, 30, 22, 255);
+
 // A filled box behind the next line of text, so a jump is seen from the back row.
 void highlightNextLine(const char* text) {
     const ImVec2 at = ImGui::GetCursorScreenPos();
     const ImVec2 size = ImGui::CalcTextSize(text);
     const float pad = 2.0f * ImGui::GetStyle().FramePadding.y;
     ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(at.x - pad, at.y - 0.5f * pad),
-                                              ImVec2(at.x + size.x + pad, at.y + size.y + 0.5f * pad),
-                                              IM_COL32(175, 38, 28, 255), 3.0f);
+                                              ImVec2(at.x + size.x + pad, at.y + size.y + 0.5f * pad), kJumpFill, 3.0f);
 }
 
 // Both views' rotations side by side: matrix, quaternion, axis-angle,
@@ -451,7 +453,11 @@ bool compactReadouts(const Scene& scene, const FrameDescription& frame, const Ui
 // The row of tabs over the panel's right cell: buttons, the chosen one lit
 // (ImGui's own tab bar lays itself out one frame late, and an image has one
 // frame).
-void sideTabs(bool following, PanelState& state) {
+// While a jump's highlight runs and the numbers are not shown, their tab
+// is lit (kJumpFill, "↯"): the jump is seen whatever the panel shows.
+// Returns true when it is.
+bool sideTabs(bool following, bool jumped, PanelState& state) {
+    bool lit = false;
     const ImGuiStyle& style = ImGui::GetStyle();
     const struct {
         SideTab tab;
@@ -461,12 +467,21 @@ void sideTabs(bool following, PanelState& state) {
     for (const auto& entry : tabs) {
         if (entry.tab != SideTab::Scene) ImGui::SameLine();
         const bool chosen = state.sideTab == entry.tab;
+        const bool jump = jumped && !chosen && entry.tab == SideTab::Numbers;
         // The others plain, on the panel's own background.
-        ImGui::PushStyleColor(ImGuiCol_Button, chosen ? ink().tabChosen : ImVec4(0.0f, 0.0f, 0.0f, 0.0f));
-        ImGui::PushStyleColor(ImGuiCol_Text, chosen ? style.Colors[ImGuiCol_Text] : ink().panelDim);
-        if (ImGui::Button(entry.name)) state.sideTab = entry.tab;
+        const ImVec4 fill = jump     ? ImGui::ColorConvertU32ToFloat4(kJumpFill)
+                            : chosen ? ink().tabChosen
+                                     : ImVec4(0.0f, 0.0f, 0.0f, 0.0f);
+        ImGui::PushStyleColor(ImGuiCol_Button, fill);
+        ImGui::PushStyleColor(ImGuiCol_Text, jump     ? ImVec4(1.0f, 1.0f, 1.0f, 1.0f)
+                                             : chosen ? style.Colors[ImGuiCol_Text]
+                                                      : ink().panelDim);
+        const std::string label = jump ? std::string(entry.name) + " ↯###" + entry.name : entry.name;
+        if (ImGui::Button(label.c_str())) state.sideTab = entry.tab;
         ImGui::PopStyleColor(2);
+        lit = lit || jump;
     }
+    return lit;
 }
 
 void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDrawn& drawn) {
@@ -501,7 +516,7 @@ void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDr
         // A path that starts being followed opens its tab.
         if (scene.path.enabled && !state.followingShown) state.sideTab = SideTab::Plot;
         state.followingShown = scene.path.enabled;
-        sideTabs(scene.path.enabled, state);
+        drawn.jumpHighlight = sideTabs(scene.path.enabled, jumpMarks(state, in.history).jump, state);
         switch (state.sideTab) {
             case SideTab::Scene: sceneRows(scene, state, s, in.act); break;
             case SideTab::Numbers: {
@@ -513,9 +528,9 @@ void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDr
                     readoutLabelWidth(fonts) + 2.0f * readoutValueWidth(fonts) + 6.0f * ImGui::GetStyle().CellPadding.x;
                 const ImVec2 avail = ImGui::GetContentRegionAvail();
                 if (readoutsWidth <= avail.x && 9.0f * lineHeight <= avail.y)
-                    drawn.jumpHighlight = readouts(scene, frame, fonts, marks);
+                    drawn.jumpHighlight |= readouts(scene, frame, fonts, marks);
                 else
-                    drawn.jumpHighlight =
+                    drawn.jumpHighlight |=
                         compactReadouts(scene, frame, fonts, marks, static_cast<int>(avail.y / lineHeight));
                 break;
             }

@@ -264,9 +264,9 @@ std::size_t pixelsNear(const Image& image, int r, int g, int b, int tolerance) {
     return count;
 }
 
-// What the dump says was drawn is in the pixels: the jump highlight's box
-// (175, 38, 28) behind the right view's Euler angles, and the error banner's
-// dark red (0.45, 0.08, 0.07 at 97 %) until Escape dismisses it.
+// What the dump says was drawn is in the pixels: the jump highlight's red
+// (150, 30, 22), on the Numbers tab while the panel shows another, and the
+// error banner's dark red (0.45, 0.08, 0.07) until Escape dismisses it.
 TEST_F(AppWindow, TheJumpHighlightAndTheErrorBannerAreInTheScreenshot) {
     REQUIRE_XVFB();
     const json steps = runScript(scenePath("identity.json"),
@@ -284,12 +284,15 @@ TEST_F(AppWindow, TheJumpHighlightAndTheErrorBannerAreInTheScreenshot) {
     const Image error = shot("error.png");
     const Image dismissed = shot("dismissed.png");
     EXPECT_EQ(steps[5]["jump_highlight_drawn"], true);
-    EXPECT_EQ(pixelsNear(calm, 175, 38, 28, 6), 0u) << "a highlight with no jump";
-    EXPECT_GT(pixelsNear(jump, 175, 38, 28, 6), 400u) << "the jump highlight is not in the picture";
+    EXPECT_EQ(pixelsNear(calm, 150, 30, 22, 6), 0u) << "a highlight with no jump";
+    EXPECT_GT(pixelsNear(jump, 150, 30, 22, 6), 400u) << "the jump highlight is not in the picture";
     EXPECT_EQ(steps[7]["error_banner_drawn"], true);
     EXPECT_GT(pixelsNear(error, 112, 20, 18, 10), 5000u) << "the error banner is not in the picture";
-    EXPECT_LT(pixelsNear(jump, 112, 20, 18, 10), 50u);
-    EXPECT_LT(pixelsNear(dismissed, 112, 20, 18, 10), 50u) << "the banner stayed after Escape";
+    // The lit Numbers tab's rounded edges blend its red with the panel
+    // through the banner's colour: a few hundred pixels, against the
+    // banner's thousands.
+    EXPECT_LT(pixelsNear(jump, 112, 20, 18, 10), 500u);
+    EXPECT_LT(pixelsNear(dismissed, 112, 20, 18, 10), 500u) << "the banner stayed after Escape";
 }
 
 TEST_F(AppWindow, APathIsBuiltFromKeyframesAndFollowedInBothViews) {
