@@ -343,25 +343,25 @@ void describeQuatView(const Scene& scene, const glm::dmat3& rotation, ViewDescri
         const glm::dvec3 x = rotation * glm::dvec3(1.0, 0.0, 0.0);
         const glm::dvec3 y = rotation * glm::dvec3(0.0, 1.0, 0.0);
         const glm::dvec3 z = rotation * glm::dvec3(0.0, 0.0, 1.0);
-        char line[160];
-        std::snprintf(line, sizeof line, "not a rotation: unit x, y, z → lengths %.3f, %.3f, %.3f", glm::length(x),
-                      glm::length(y), glm::length(z));
-        view.readout.push_back(line);
+        // Short lines: at 16:9 a readout line holds about 35 characters.
+        view.readout.push_back("not a rotation: axes' lengths");
+        view.readout.push_back(formatted("x %.3f  y %.3f  z %.3f", glm::length(x), glm::length(y), glm::length(z)));
         const double cosine = glm::dot(x, y) / std::max(glm::length(x) * glm::length(y), 1e-12);
-        view.readout.push_back("x and y end " + degrees(radToDeg(std::acos(std::clamp(cosine, -1.0, 1.0)))) +
-                               " apart (90° when not sheared)");
+        const double apartDeg = radToDeg(std::acos(std::clamp(cosine, -1.0, 1.0)));
+        view.readout.push_back("x, y " + degrees(apartDeg) + " apart" +
+                               (std::abs(apartDeg - 90.0) < 0.05 ? ": no shear" : ", not 90°: sheared"));
         return;
     }
     const Quat q = canonical(matrixToQuat(exact.value()));
     const AxisAngle axisAngle = toAxisAngle(q);
-    char line[128];
-    std::snprintf(line, sizeof line, "q = (%.3f, %.3f, %.3f, %.3f)", clean(q.w, 1e-3), clean(q.x, 1e-3),
-                  clean(q.y, 1e-3), clean(q.z, 1e-3));
-    view.readout.push_back(line);
+    // Lines of at most 33 characters, whatever the signs: what a view holds
+    // at 16:9 and the lecturer's scale 1 (tests/picture/test_layout.cpp).
+    view.readout.push_back(formatted("q (%.3f, %.3f, %.3f, %.3f)", clean(q.w, 1e-3), clean(q.x, 1e-3), clean(q.y, 1e-3),
+                                     clean(q.z, 1e-3)));
     const double angleDeg = radToDeg(axisAngle.angleRad);
-    std::snprintf(line, sizeof line, "axis (%.2f, %.2f, %.2f)   θ %s", clean(axisAngle.axis.x, 1e-2),
-                  clean(axisAngle.axis.y, 1e-2), clean(axisAngle.axis.z, 1e-2), degrees(angleDeg).c_str());
-    view.readout.push_back(line);
+    view.readout.push_back(formatted("θ %s about (%.2f, %.2f, %.2f)", degrees(angleDeg).c_str(),
+                                     clean(axisAngle.axis.x, 1e-2), clean(axisAngle.axis.y, 1e-2),
+                                     clean(axisAngle.axis.z, 1e-2)));
 
     if (scene.view.showRotationAxis && angleDeg >= 0.5)
         addRotationAxis(axisAngle, "θ = " + degrees(angleDeg), paletteColors(scene.view.palette).rotationAxis, view);
@@ -475,6 +475,8 @@ FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) 
     const FrameLayout layout = layoutFrame(options);
     frame.euler.viewport = layout.euler;
     frame.quat.viewport = layout.quat;
+    frame.euler.area = layout.euler;
+    frame.quat.area = layout.quat;
     frame.panel = layout.panel;
     frame.captionBand = layout.caption;
     setCamera(scene.camera, frame.euler);

@@ -94,7 +94,8 @@ struct RotationForms {
 RotationForms rotationForms(const EulerSeq& sequence, const glm::dmat3& rotation);
 
 struct ViewDescription {
-    glm::ivec4 viewport{0};  // x, y from the top-left corner, width, height, in pixels
+    glm::ivec4 viewport{0};  // the 3D picture: x, y from the top-left corner, width, height, in pixels
+    glm::ivec4 area{0};  // the whole view (FrameLayout); a lesson's plot may take the part below the viewport
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
     std::vector<DrawItem> items;

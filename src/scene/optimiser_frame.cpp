@@ -99,9 +99,10 @@ void adaptOptimiser(const Scene& scene, const OptimiserLesson& lesson, FrameDesc
                               const glm::vec4& color, LineStyle style, const std::string& what) {
         view.heading = what + " · " + method;
         const double errorDeg = radToDeg(run.trace[static_cast<std::size_t>(shown)].errorRad);
-        view.readout.insert(view.readout.begin(),
-                            formatted("iteration %d of %d   error %.3g°", shown, run.iterations, errorDeg) +
-                                (converged && shown == run.iterations ? "   converged" : ""));
+        // Short lines: at 16:9 a readout line holds about 35 characters.
+        view.readout.insert(view.readout.begin(), {formatted("iteration %d of %d", shown, run.iterations) +
+                                                       (converged && shown == run.iterations ? " · converged" : ""),
+                                                   formatted("error %.3g°", errorDeg)});
         addTipTrail(tipPath(run, shown), color, style, "start", "", view);
         glm::mat4 marker(0.035f);
         marker[3] = glm::vec4(target, 1.0f);
@@ -110,8 +111,8 @@ void adaptOptimiser(const Scene& scene, const OptimiserLesson& lesson, FrameDesc
     };
     describe(frame.euler, runs.euler, lesson.eulerShown, lesson.eulerConverged, colors.eulerTrail, kEulerTrailStyle,
              "Euler angles " + problem.seq.name());
-    frame.euler.readout.insert(frame.euler.readout.begin() + 1,
-                               formatted("Jacobian σ = %.3f, %.3f, %.3f   condition %.3g", lesson.singularValues.x,
+    frame.euler.readout.insert(frame.euler.readout.begin() + 2,
+                               formatted("σ = %.2f, %.2f, %.2f · cond %.3g", lesson.singularValues.x,
                                          lesson.singularValues.y, lesson.singularValues.z, lesson.conditionNumber));
     describe(frame.quat, runs.tangent, lesson.tangentShown, lesson.tangentConverged, colors.rightTrail,
              kRightTrailStyle, "Steps on the rotation");

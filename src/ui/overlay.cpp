@@ -145,14 +145,15 @@ void drawTextBlock(ViewPlace& place, const UiFonts& fonts, const Sizes& z, float
     const float bottom = place.area.max.y - margin(z.s);
     int line = 0;
     for (const std::string& readout : view.readout) {
-        const float top = draw::textBlockBottom(view.viewport, line++, z.s);
+        const float top = draw::textBlockBottom(view.area, line++, z.s);
         const ImVec2 extent = textSize(fonts.mono, z.body, readout);
         const Box box{ImVec2(x, top), ImVec2(x + extent.x, top + extent.y)};
-        if (box.max.x > right || box.max.y > bottom || !place.taken.free(box, gap(z.s))) continue;
+        // Lines are a gap apart already: touching the badge above is fine.
+        if (box.max.x > right || box.max.y > bottom || !place.taken.free(box, 0.0f)) continue;
         draw::plated(place.canvas, fonts.mono, z.body, box.min, ink().dimText, readout);
         place.taken.add(box);
     }
-    place.textBottom = draw::textBlockBottom(view.viewport, static_cast<int>(view.readout.size()), z.s);
+    place.textBottom = draw::textBlockBottom(view.area, static_cast<int>(view.readout.size()), z.s);
 }
 
 // The status line under the bar: "GIMBAL LOCK" or how far the lock is.
@@ -207,8 +208,10 @@ void drawAxesGizmo(ViewPlace& place, const UiFonts& fonts, const Sizes& z, int g
     if (!view.showAxesGizmo) return;
     const float half = 50.0f * z.s;
     const float m = margin(z.s);
-    const Box box{ImVec2(place.area.min.x + m, place.area.max.y - m - 2.0f * half),
-                  ImVec2(place.area.min.x + m + 2.0f * half, place.area.max.y - m)};
+    // In the 3D picture's corner (above a lesson's plot, if any).
+    const Box picture = boxOf(view.viewport);
+    const Box box{ImVec2(picture.min.x + m, picture.max.y - m - 2.0f * half),
+                  ImVec2(picture.min.x + m + 2.0f * half, picture.max.y - m)};
     if (!inside(box, place.area) || !place.taken.free(box, gap(z.s))) return;
     Canvas canvas = place.canvas;
     canvas.group = group;
@@ -334,7 +337,7 @@ std::vector<OverlayBox> drawOverlay(const FrameDescription& frame, const UiFonts
     places[1].canvas = {list, &boxes, OverlayArea::QuatView};
     int group = 0;
     for (ViewPlace& place : places) {
-        place.area = boxOf(place.view->viewport);
+        place.area = boxOf(place.view->area);
         const float headingRight = drawBadge(place, fonts, z, &place == &places[1] ? extras.badge : std::string());
         drawTextBlock(place, fonts, z, headingRight);
         drawLockMeter(place, fonts, z, frame.palette);

@@ -293,7 +293,10 @@ TEST_F(GimbalRender, EdgeAntiAliasingBlendsOnlyAlongOutlines) {
     }
     EXPECT_GT(changed, 500);
     EXPECT_LT(changed, w * h / 20);
-    EXPECT_EQ(awayFromOutlines, 0);
+    // A line thinner than a pixel (the far end of the right view's z axis,
+    // seen through the readout's plate) is drawn only by its blended edge
+    // strip: a few pixels with no outline around them in the plain picture.
+    EXPECT_LE(awayFromOutlines, 8);
 }
 
 // A cube 100 units wide, 500 units from the origin: far outside the picture

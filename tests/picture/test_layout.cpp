@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -163,6 +164,32 @@ TEST(Layout, TheLabelsThatExplainTheLockFindRoom) {
     int found = 0;
     for (const OverlayBox& box : built.boxes) found += box.what == "GIMBAL LOCK" ? 1 : 0;
     EXPECT_EQ(found, 1) << "the lock meter's status";
+}
+
+// At 16:9 and the lecturer's scale 1 every readout line of every preset
+// and tour step fits its view: none is left out (the step badge shares the
+// right view's heading row and must not push them out either).
+TEST(Layout, EveryReadoutLineIsShownAtTheDefaultScale) {
+    UiContext ui(uiScaleFor(1920, 1080));
+    std::vector<Shown> scenes = everyScene();
+    // The widest numbers: every sign negative, three digits before the point.
+    Shown widest{"all negative", Scene{}, "Step 10 / 11"};
+    widest.scene.eulerDeg = {-179.9, -89.9, -179.9};
+    widest.scene.quatState = normalize(Quat(0.1, -0.5, -0.5, -0.7));
+    scenes.push_back(widest);
+    for (const Shown& shown : scenes) {
+        Scene scene = shown.scene;
+        const BuiltPicture built = buildPicture(ui, scene, withPanel(Size{1920, 1080}, shown.badge));
+        for (const auto& [view, area] : {std::pair{&built.frame.euler, OverlayArea::EulerView},
+                                         std::pair{&built.frame.quat, OverlayArea::QuatView}}) {
+            for (const std::string& line : view->readout) {
+                const bool drawn = std::any_of(built.boxes.begin(), built.boxes.end(), [&](const OverlayBox& box) {
+                    return box.area == area && box.what == line;
+                });
+                EXPECT_TRUE(drawn) << shown.name << ": \"" << line << "\" is not drawn";
+            }
+        }
+    }
 }
 
 // The panel shows all it holds without scrolling, at every size and scale.

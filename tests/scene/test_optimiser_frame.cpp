@@ -93,7 +93,7 @@ TEST(OptimiserFrame, TheSingularValuesAreThoseOfTheEulerJacobianShown) {
     const glm::dvec3 expected = singularValues(eulerJacobian(problem.seq, problem.startAnglesRad));
     EXPECT_NEAR(frame.lesson.optimiser.singularValues.z, expected.z, 1e-12);
     EXPECT_LT(expected.z, 0.05);  // β = 89°: one direction nearly lost
-    EXPECT_NE(frame.euler.readout[1].find("Jacobian σ"), std::string::npos);
+    EXPECT_EQ(frame.euler.readout[2].rfind("σ = ", 0), 0u);
 }
 
 TEST(OptimiserFrame, TipPathsAreDrawnOnTheSphereWithTheTarget) {

@@ -229,8 +229,9 @@ TEST(PathFrame, MatrixLerpReadoutGivesTheAxisLengths) {
     scene.path.t = 0.5;
     const FrameDescription frame = describeFrame(scene, FrameOptions{});
     ASSERT_GE(frame.quat.readout.size(), 2u);
-    EXPECT_EQ(frame.quat.readout[0], "not a rotation: unit x, y, z → lengths 0.707, 0.707, 1.000");
-    EXPECT_EQ(frame.quat.readout[1], "x and y end 90.0° apart (90° when not sheared)");
+    EXPECT_EQ(frame.quat.readout[0], "not a rotation: axes' lengths");
+    EXPECT_EQ(frame.quat.readout[1], "x 0.707  y 0.707  z 1.000");
+    EXPECT_EQ(frame.quat.readout[2], "x, y 90.0° apart: no shear");
 }
 
 TEST(PathEdit, FollowingANewPathStartsBothKeyframesWhereTheSlidersAre) {
