@@ -9,6 +9,7 @@ pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 # and the key table; the tests link this.
 add_library(gimbal_app_lib STATIC
   command_line.cpp
+  input_queue.cpp
   keys.cpp
   lab.cpp
   orientation_dump.cpp

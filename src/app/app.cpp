@@ -187,8 +187,8 @@ void LectureWindow::carryOutEffects() {
 // ---------------------------------------------------------------- the loop
 
 void LectureWindow::waitForWork() {
-    const bool busy = options_.automated() || framesToDraw_ > 0 || lab_.scene().path.playing || !scriptFinished() ||
-                      screenshotRequested_;
+    const bool busy = options_.automated() || framesToDraw_ > 0 || !input_.empty() || lab_.scene().path.playing ||
+                      !scriptFinished() || screenshotRequested_;
     if (busy) {
         glfwPollEvents();
         return;
@@ -237,6 +237,7 @@ int LectureWindow::loop() {
         const std::size_t scriptBefore = nextScript_;
         // The first frame shows the start state; the script begins after it.
         if (startRecorded) stepScript();
+        deliverInput();
         std::vector<Command> pending;
         pending.swap(pending_);
         for (const Command& command : pending) execute(command);
@@ -267,6 +268,7 @@ int LectureWindow::loop() {
         const bool drawnOk = drawFrame(seconds);
         if (!hiddenNote.empty() && panel.message.empty()) panel.message.swap(hiddenNote);
         if (!drawnOk) return exitStatus_;
+        placePress();
         // Read before the swap: the back buffer holds exactly this frame.
         if (!capture.empty()) {
             auto written = writeScreenshot(capture);
@@ -295,6 +297,9 @@ int LectureWindow::loop() {
             if (framesAfterScript >= options_.frames) break;
         }
     }
+    // A window driven by hand (or by xdotool) ends with the state it was
+    // left in; an automated run's last step is its script's.
+    if (!options_.automated()) recordDumpStep("(quit)");
     if (!options_.dumpPath.empty()) {
         auto written = dump_.write(options_.dumpPath, inputFiles());
         if (!written) {

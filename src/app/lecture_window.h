@@ -10,6 +10,7 @@
 
 #include "app/app.h"
 #include "app/glfw_window.h"
+#include "app/input_queue.h"
 #include "app/lab.h"
 #include "app/orientation_dump.h"
 #include "app/script.h"
@@ -79,6 +80,11 @@ private:
     static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
     static void onChar(GLFWwindow* window, unsigned int codepoint);
     static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
+    // Hands the queued events one frame can show to ImGui's backend, and
+    // their commands to pending_ (window_input.cpp). Before the frame.
+    void deliverInput();
+    // After the frame that saw a press: a drag on a view, unless ImGui took it.
+    void placePress();
     static void onCursorPos(GLFWwindow* window, double x, double y);
     bool pointerMayChangeUi(double x, double y) const;
     static void onScroll(GLFWwindow* window, double dx, double dy);
@@ -100,6 +106,7 @@ private:
 
     Lab lab_;
     PanelDrawn lastDrawn_;
+    InputQueue input_;  // keys, characters, buttons, the wheel: not yet shown to ImGui
     std::vector<Command> pending_;  // from callbacks, carried out before the next frame
     std::vector<ScriptLine> script_;
     std::size_t nextScript_ = 0;
@@ -111,6 +118,7 @@ private:
     int framesToDraw_ = kFramesAfterEvent;
     bool quit_ = false;
     bool dragging_ = false;
+    bool pressToPlace_ = false;  // a press on the views or on ImGui: the next frame tells
     glm::dvec2 dragFrom_{0.0};
     int exitStatus_ = 0;
     double lastPanelMs_ = 0.0;  // building the panel's ImGui windows, for --bench-frames

@@ -36,6 +36,7 @@ int LectureWindow::bench() {
     for (int i = 0; i < frames; ++i) {
         const Clock::time_point start = Clock::now();
         glfwPollEvents();
+        deliverInput();
         std::vector<Command> pending;
         pending.swap(pending_);
         for (const Command& command : pending) execute(command);

@@ -1,6 +1,8 @@
-// The window's GLFW callbacks (lecture_window.h): each forwards to ImGui's
-// GLFW backend first, then turns what is meant for the lab into a command,
-// carried out before the next frame.
+// The window's GLFW callbacks (lecture_window.h). Keys, characters, mouse
+// buttons and the wheel are queued (app/input_queue.h) and handed to ImGui's
+// GLFW backend a frame's worth at a time; what is meant for the lab becomes
+// a command, carried out before the frame. The other callbacks forward to
+// the backend at once.
 #include "app/lecture_window.h"
 
 #include <backends/imgui_impl_glfw.h>
@@ -27,38 +29,112 @@ void LectureWindow::installCallbacks() {
     glfwSetWindowContentScaleCallback(w, onContentScale);
 }
 
+namespace {
+
+InputAction actionOf(int glfwAction) {
+    return glfwAction == GLFW_PRESS     ? InputAction::Press
+           : glfwAction == GLFW_RELEASE ? InputAction::Release
+                                        : InputAction::Repeat;
+}
+
+int glfwActionOf(InputAction action) {
+    switch (action) {
+        case InputAction::Press: return GLFW_PRESS;
+        case InputAction::Release: return GLFW_RELEASE;
+        case InputAction::Repeat: return GLFW_REPEAT;
+    }
+    return GLFW_RELEASE;
+}
+
+// Whether ImGui has the keyboard now, between frames. io.WantCaptureKeyboard
+// is worked out at the start of a frame, so it still says "taken" for the
+// keys after the Enter that closed a typed entry (and "free" for those
+// after the click that opened one). The active item is what the next frame
+// will report: the panel has no keyboard navigation and no modal windows.
+bool keyboardTaken() { return ImGui::IsAnyItemActive(); }
+
+}  // namespace
+
+// The callbacks only queue (input_queue.h); deliverInput hands the queue to
+// ImGui's backend and to the lab, one frame's worth at a time.
 void LectureWindow::onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
-    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
     LectureWindow& app = self(window);
+    app.input_.push(InputEvent::key(key, scancode, actionOf(action), mods));
     app.wakeUp();
-    if (action == GLFW_RELEASE) return;
-    const bool nudgeKey = key == GLFW_KEY_Q || key == GLFW_KEY_A || key == GLFW_KEY_W || key == GLFW_KEY_S ||
-                          key == GLFW_KEY_E || key == GLFW_KEY_D;
-    // Held keys repeat only where repeating makes sense: moving a slider.
-    if (action == GLFW_REPEAT && !(nudgeKey && (mods & GLFW_MOD_CONTROL) == 0)) return;
-    if (auto command = commandForKey(key, mods, ImGui::GetIO().WantCaptureKeyboard, app.lab_.touring()))
-        app.pending_.push_back(*command);
 }
 
 void LectureWindow::onChar(GLFWwindow* window, unsigned int codepoint) {
-    ImGui_ImplGlfw_CharCallback(window, codepoint);
     LectureWindow& app = self(window);
+    app.input_.push(InputEvent::character(codepoint));
     app.wakeUp();
-    if (auto command = commandForChar(codepoint, ImGui::GetIO().WantCaptureKeyboard)) app.pending_.push_back(*command);
 }
 
 void LectureWindow::onMouseButton(GLFWwindow* window, int button, int action, int mods) {
-    ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);
     LectureWindow& app = self(window);
+    app.input_.push(InputEvent::mouseButton(button, actionOf(action), mods));
     app.wakeUp();
-    if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
-    if (action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse && !app.options_.automated()) {
-        // Outside every ImGui window means over one of the two views.
-        app.dragging_ = true;
-        glfwGetCursorPos(window, &app.dragFrom_.x, &app.dragFrom_.y);
-    } else if (action == GLFW_RELEASE) {
-        app.dragging_ = false;
+}
+
+void LectureWindow::onScroll(GLFWwindow* window, double dx, double dy) {
+    LectureWindow& app = self(window);
+    app.input_.push(InputEvent::scroll(dx, dy));
+    app.wakeUp();
+}
+
+void LectureWindow::deliverInput() {
+    if (input_.empty()) return;
+    GLFWwindow* window = window_->handle();
+    for (const InputEvent& event : input_.takeFrame()) {
+        const int action = glfwActionOf(event.action);
+        switch (event.kind) {
+            case InputEvent::Kind::Key: {
+                ImGui_ImplGlfw_KeyCallback(window, event.code, event.scancode, action, event.mods);
+                if (event.action == InputAction::Release) break;
+                const int key = event.code;
+                const bool nudgeKey = key == GLFW_KEY_Q || key == GLFW_KEY_A || key == GLFW_KEY_W ||
+                                      key == GLFW_KEY_S || key == GLFW_KEY_E || key == GLFW_KEY_D;
+                // Held keys repeat only where repeating makes sense: moving a slider.
+                if (event.action == InputAction::Repeat && !(nudgeKey && (event.mods & GLFW_MOD_CONTROL) == 0)) break;
+                if (auto command = commandForKey(key, event.mods, keyboardTaken(), lab_.touring()))
+                    pending_.push_back(*command);
+                break;
+            }
+            case InputEvent::Kind::Char:
+                ImGui_ImplGlfw_CharCallback(window, event.codepoint);
+                if (auto command = commandForChar(event.codepoint, keyboardTaken())) pending_.push_back(*command);
+                break;
+            case InputEvent::Kind::MouseButton:
+                ImGui_ImplGlfw_MouseButtonCallback(window, event.code, action, event.mods);
+                if (event.code != GLFW_MOUSE_BUTTON_LEFT && event.code != GLFW_MOUSE_BUTTON_RIGHT) break;
+                if (event.action == InputAction::Press && !options_.automated()) {
+                    // Whether the press is on a view or on an ImGui window (the
+                    // panel, the R² plane) is known only once a frame has seen
+                    // the pointer where it was pressed: the window draws nothing
+                    // while the pointer moves over the views, so the last
+                    // frame's WantCaptureMouse may be about another place.
+                    pressToPlace_ = true;
+                } else if (event.action == InputAction::Release) {
+                    pressToPlace_ = false;
+                    dragging_ = false;
+                }
+                break;
+            case InputEvent::Kind::Scroll:
+                ImGui_ImplGlfw_ScrollCallback(window, event.dx, event.dy);
+                if (!ImGui::GetIO().WantCaptureMouse && !options_.automated()) pending_.push_back(cmd::Zoom{event.dy});
+                break;
+        }
     }
+    wakeUp();  // the events left wait for the next frames
+}
+
+void LectureWindow::placePress() {
+    if (!pressToPlace_) return;
+    pressToPlace_ = false;
+    // The frame just drawn saw the press: ImGui claimed it, or it is a
+    // drag on one of the two views.
+    if (ImGui::GetIO().WantCaptureMouse) return;
+    dragging_ = true;
+    glfwGetCursorPos(window_->handle(), &dragFrom_.x, &dragFrom_.y);
 }
 
 void LectureWindow::onCursorPos(GLFWwindow* window, double x, double y) {
@@ -87,13 +163,6 @@ bool LectureWindow::pointerMayChangeUi(double x, double y) const {
     return px >= p.x && py >= p.y && px < p.x + p.z && py < p.y + p.w;
 }
 
-void LectureWindow::onScroll(GLFWwindow* window, double dx, double dy) {
-    ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
-    LectureWindow& app = self(window);
-    app.wakeUp();
-    if (!ImGui::GetIO().WantCaptureMouse && !app.options_.automated()) app.pending_.push_back(cmd::Zoom{dy});
-}
-
 void LectureWindow::onDrop(GLFWwindow* window, int count, const char** paths) {
     LectureWindow& app = self(window);
     cmd::Drop drop;
@@ -105,7 +174,11 @@ void LectureWindow::onDrop(GLFWwindow* window, int count, const char** paths) {
 void LectureWindow::onFocus(GLFWwindow* window, int focused) {
     ImGui_ImplGlfw_WindowFocusCallback(window, focused);
     LectureWindow& app = self(window);
-    if (!focused) app.dragging_ = false;  // a release outside the window never arrives
+    if (!focused) {
+        // A release outside the window never arrives.
+        app.dragging_ = false;
+        app.pressToPlace_ = false;
+    }
     app.wakeUp();
 }
 

@@ -14,19 +14,25 @@
 # one lock so that parallel ctest runs never race for an X display number.
 # Without xvfb-run the tests that need it are reported skipped, not passed.
 # Update the golden with scripts/update-goldens (a test run never writes one).
-add_executable(gimbal_app_tests test_scene_edit.cpp test_app_parts.cpp test_lab.cpp)
+add_executable(gimbal_app_tests test_scene_edit.cpp test_app_parts.cpp test_lab.cpp test_input_queue.cpp)
 target_link_libraries(gimbal_app_tests PRIVATE gimbal_app_lib gimbal_ui nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(gimbal_app_tests PRIVATE GIMBAL_SWORD_GLB="${PROJECT_SOURCE_DIR}/assets/sword.glb")
 gimbal_warnings(gimbal_app_tests)
 gimbal_gtests(gimbal_app_tests PREFIX "app." PROPERTIES LABELS app)
 
-find_program(GIMBAL_XVFB_RUN xvfb-run)
-if(NOT GIMBAL_XVFB_RUN)
-  message(STATUS "xvfb-run not found: the gimbal-lab window tests will be reported skipped")
-  set(GIMBAL_XVFB_RUN_PATH "")
-else()
-  set(GIMBAL_XVFB_RUN_PATH "${GIMBAL_XVFB_RUN}")
-endif()
+# A tool the window tests run: its path in OUT, or "" and a note when it is
+# missing (the tests that need it are then reported skipped).
+function(gimbal_test_tool out program tests)
+  find_program(${out}_PROGRAM ${program})
+  if(NOT ${out}_PROGRAM)
+    message(STATUS "${program} not found: ${tests} will be reported skipped")
+    set(${out} "" PARENT_SCOPE)
+  else()
+    set(${out} "${${out}_PROGRAM}" PARENT_SCOPE)
+  endif()
+endfunction()
+gimbal_test_tool(GIMBAL_XVFB_RUN_PATH xvfb-run "the gimbal-lab window tests")
+gimbal_test_tool(GIMBAL_XDOTOOL_PATH xdotool "the gimbal-lab tests that type and click")
 
 add_executable(gimbal_app_window_tests test_app_window.cpp)
 target_link_libraries(gimbal_app_window_tests PRIVATE gimbal_render gimbal_scene nlohmann_json::nlohmann_json
@@ -35,6 +41,7 @@ target_link_libraries(gimbal_app_window_tests PRIVATE gimbal_render gimbal_scene
 target_compile_definitions(gimbal_app_window_tests PRIVATE
   GIMBAL_LAB="$<TARGET_FILE:gimbal-lab>"
   GIMBAL_XVFB_RUN="${GIMBAL_XVFB_RUN_PATH}"
+  GIMBAL_XDOTOOL="${GIMBAL_XDOTOOL_PATH}"
   GIMBAL_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
   GIMBAL_SWORD_GLB="${PROJECT_SOURCE_DIR}/assets/sword.glb"
   GIMBAL_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"

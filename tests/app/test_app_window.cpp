@@ -57,6 +57,9 @@ struct RunOptions {
     bool noDisplay = false;  // DISPLAY and WAYLAND_DISPLAY unset
     long fileSizeLimit = 0;  // RLIMIT_FSIZE in bytes, 0 for none
     std::string workingDirectory;  // "" for the test's own
+    // Run between xvfb-run and gimbal-lab, given the program and its
+    // arguments (a driver script that sends it keys and clicks).
+    std::vector<std::string> wrapper;
 };
 
 std::string readWhole(const fs::path& path) {
@@ -101,6 +104,7 @@ protected:
         const bool limitThroughPrlimit = options.underXvfb && options.fileSizeLimit > 0;
         if (limitThroughPrlimit)
             argv.insert(argv.end(), {"/usr/bin/prlimit", "--fsize=" + std::to_string(options.fileSizeLimit)});
+        argv.insert(argv.end(), options.wrapper.begin(), options.wrapper.end());
         argv.push_back(GIMBAL_LAB);
         argv.insert(argv.end(), args.begin(), args.end());
         const fs::path outFile = folder_ / "stdout.txt";
@@ -158,6 +162,40 @@ protected:
         return json::parse(readWhole(dumpFile))["steps"];
     }
 
+    // Drives the window as a person does: gimbal-lab started plainly (not
+    // automated, so the pointer and the keys reach ImGui), the xdotool
+    // commands `moves` against its window ($wid; coordinates in the
+    // window's pixels), then Ctrl+Q. The dump's last step, "(quit)", is the
+    // state the window was left in.
+    json driveByHand(const std::vector<std::string>& args, const std::string& moves) {
+        const fs::path driver = folder_ / "driver.sh";
+        const fs::path dumpFile = folder_ / "orientations.json";
+        writeWhole(driver,
+                   "\"$@\" & pid=$!\n"
+                   "wid=$(" GIMBAL_XDOTOOL
+                   " search --sync --onlyvisible --pid $pid | head -n 1)\n"
+                   "xdotool() { " GIMBAL_XDOTOOL
+                   " \"$@\"; }\n"
+                   "sleep 0.5\n" +
+                       moves +
+                       "\nsleep 0.3\n"
+                       "xdotool key ctrl+q\n"
+                       "wait $pid\n");
+        std::vector<std::string> all = {"--window-size", kWindowSize, "--dump-orientations", dumpFile.string()};
+        all.insert(all.end(), args.begin(), args.end());
+        RunOptions options;
+        options.wrapper = {"/bin/sh", driver.string()};
+        const RunResult r = run(all, options);
+        EXPECT_EQ(r.status, 0) << r.err;
+        if (!fs::exists(dumpFile)) {
+            ADD_FAILURE() << "no orientation dump written; stderr: " << r.err;
+            return json::object();
+        }
+        const json steps = json::parse(readWhole(dumpFile))["steps"];
+        EXPECT_EQ(steps.back()["command"], "(quit)");
+        return steps.back();
+    }
+
     static glm::dvec3 axisOf(const json& side) {
         const json& a = side.at("turn").at("axis");
         return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
@@ -171,6 +209,12 @@ protected:
 #define REQUIRE_XVFB()                                                               \
     do {                                                                             \
         if (!haveXvfb()) GTEST_SKIP() << "xvfb-run was not found at configure time"; \
+    } while (0)
+
+#define REQUIRE_XDOTOOL()                                                                                   \
+    do {                                                                                                    \
+        REQUIRE_XVFB();                                                                                     \
+        if (std::string(GIMBAL_XDOTOOL).empty()) GTEST_SKIP() << "xdotool was not found at configure time"; \
     } while (0)
 
 TEST_F(AppWindow, WithoutADisplayItSaysSoInOneLine) {
@@ -473,6 +517,24 @@ TEST_F(AppWindow, KeysPresetsAndCamera) {
     EXPECT_EQ(steps[13]["help_drawn"], true);
     EXPECT_EQ(steps[13]["caption_shown"], true);
     EXPECT_EQ(steps[14]["caption_shown"], false);
+}
+
+// Typed values closed by Enter, with the keys 12 ms apart (xdotool's
+// default): ImGui 1.86 lost a press and release inside one frame, so Enter
+// was lost about half the time, the entry stayed open and the next key went
+// into it. Three sliders in turn: each ends at its typed value plus the nudge
+// of the key after Enter, only if every Enter closed its entry.
+TEST_F(AppWindow, EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome) {
+    REQUIRE_XDOTOOL();
+    // The α, β and γ sliders of a 1280×720 window (the _ui goldens' panel).
+    const json end = driveByHand({},
+                                 "for row in '482 42 q' '509 12 w' '536 33 e'; do\n"
+                                 "  set -- $row\n"
+                                 "  xdotool mousemove --window $wid 230 $1 keydown ctrl click 1 keyup ctrl\n"
+                                 "  xdotool type --delay 12 $2\n"
+                                 "  xdotool key --delay 12 Return $3\n"
+                                 "done");
+    EXPECT_EQ(end["euler_deg"], json::array({47.0, 17.0, 38.0}));
 }
 
 TEST_F(AppWindow, TheTourStartsAtItsStepAndTheClickerKeysWalkThroughIt) {
