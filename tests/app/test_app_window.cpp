@@ -537,6 +537,32 @@ TEST_F(AppWindow, EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome) {
     EXPECT_EQ(end["euler_deg"], json::array({47.0, 17.0, 38.0}));
 }
 
+// Step 1: a drag that starts on the R² plane turns θ and leaves the camera.
+// The window draws nothing while the pointer moves over the views, so at the
+// press ImGui's last frame had not seen the pointer over the plane; the press
+// was taken for a drag on the view and orbited the camera as well.
+TEST_F(AppWindow, ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera) {
+    REQUIRE_XDOTOOL();
+    // From the right view onto the yellow tip of R·v (θ = 30°, 1280×720),
+    // then a quarter of a turn up and to the left.
+    const json end = driveByHand({"--tour", "1"},
+                                 "xdotool mousemove --window $wid 900 300\n"
+                                 "sleep 0.3\n"
+                                 "xdotool mousemove --window $wid 382 145\n"
+                                 "sleep 0.3\n"
+                                 "xdotool mousedown 1\n"
+                                 "for p in '370 120' '350 100' '320 90' '290 100'; do\n"
+                                 "  xdotool mousemove --window $wid $p; sleep 0.05\n"
+                                 "done\n"
+                                 "xdotool mouseup 1");
+    EXPECT_EQ(end["tour_step"], 1);
+    EXPECT_EQ(end["camera"], json({{"yaw_deg", 35.0}, {"pitch_deg", 25.0}, {"distance", 8.0}}));
+    // The right sword shows Rz(θ): θ followed the pointer from 30° to the
+    // angle from v to the pointer (about 76°).
+    const double thetaDeg = radToDeg(2.0 * std::acos(end["quat"]["quaternion"][0].get<double>()));
+    EXPECT_GT(thetaDeg, 60.0) << "θ did not follow the drag";
+}
+
 TEST_F(AppWindow, TheTourStartsAtItsStepAndTheClickerKeysWalkThroughIt) {
     REQUIRE_XVFB();
     const fs::path scriptFile = folder_ / "clicker.txt";
