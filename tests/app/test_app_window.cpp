@@ -563,6 +563,17 @@ TEST_F(AppWindow, ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera) {
     EXPECT_GT(thetaDeg, 60.0) << "θ did not follow the drag";
 }
 
+// A note fades 4 s after it appears even when nothing else happens: the idle
+// window wakes for it. Ctrl+Q ends the run before its own wake counts the
+// time down, so the (quit) step shows what the idle window did.
+TEST_F(AppWindow, ANoteFadesInAnIdleWindow) {
+    REQUIRE_XDOTOOL();
+    const json end = driveByHand({}, "xdotool key --delay 100 t t\nsleep 5");
+    EXPECT_EQ(end["tour_step"], 0);
+    EXPECT_EQ(end["message"], "");
+    EXPECT_EQ(end["message_kind"], "none");
+}
+
 TEST_F(AppWindow, TheTourStartsAtItsStepAndTheClickerKeysWalkThroughIt) {
     REQUIRE_XVFB();
     const fs::path scriptFile = folder_ / "clicker.txt";
