@@ -131,9 +131,11 @@ void Lab::execute(const Command& command) {
     std::visit(
         Overloaded{
             [&](const cmd::SetSlider& c) {
+                if (anglesIdle()) return;
                 moveSlider(scene_, c.slider, std::clamp(c.deg, -kMaxSliderDeg, kMaxSliderDeg));
             },
             [&](const cmd::NudgeSlider& c) {
+                if (anglesIdle()) return;
                 const double current = scene_.eulerDeg[c.slider];
                 double next = current + c.deg;
                 const SliderRange range = sliderRange(scene_.sequence, c.slider);
@@ -265,6 +267,15 @@ void Lab::execute(const Command& command) {
     // What the command's change asks to be worked out again, now rather
     // than while the next frame is drawn.
     refreshDerived(scene_);
+}
+
+bool Lab::anglesIdle() {
+    // A number the views do not show must not change behind the lecturer's
+    // back: the note says what drives this step instead.
+    const std::string drivenBy = anglesDrivenBy(scene_);
+    if (drivenBy.empty()) return false;
+    note("α, β, γ do not act here: " + drivenBy);
+    return true;
 }
 
 void Lab::openFile(const std::string& path) {

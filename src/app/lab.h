@@ -91,6 +91,8 @@ public:
     void error(const std::string& text);
 
 private:
+    // True, with a note, where α, β, γ do not act (anglesDrivenBy).
+    bool anglesIdle();
     void openFile(const std::string& path);
     void openScene(const std::string& path);
     void openModel(const std::string& path);

@@ -57,7 +57,24 @@ void rowLabel(const char* text, float labelWidth) {
     ImGui::SameLine(labelWidth);
 }
 
-void sliders(const Scene& scene, float s, const CommandSink& act) {
+void sliders(const Scene& scene, float s, const CommandSink& act, PanelDrawn& drawn) {
+    const std::string drivenBy = anglesDrivenBy(scene);
+    if (scene.lesson.kind != LessonKind::None) {
+        // A lesson's views never follow α, β, γ: one line in their place
+        // says which of the rows above does.
+        ImGui::PushStyleColor(ImGuiCol_Text, kDimText);
+        ImGui::TextWrapped("α, β, γ: %s", drivenBy.c_str());
+        ImGui::PopStyleColor();
+        return;
+    }
+    // Along a path the sliders show the angles the left view shows, and
+    // wait: the path has the views until it is turned off.
+    const glm::dvec3 shown = currentEulerDeg(scene);
+    const bool takeEdits = drivenBy.empty();
+    drawn.angleSliders = true;
+    drawn.angleSlidersTakeEdits = takeEdits;
+    drawn.angleSlidersDeg = shown;
+    if (!takeEdits) ImGui::BeginDisabled();
     for (int i = 0; i < kSliderCount; ++i) {
         ImGui::PushID(i);
         const Axis axis = scene.sequence.axis(i);
@@ -68,12 +85,18 @@ void sliders(const Scene& scene, float s, const CommandSink& act) {
         ImGui::SameLine(44.0f * s);
         ImGui::SetNextItemWidth(-FLT_MIN);
         const SliderRange range = sliderRange(scene.sequence, i);
-        double value = scene.eulerDeg[i];
+        double value = shown[i];
         // No AlwaysClamp: a typed 270° stays 270°, as the scene format keeps it.
         if (ImGui::SliderScalar("##angle", ImGuiDataType_Double, &value, &range.minDeg, &range.maxDeg, "%.1f°")) {
             if (std::isfinite(value)) act(cmd::SetSlider{i, std::clamp(value, -kMaxTypedDeg, kMaxTypedDeg)});
         }
         ImGui::PopID();
+    }
+    if (!takeEdits) {
+        ImGui::EndDisabled();
+        ImGui::PushStyleColor(ImGuiCol_Text, kDimText);
+        ImGui::TextWrapped("%s", drivenBy.c_str());
+        ImGui::PopStyleColor();
     }
 }
 
@@ -159,10 +182,10 @@ void pathRow(const Scene& scene, float labelWidth, const CommandSink& act) {
     if (ImGui::Checkbox("follow A → B", &on)) act(cmd::FollowPath{on});
 }
 
-void controls(const Scene& scene, PanelState& state, float s, const CommandSink& act) {
+void controls(const Scene& scene, PanelState& state, float s, const CommandSink& act, PanelDrawn& drawn) {
     const float labelWidth = 84.0f * s;
     drawLessonControls(scene, s, labelWidth, act);  // a tour step's own controls first
-    sliders(scene, s, act);
+    sliders(scene, s, act, drawn);
     sequenceRow(scene, s, labelWidth, act);
     quaternionRows(scene, labelWidth, act);
     presetRow(state, labelWidth, act);
@@ -391,7 +414,7 @@ void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDr
             ImGui::TableSetupColumn("##plot", ImGuiTableColumnFlags_WidthStretch, scene.path.enabled ? 0.9f : 0.6f);
 
         ImGui::TableNextColumn();
-        controls(scene, state, s, in.act);
+        controls(scene, state, s, in.act, drawn);
         // The controls are done with the Scene: what follows shows it as
         // this frame draws it.
         if (in.afterControls) in.afterControls();
@@ -471,6 +494,17 @@ void helpOverlay(const PanelState& state, const PanelInputs& in, PanelDrawn& dra
 }
 
 }  // namespace
+
+std::string anglesDrivenBy(const Scene& scene) {
+    switch (scene.lesson.kind) {
+        case LessonKind::Rotation2D: return "θ drives this step (its slider, or drag the yellow tip on the plane)";
+        case LessonKind::Drift: return "the products, the step and the round-off above drive this step";
+        case LessonKind::Optimiser: return "the iteration above drives this step (and the problem and method)";
+        case LessonKind::None: break;
+    }
+    if (scene.path.enabled) return "the path drives both views (t, Play); turn follow A → B off to move the sliders";
+    return {};
+}
 
 const std::vector<Shortcut>& shortcuts() {
     static const std::vector<Shortcut> list = {

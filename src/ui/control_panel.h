@@ -70,7 +70,17 @@ struct PanelDrawn {
     bool errorBanner = false;
     bool jumpHighlight = false;
     bool help = false;
+    bool angleSliders = false;  // α, β, γ were shown
+    bool angleSlidersTakeEdits = false;  // ...and could be moved
+    glm::dvec3 angleSlidersDeg{0.0};  // the values they showed
 };
+
+// What drives the views where α, β, γ (the sliders, Q/A, W/S, E/D and the
+// script's set and move) do not act: a lesson's own controls (its views
+// never follow the angles) or the path while it is followed. "" where they
+// turn the swords. The panel shows it in place of the sliders' effect, the
+// lab core as the note of a key that did nothing.
+std::string anglesDrivenBy(const Scene& scene);
 
 // Describes the Scene as it is now (scene/frame.h), at most once a frame:
 // the panel asks for it after its controls have edited the Scene, so its

@@ -191,6 +191,35 @@ TEST_F(LabCore, ANoteFadesAfterFourSecondsOfWallTimeHoweverFewFramesPassed) {
     EXPECT_TRUE(lab.panel().message.empty());
 }
 
+// Tour steps 1, 3 and 11 (the lessons) and a followed path (steps 4 and 10)
+// show views that do not follow α, β, γ: a key or a script line that would
+// move them changes nothing, and a note says what drives the step.
+TEST_F(LabCore, WhereTheAnglesDoNotActTheirKeysChangeNothingAndSaySo) {
+    Lab& lab = labs_[0];
+    const struct {
+        int step;
+        const char* drivenBy;
+    } steps[] = {{0, "θ drives"}, {2, "round-off"}, {10, "iteration"}, {3, "path drives"}, {9, "path drives"}};
+    for (const auto& step : steps) {
+        lab.execute(cmd::TourStep{step.step});
+        lab.takeEffects();
+        const std::string before = state(lab);
+        for (const Command& command : {key(GLFW_KEY_Q, 0, true), key(GLFW_KEY_S, 0, true), key(GLFW_KEY_E, 0, true),
+                                       scriptLine("set alpha 30"), scriptLine("move gamma 10")}) {
+            lab.execute(command);
+            EXPECT_EQ(state(lab), before) << "step " << step.step + 1;
+        }
+        EXPECT_EQ(lab.panel().messageKind, MessageKind::Note);
+        EXPECT_NE(lab.panel().message.find(step.drivenBy), std::string::npos)
+            << "step " << step.step + 1 << ": " << lab.panel().message;
+    }
+    // Step 2 (the basic rotations) is moved by them.
+    lab.execute(cmd::TourStep{1});
+    const double alpha = lab.scene().eulerDeg.x;
+    lab.execute(key(GLFW_KEY_Q, 0, true));
+    EXPECT_EQ(lab.scene().eulerDeg.x, alpha + kNudgeDeg);
+}
+
 TEST_F(LabCore, APlayingPathMovesByThePlaySecondsOnly) {
     Lab& lab = labs_[0];
     lab.execute(scriptLine("path a 0 0 0"));

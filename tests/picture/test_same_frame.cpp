@@ -66,7 +66,7 @@ protected:
                 EXPECT_EQ(&edited, &lab_.scene());
                 lab_.execute(command);
             };
-            drawControlPanel(edited, lab_.panel(), inputs);
+            drawn_ = drawControlPanel(edited, lab_.panel(), inputs);
         };
         auto drawn = drawPicture(*renderer_, *ui_, lab_.scene(), options_, panel);
         EXPECT_TRUE(drawn.ok()) << drawn.error();
@@ -103,6 +103,7 @@ protected:
     PictureOptions options_;
     Lab lab_;
     FrameLayout layout_;
+    PanelDrawn drawn_;  // what the panel drew in the last frame
     int describedInPanel_ = 0;
     glm::dmat3 readoutRotation_{0.0};
 };
@@ -152,6 +153,37 @@ TEST_F(SameFrame, ASceneChangedBeforeTheFrameIsDrawnAsItIs) {
     auto drawn = drawPicture(*renderer_, *ui_, scene, options_);
     ASSERT_TRUE(drawn.ok()) << drawn.error();
     EXPECT_EQ(drawn.value().euler.readout[0].rfind(alphaReadout(10.0), 0), 0u) << drawn.value().euler.readout[0];
+}
+
+// While a path is followed (tour step 4: matrix LERP halfway from A to B)
+// the sliders show the angles the left view shows, not the ones they had
+// before the path took over (0, 0, 90 while the view said α −45°), and they
+// take no edits: the path has the views.
+TEST_F(SameFrame, AlongAPathTheSlidersShowTheAnglesOfTheLeftView) {
+    lab_.execute(cmd::TourStep{3});
+    ASSERT_TRUE(lab_.scene().path.enabled);
+    const FrameDescription shown = frame(ImVec2(-1e6f, -1e6f), false);
+    ASSERT_TRUE(drawn_.angleSliders);
+    EXPECT_FALSE(drawn_.angleSlidersTakeEdits);
+    EXPECT_NEAR(drawn_.angleSlidersDeg.x, -45.0, 1e-12);
+    EXPECT_NEAR(drawn_.angleSlidersDeg.y, 0.0, 1e-12);
+    EXPECT_NEAR(drawn_.angleSlidersDeg.z, 90.0, 1e-12);
+    EXPECT_EQ(shown.euler.readout[0].rfind(alphaReadout(-45.0), 0), 0u) << shown.euler.readout[0];
+}
+
+// In the lessons (steps 1, 3 and 11) the views never follow α, β, γ: the
+// sliders are not drawn at all.
+TEST_F(SameFrame, TheLessonStepsDrawNoAngleSliders) {
+    for (int step : {0, 2, 10}) {
+        lab_.execute(cmd::TourStep{step});
+        ASSERT_NE(lab_.scene().lesson.kind, LessonKind::None) << "step " << step + 1;
+        frame(ImVec2(-1e6f, -1e6f), false);
+        EXPECT_FALSE(drawn_.angleSliders) << "step " << step + 1;
+    }
+    lab_.execute(cmd::TourStep{1});  // the basic rotations: the sliders turn the swords
+    frame(ImVec2(-1e6f, -1e6f), false);
+    EXPECT_TRUE(drawn_.angleSliders);
+    EXPECT_TRUE(drawn_.angleSlidersTakeEdits);
 }
 
 }  // namespace
