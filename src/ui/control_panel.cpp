@@ -263,7 +263,7 @@ bool readouts(const Scene& scene, const FrameDescription& frame, const UiFonts& 
         if (views[v]->isRotation)
             ImGui::Text("(%.3f, %.3f, %.3f, %.3f)", clean(q.w), clean(q.x), clean(q.y), clean(q.z));
         else
-            ImGui::TextColored(kLockText, "not a rotation: ‖RᵀR−I‖ %.3f", orthogonalityError(views[v]->matrix));
+            ImGui::TextColored(kLockText, "%s", notARotationReadout(views[v]->matrix).c_str());
     }
     row("axis θ");
     for (int v = 0; v < 2; ++v) {
@@ -494,6 +494,13 @@ void helpOverlay(const PanelState& state, const PanelInputs& in, PanelDrawn& dra
 }
 
 }  // namespace
+
+std::string notARotationReadout(const glm::dmat3& matrix) {
+    // The drift lesson's view writes the same number as %.2e
+    // (scene/lesson_drift.cpp): float's own round-off, about 1e-4, showed as
+    // 0.000 in three fixed decimals beside the view's 7.63e-05.
+    return formatted("not a rotation: ‖RᵀR−I‖ %.2e", orthogonalityError(matrix));
+}
 
 std::string anglesDrivenBy(const Scene& scene) {
     switch (scene.lesson.kind) {

@@ -82,6 +82,10 @@ struct PanelDrawn {
 // lab core as the note of a key that did nothing.
 std::string anglesDrivenBy(const Scene& scene);
 
+// The q readout of a matrix that is not a rotation (a drifted or LERPed
+// one): its ‖RᵀR − I‖, written as the views write it.
+std::string notARotationReadout(const glm::dmat3& matrix);
+
 // Describes the Scene as it is now (scene/frame.h), at most once a frame:
 // the panel asks for it after its controls have edited the Scene, so its
 // readouts show what this frame draws.

@@ -220,6 +220,31 @@ TEST_F(LabCore, WhereTheAnglesDoNotActTheirKeysChangeNothingAndSaySo) {
     EXPECT_EQ(lab.scene().eulerDeg.x, alpha + kNudgeDeg);
 }
 
+// Step 3 with float's own round-off: the panel's q readout and the view's
+// ‖RᵀR − I‖ are one number written one way (the panel said 0.000 while the
+// view said 7.63e-05).
+TEST_F(LabCore, TheDriftStepsPanelAndViewWriteTheSameError) {
+    Lab& lab = labs_[0];
+    lab.execute(cmd::TourStep{2});
+    ASSERT_EQ(lab.scene().lesson.kind, LessonKind::Drift);
+    for (const double roundoffScale : {0.0, 1e5}) {
+        LessonState lesson = lab.scene().lesson;
+        lesson.driftRoundoffScale = roundoffScale;
+        lab.execute(cmd::SetLesson{lesson});
+        const FrameDescription frame = describeFrame(lab.scene(), FrameOptions{});
+        ASSERT_FALSE(frame.euler.forms.isRotation);
+        ASSERT_FALSE(frame.euler.readout.empty());
+        // "‖RᵀR − I‖ = 7.63e-05   det …": the number after "= ".
+        const std::string& view = frame.euler.readout[0];
+        const std::size_t at = view.find("= ");
+        ASSERT_NE(at, std::string::npos) << view;
+        const std::string number = view.substr(at + 2, view.find(' ', at + 2) - at - 2);
+        const std::string panel = notARotationReadout(frame.euler.forms.matrix);
+        EXPECT_NE(panel.find(" " + number), std::string::npos)
+            << "round-off × " << roundoffScale << ": the view says " << view << ", the panel " << panel;
+    }
+}
+
 TEST_F(LabCore, APlayingPathMovesByThePlaySecondsOnly) {
     Lab& lab = labs_[0];
     lab.execute(scriptLine("path a 0 0 0"));
