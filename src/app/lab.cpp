@@ -146,6 +146,7 @@ void Lab::execute(const Command& command) {
                 moveSlider(scene_, c.slider, std::clamp(next, -kMaxSliderDeg, kMaxSliderDeg));
             },
             [&](const cmd::SetSequence& c) {
+                if (c.sequence != scene_.sequence) leaveSetUp();
                 setSequence(scene_, c.sequence);
                 history_.clear();
             },
@@ -157,6 +158,7 @@ void Lab::execute(const Command& command) {
                 const EulerSeq& s = scene_.sequence;
                 setSequence(scene_, EulerSeq(s.axis(0), s.axis(1), s.axis(2),
                                              s.isIntrinsic() ? EulerFrame::Extrinsic : EulerFrame::Intrinsic));
+                leaveSetUp();
                 history_.clear();
             },
             [&](const cmd::SyncQuatToEuler&) {
@@ -164,6 +166,7 @@ void Lab::execute(const Command& command) {
                 history_.clear();
             },
             [&](const cmd::ResetOrientation&) {
+                leaveSetUp();
                 resetOrientation(scene_);
                 history_.clear();
             },
@@ -200,19 +203,30 @@ void Lab::execute(const Command& command) {
                 showTourStep(tourIndex_ >= 0 ? std::max(tourIndex_ - 1, 0) : std::clamp(lastTourIndex_, 0, last));
             },
             [&](const cmd::TourStep& c) { showTourStep(c.index); },
-            [&](const cmd::FollowPath& c) { followPath(scene_, c.on); },
+            [&](const cmd::FollowPath& c) {
+                if (c.on != scene_.path.enabled) leaveSetUp();
+                followPath(scene_, c.on);
+            },
             [&](const cmd::SetKeyframe& c) {
+                leaveSetUp();
                 (c.which == Keyframe::A ? scene_.path.keyADeg : scene_.path.keyBDeg) = c.deg;
             },
-            [&](const cmd::CaptureKeyframe& c) { captureKeyframe(scene_, c.which); },
+            [&](const cmd::CaptureKeyframe& c) {
+                leaveSetUp();
+                captureKeyframe(scene_, c.which);
+            },
             [&](const cmd::SetPathT& c) { scene_.path.t = std::clamp(c.t, 0.0, 1.0); },
             [&](const cmd::PlayPath& c) {
+                if (c.play && !scene_.path.enabled) leaveSetUp();
                 if (c.play) followPath(scene_, true);
                 scene_.path.playing = c.play;
             },
             [&](const cmd::SetPathLoop& c) { scene_.path.loop = c.loop; },
             [&](const cmd::SetPathSpeed& c) { scene_.path.speed = c.perSecond; },
-            [&](const cmd::SetInterpolation& c) { scene_.path.interpolation = c.interpolation; },
+            [&](const cmd::SetInterpolation& c) {
+                if (c.interpolation != scene_.path.interpolation) leaveSetUp();
+                scene_.path.interpolation = c.interpolation;
+            },
             [&](const cmd::Open& c) {
                 const std::string& path = c.path.empty() ? panel_.filePath : c.path;
                 if (path.empty())
@@ -267,6 +281,16 @@ void Lab::execute(const Command& command) {
     // What the command's change asks to be worked out again, now rather
     // than while the next frame is drawn.
     refreshDerived(scene_);
+}
+
+void Lab::leaveSetUp() {
+    // A title and caption describe the set-up a preset, a tour step or a
+    // file came with: its sequence, its start and its path. The moves they
+    // invite (the sliders, sync, body axes, the camera, t, a lesson's rows)
+    // keep them; leaving the set-up (Reset both, another sequence or frame,
+    // another path) would leave them describing what is no longer on screen.
+    scene_.title.clear();
+    scene_.caption.clear();
 }
 
 bool Lab::anglesIdle() {

@@ -91,6 +91,9 @@ public:
     void error(const std::string& text);
 
 private:
+    // The title and caption stop applying: the lecturer left the set-up
+    // they describe.
+    void leaveSetUp();
     // True, with a note, where α, β, γ do not act (anglesDrivenBy).
     bool anglesIdle();
     void openFile(const std::string& path);

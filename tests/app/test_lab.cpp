@@ -245,6 +245,43 @@ TEST_F(LabCore, TheDriftStepsPanelAndViewWriteTheSameError) {
     }
 }
 
+// A preset's or a step's title and caption describe its set-up: the moves
+// they invite keep them, leaving the set-up clears them (they described the
+// preset after Reset both or another sequence).
+TEST_F(LabCore, TheCaptionStaysForTheMovesItInvitesAndGoesWhenTheSetUpIsLeft) {
+    Lab& lab = labs_[0];
+    const auto captioned = [&] { return !lab.scene().title.empty() && !lab.scene().caption.empty(); };
+    const Command invited[] = {key(GLFW_KEY_Q), key(GLFW_KEY_E),          key(GLFW_KEY_ENTER),
+                               key(GLFW_KEY_B), scriptLine("orbit 40 0"), scriptLine("set gamma 12")};
+    const Command leaving[] = {key(GLFW_KEY_BACKSPACE), key(GLFW_KEY_I), scriptLine("sequence ZXZ"),
+                               scriptLine("path follow on")};
+    for (const Command& leave : leaving) {
+        lab.execute(cmd::Preset{1});  // the lock in XYZ
+        ASSERT_TRUE(captioned());
+        for (const Command& move : invited) lab.execute(move);
+        EXPECT_TRUE(captioned()) << "a move the caption invites cleared it";
+        lab.execute(leave);
+        EXPECT_EQ(lab.scene().title, "");
+        EXPECT_EQ(lab.scene().caption, "");
+    }
+    // Along a path: t and playing keep the step's words, another path does not.
+    for (const Command& leave : {scriptLine("path interpolation slerp"), scriptLine("path b 10 20 30"),
+                                 scriptLine("path capture a"), scriptLine("path follow off")}) {
+        lab.execute(cmd::TourStep{3});  // matrix LERP
+        lab.execute(scriptLine("path t 0.25"));
+        lab.execute(scriptLine("path play"));
+        EXPECT_TRUE(captioned());
+        lab.execute(leave);
+        EXPECT_FALSE(captioned());
+    }
+    // A lesson's own rows are what its caption invites.
+    lab.execute(cmd::TourStep{2});
+    LessonState lesson = lab.scene().lesson;
+    lesson.driftRoundoffScale = 0.0;
+    lab.execute(cmd::SetLesson{lesson});
+    EXPECT_TRUE(captioned());
+}
+
 TEST_F(LabCore, APlayingPathMovesByThePlaySecondsOnly) {
     Lab& lab = labs_[0];
     lab.execute(scriptLine("path a 0 0 0"));
