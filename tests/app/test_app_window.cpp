@@ -456,7 +456,9 @@ TEST_F(AppWindow, SavingOverAnExistingSceneReplacesItAtomically) {
     ASSERT_TRUE(saved.ok()) << saved.error();
     EXPECT_EQ(saved.value().scene.eulerDeg.x, 33.0);
     EXPECT_EQ(saved.value().scene.sequence.name(), "zxz");
-    EXPECT_EQ(saved.value().scene.title, "Gimbal lock in XYZ");
+    // The new sequence left the set-up the preset's title described (Lab::leaveSetUp).
+    EXPECT_EQ(saved.value().scene.title, "");
+    EXPECT_EQ(saved.value().scene.caption, "");
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(saves)) names.push_back(entry.path().filename().string());
     EXPECT_EQ(names, std::vector<std::string>{"lecture.json"}) << "a temporary file was left behind";
