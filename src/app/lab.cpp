@@ -24,6 +24,12 @@ namespace fs = std::filesystem;
 
 constexpr double kMaxSliderDeg = 1e6;  // the scene format's bound on angles
 
+// A plain start (no scene, no tour) says what to do first, as every preset
+// and step does.
+constexpr const char* kPlainStartCaption =
+    "Drag β towards 90° (or press W until it stops): two rings fall into one plane and α and γ turn the left "
+    "sword about one axis, while the right one turns as each slider says. F1: keys.";
+
 std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -59,6 +65,8 @@ Result<bool> Lab::start(const std::string& scenePath, const std::string& modelPa
         scene_ = loaded.value().scene;
         scenePath_ = scenePath;
         panel_.filePath = scenePath;
+    } else {
+        scene_.caption = kPlainStartCaption;
     }
     homeCamera_ = scene_.camera;
     auto shown = modelToShow(modelPath, scenePath, scene_);

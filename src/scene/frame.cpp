@@ -196,7 +196,9 @@ void describeEulerView(const Scene& scene, const glm::dvec3& anglesDeg, ViewDesc
     view.lockSentence = lockSentence(scene.sequence, lock, view.lockDistanceDeg, anglesDeg.y);
 }
 
-void describeQuatView(const Scene& scene, const glm::dmat3& rotation, ViewDescription& view) {
+// `composed`: the quaternion the view shows when it is the one the slider
+// movements compose (not a path's or a lesson's), whose norm the view states.
+void describeQuatView(const Scene& scene, const glm::dmat3& rotation, const Quat* composed, ViewDescription& view) {
     view.bodyRotation = rotation;
     view.items.push_back({MeshKind::Body, glm::mat4(glm::mat3(rotation)), glm::vec4(1.0f)});
     view.heading = "Quaternion";
@@ -222,7 +224,11 @@ void describeQuatView(const Scene& scene, const glm::dmat3& rotation, ViewDescri
     char line[128];
     std::snprintf(line, sizeof line, "q = (%.3f, %.3f, %.3f, %.3f)", clean(q.w, 1e-3), clean(q.x, 1e-3),
                   clean(q.y, 1e-3), clean(q.z, 1e-3));
-    view.readout.push_back(line);
+    std::string qLine = line;
+    // A product of unit quaternions is a unit quaternion: the lecture's
+    // "‖q‖ stays 1", to the digits the round-off could reach.
+    if (composed != nullptr) qLine += formatted("   ‖q‖ = %.6f", norm(*composed));
+    view.readout.push_back(qLine);
     const double angleDeg = radToDeg(axisAngle.angleRad);
     std::snprintf(line, sizeof line, "axis (%.2f, %.2f, %.2f)   θ %s", clean(axisAngle.axis.x, 1e-2),
                   clean(axisAngle.axis.y, 1e-2), clean(axisAngle.axis.z, 1e-2), degrees(angleDeg).c_str());
@@ -336,7 +342,8 @@ FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) 
         const glm::dvec3 eulerDeg = scene.path.enabled ? eulerPathDeg(scene.path, scene.path.t) : scene.eulerDeg;
         describeEulerView(scene, eulerDeg, frame.euler);
     }
-    describeQuatView(scene, quatViewRotation(scene), frame.quat);
+    const bool composed = !scene.path.enabled && !lessonQuatRotation(scene);
+    describeQuatView(scene, quatViewRotation(scene), composed ? &scene.quatState : nullptr, frame.quat);
     if (scene.path.enabled && scene.view.showTrail && scene.lesson.kind == LessonKind::None) addTrails(scene, frame);
     applyLesson(scene, frame);
     frame.euler.forms = rotationForms(scene.sequence, frame.euler.bodyRotation);

@@ -16,7 +16,8 @@
 # Update the golden with scripts/update-goldens (a test run never writes one).
 add_executable(gimbal_app_tests test_scene_edit.cpp test_app_parts.cpp test_lab.cpp test_input_queue.cpp)
 target_link_libraries(gimbal_app_tests PRIVATE gimbal_app_lib gimbal_ui nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(gimbal_app_tests PRIVATE GIMBAL_SWORD_GLB="${PROJECT_SOURCE_DIR}/assets/sword.glb")
+target_compile_definitions(gimbal_app_tests PRIVATE GIMBAL_SWORD_GLB="${PROJECT_SOURCE_DIR}/assets/sword.glb"
+                                                   GIMBAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gimbal_warnings(gimbal_app_tests)
 gimbal_gtests(gimbal_app_tests PREFIX "app." PROPERTIES LABELS app)
 

@@ -20,6 +20,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <regex>
 
 namespace gimbal {
 namespace {
@@ -415,6 +417,45 @@ TEST(Tour, TheFirstStepsAreTheLectureTopicsInLectureOrder) {
     EXPECT_EQ(loadTourStep(4).value().eulerDeg.y, 90.0);
     EXPECT_EQ(loadTourStep(9).value().path.interpolation, PathInterpolation::Slerp);
     EXPECT_FALSE(loadTourStep(tourSteps().size()).ok());
+}
+
+std::string readDoc(const char* relative) {
+    std::ifstream in(std::string(GIMBAL_SOURCE_DIR) + "/" + relative, std::ios::binary);
+    EXPECT_TRUE(in) << relative;
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The README and docs/window.md count the tour's steps and list the presets
+// as the code's tables hold them (they said 10 steps and listed 12 presets
+// when there were 11 and 17).
+TEST(Docs, TheStepCountsAndThePresetListMatchTheCode) {
+    const std::string steps = std::to_string(tourSteps().size());
+    // "ten steps", "10 steps", "Step 3 / 10": every count of steps given.
+    const std::regex count(R"(\b(\d+|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve) steps\b)",
+                           std::regex::icase);
+    const std::regex badge(R"(Step \d+ / (\d+))");
+    for (const char* doc : {"README.md", "docs/window.md"}) {
+        const std::string text = readDoc(doc);
+        int counts = 0;
+        for (std::sregex_iterator it(text.begin(), text.end(), count), end; it != end; ++it, ++counts)
+            EXPECT_EQ((*it)[1].str(), steps) << doc << ": \"" << it->str() << "\"";
+        for (std::sregex_iterator it(text.begin(), text.end(), badge), end; it != end; ++it, ++counts)
+            EXPECT_EQ((*it)[1].str(), steps) << doc << ": \"" << it->str() << "\"";
+        EXPECT_GT(counts, 0) << doc << " does not say how many steps the tour has";
+    }
+    // docs/window.md's table of presets: one row each, in the panel's order.
+    const std::string window = readDoc("docs/window.md");
+    const std::size_t from = window.find("## Presets");
+    ASSERT_NE(from, std::string::npos);
+    std::vector<std::string> listed;
+    const std::regex row(R"(\n\| *[0-9]? *\| ([^|]+?) \| [^|\n]+ \|)");
+    const std::string section = window.substr(from, window.find("\n## ", from + 1) - from);
+    for (std::sregex_iterator it(section.begin(), section.end(), row), end; it != end; ++it)
+        listed.push_back((*it)[1].str());
+    std::vector<std::string> inCode;
+    for (const Preset& preset : presets()) inCode.push_back(preset.label);
+    EXPECT_EQ(listed, inCode);
+    EXPECT_NE(section.find(std::to_string(presets().size()) + " presets"), std::string::npos);
 }
 
 TEST(CommandLine, TourTakesAnOptionalStepAndRefusesABadOne) {

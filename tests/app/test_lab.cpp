@@ -7,6 +7,9 @@
 #include "app/presets.h"
 #include "app/script.h"
 #include "app/tour.h"
+#include "core/angles.h"
+#include "core/axis_angle.h"
+#include "io/messages.h"
 #include "scene/frame.h"
 #include "scene/optimiser_frame.h"
 #include "scene/path.h"
@@ -282,6 +285,103 @@ TEST_F(LabCore, TheCaptionStaysForTheMovesItInvitesAndGoesWhenTheSetUpIsLeft) {
     EXPECT_TRUE(captioned());
 }
 
+// "(0.683, −0.183, 0.683, −0.183)", as the tour's captions write a quaternion.
+std::string captionForm(const Quat& q) {
+    std::string text = formatted("(%.3f, %.3f, %.3f, %.3f)", q.w, q.x, q.y, q.z);
+    for (std::size_t at = text.find('-'); at != std::string::npos; at = text.find('-', at)) text.replace(at, 1, "−");
+    return text;
+}
+
+// Step 9 does what it says with the key it names: A six times shows q1·q0
+// on the left and q0·q1 on the right, the numbers its caption quotes (it
+// said "Press B … and compare", and B only flipped the axes button).
+TEST_F(LabCore, TheCompositionStepShowsBothProductsWithTheKeyItNames) {
+    Lab& lab = labs_[0];
+    lab.execute(cmd::TourStep{8});
+    const std::string caption = lab.scene().caption;
+    ASSERT_NE(caption.find("Press A six times"), std::string::npos) << caption;
+    for (int i = 0; i < 6; ++i) lab.execute(key(GLFW_KEY_A, 0, true));
+    const FrameDescription frame = describeFrame(lab.scene(), FrameOptions{});
+    const Quat q0 = quatAbout(Axis::Y, degToRad(90.0));
+    const Quat q1 = quatAbout(Axis::X, degToRad(-30.0));
+    const Quat q1q0 = canonical(hamilton(q1, q0));
+    const Quat q0q1 = canonical(hamilton(q0, q1));
+    EXPECT_LT(angleBetween(frame.euler.forms.q, q1q0), 1e-9);
+    EXPECT_LT(angleBetween(frame.quat.forms.q, q0q1), 1e-9);
+    EXPECT_GT(angleBetween(q1q0, q0q1), 0.1) << "the two products are one orientation";
+    EXPECT_NE(caption.find("q1·q0 = " + captionForm(q1q0)), std::string::npos) << caption;
+    EXPECT_NE(caption.find("q0·q1 = " + captionForm(q0q1)), std::string::npos) << caption;
+}
+
+// Step 8 says ‖q‖ stays 1: the right view says so beside q, after the moves
+// the caption asks for.
+TEST_F(LabCore, TheQuaternionStepShowsTheNormItTalksAbout) {
+    Lab& lab = labs_[0];
+    lab.execute(cmd::TourStep{7});
+    ASSERT_NE(lab.scene().caption.find("‖q‖"), std::string::npos);
+    for (int i = 0; i < 7; ++i) lab.execute(key(GLFW_KEY_E, 0, true));
+    const FrameDescription frame = describeFrame(lab.scene(), FrameOptions{});
+    ASSERT_FALSE(frame.quat.readout.empty());
+    EXPECT_NE(frame.quat.readout[0].find("‖q‖ = 1.000000"), std::string::npos) << frame.quat.readout[0];
+}
+
+// Step 7 gives something to do: Q, and the right sword's r does not move by
+// the 5° about x that Q turned it (Euler vectors do not add).
+TEST_F(LabCore, TheAxisAngleStepsKeyShowsThatEulerVectorsDoNotAdd) {
+    Lab& lab = labs_[0];
+    lab.execute(cmd::TourStep{6});
+    ASSERT_NE(lab.scene().caption.find("Press Q"), std::string::npos);
+    const glm::dvec3 before = describeFrame(lab.scene(), FrameOptions{}).quat.forms.rotationVector;
+    lab.execute(key(GLFW_KEY_Q, 0, true));
+    const glm::dvec3 after = describeFrame(lab.scene(), FrameOptions{}).quat.forms.rotationVector;
+    const glm::dvec3 turn(degToRad(kNudgeDeg), 0.0, 0.0);
+    EXPECT_NEAR(turn.x, 0.087, 5e-4);  // the caption's r = (0.087, 0, 0)
+    EXPECT_GT(glm::length(after - before - turn), 0.01) << "r changed by the turn's own r";
+    EXPECT_GT(glm::length(after - before), 0.01) << "Q did not turn the right sword";
+}
+
+// Step 5's words against its picture: at the lock the outer and middle rings
+// lie in one plane (the inner ring's axis lies along the outer ring's), not
+// the outer and the inner.
+TEST_F(LabCore, TheLockStepNamesTheRingsThatShareAPlane) {
+    Lab& lab = labs_[0];
+    lab.execute(cmd::TourStep{4});
+    const std::string& caption = lab.scene().caption;
+    EXPECT_NE(caption.find("outer and middle rings share one plane"), std::string::npos) << caption;
+    EXPECT_NE(caption.find("inner ring's axis (z) lies along the outer ring's (x)"), std::string::npos) << caption;
+    const FrameDescription frame = describeFrame(lab.scene(), FrameOptions{});
+    glm::vec3 normal[3];
+    for (const DrawItem& item : frame.euler.items) {
+        // A ring's mesh lies around its model z: the plane's normal.
+        const int k = item.mesh == MeshKind::RingOuter    ? 0
+                      : item.mesh == MeshKind::RingMiddle ? 1
+                      : item.mesh == MeshKind::RingInner  ? 2
+                                                          : -1;
+        if (k >= 0) normal[k] = glm::normalize(glm::vec3(item.transform[2]));
+    }
+    EXPECT_NEAR(std::abs(glm::dot(normal[0], normal[1])), 1.0f, 1e-5f) << "outer and middle are not coplanar";
+    EXPECT_LT(std::abs(glm::dot(normal[0], normal[2])), 0.99f) << "outer and inner are coplanar";
+}
+
+// Step 4's words against its numbers: halfway the matrix LERP takes the
+// sword (its unit x, along ŷ at A) to the lecture's R·u = (0, 0.5, −0.5) of
+// length √0.5; the unit z shrinks too and the unit y keeps its length.
+TEST_F(LabCore, TheMatrixLerpStepSaysWhatShrinks) {
+    Lab& lab = labs_[0];
+    lab.execute(cmd::TourStep{3});
+    const std::string& caption = lab.scene().caption;
+    EXPECT_NE(caption.find("(0, 0.5, −0.5)"), std::string::npos) << caption;
+    EXPECT_NE(caption.find("unit x and z shrink, y keeps 1"), std::string::npos) << caption;
+    EXPECT_EQ(caption.find("shrinks ŷ"), std::string::npos) << caption;
+    const FrameDescription frame = describeFrame(lab.scene(), FrameOptions{});
+    const glm::dvec3 sword = frame.quat.bodyRotation * glm::dvec3(1.0, 0.0, 0.0);
+    EXPECT_NEAR(sword.x, 0.0, 1e-12);
+    EXPECT_NEAR(sword.y, 0.5, 1e-12);
+    EXPECT_NEAR(sword.z, -0.5, 1e-12);
+    ASSERT_FALSE(frame.quat.readout.empty());
+    EXPECT_NE(frame.quat.readout[0].find("lengths 0.707, 1.000, 0.707"), std::string::npos) << frame.quat.readout[0];
+}
+
 TEST_F(LabCore, APlayingPathMovesByThePlaySecondsOnly) {
     Lab& lab = labs_[0];
     lab.execute(scriptLine("path a 0 0 0"));
@@ -333,6 +433,10 @@ TEST(LabStart, TheBuiltInSwordIsShownUnfittedUnderTheProgramsTitle) {
     ASSERT_TRUE(std::holds_alternative<effect::SetTitle>(effects[1]));
     EXPECT_EQ(std::get<effect::SetTitle>(effects[1]).title, "Gimbal Lab");
     EXPECT_EQ(lab.modelPath(), "");
+
+    // A plain start says what to do first, and where the keys are.
+    EXPECT_NE(lab.scene().caption.find("Drag β"), std::string::npos) << lab.scene().caption;
+    EXPECT_NE(lab.scene().caption.find("F1: keys"), std::string::npos) << lab.scene().caption;
 
     Lab missing;
     const auto failed = missing.start("/nonexistent/scene.json", "");
