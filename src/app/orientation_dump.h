@@ -15,9 +15,11 @@
 //      "message": "", "message_kind": "none" | "note" | "error",
 //      "error_banner_drawn": false, "jump_highlight_drawn": false,
 //      "help_drawn": false, "panel_shown": true, "caption_shown": true,
-//      "history_jump": false, "tour_step": 0, "tour_steps": 10,
-//      "lesson": "none" | "rotation_2d" | "drift"}, ...]}
-// tour_step is the step shown, from 1, or 0 outside the tour.
+//      "history_jump": false, "tour_step": 0, "tour_steps": 11,
+//      "lesson": "none" | "rotation_2d" | "drift" | "optimiser"}, ...]}
+// tour_step is the step shown, from 1, or 0 outside the tour. A window that
+// was not automated (no --frames: driven by hand or by xdotool) ends with a
+// step "(quit)", the state it was left in.
 //
 // Matrices are rows (v' = R·v). "turn" is the rotation from the previous
 // step to this one in world axes, R_now·R_beforeᵀ, as axis and angle (the
