@@ -18,10 +18,11 @@ bool sameControl(const InputEvent& a, const InputEvent& b) { return a.kind == b.
 
 }  // namespace
 
-InputEvent InputEvent::key(int key, int scancode, InputAction action, int mods) {
+InputEvent InputEvent::key(int key, int scancode, InputAction action, int mods, bool modifier) {
     InputEvent event;
     event.kind = Kind::Key;
     event.code = key;
+    event.modifier = modifier;
     event.scancode = scancode;
     event.action = action;
     event.mods = mods;
@@ -57,6 +58,11 @@ std::vector<InputEvent> InputQueue::takeFrame() {
     std::vector<InputEvent> changed;  // the keys and buttons this frame already pressed or released
     while (!events_.empty()) {
         const InputEvent& next = events_.front();
+        // A modifier takes a frame of its own, before the key it modifies
+        // and after it: measured with ImGui 1.86, Ctrl pressed (or released)
+        // in the frame of the A it goes with left Ctrl+A unseen by a text field.
+        const bool modifier = next.kind == InputEvent::Kind::Key && next.modifier && changesState(next);
+        if (modifier && !frame.empty()) break;
         if (changesState(next)) {
             const bool again = std::any_of(changed.begin(), changed.end(),
                                            [&](const InputEvent& done) { return sameControl(done, next); });
@@ -68,7 +74,7 @@ std::vector<InputEvent> InputQueue::takeFrame() {
         events_.pop_front();
         // What a click activates (a typed entry, the File field) decides where
         // the next keys go, so they wait for the frame after it.
-        if (press) break;
+        if (press || modifier) break;
     }
     return frame;
 }

@@ -10,7 +10,9 @@
 // takes the events one frame can show: in order, up to the first one that
 // would change a key or a button already changed in that frame, and never
 // past a mouse button's press (what the click activates decides where the
-// next keys go). Characters, key repeats and the wheel add up inside ImGui
+// next keys go). A modifier key (Shift, Ctrl, Alt, Super) has a frame of its
+// own: ImGui 1.86 did not see Ctrl+A in a text field when Ctrl changed in
+// the frame of the A. Characters, key repeats and the wheel add up inside ImGui
 // and never end a frame's batch. The window keeps drawing frames until the
 // queue is empty.
 //
@@ -33,11 +35,12 @@ struct InputEvent {
     int scancode = 0;
     InputAction action = InputAction::Press;
     int mods = 0;
+    bool modifier = false;  // Key: Shift, Ctrl, Alt or Super itself
     unsigned int codepoint = 0;  // Char
     double dx = 0.0;  // Scroll
     double dy = 0.0;
 
-    static InputEvent key(int key, int scancode, InputAction action, int mods);
+    static InputEvent key(int key, int scancode, InputAction action, int mods, bool modifier = false);
     static InputEvent character(unsigned int codepoint);
     static InputEvent mouseButton(int button, InputAction action, int mods);
     static InputEvent scroll(double dx, double dy);
@@ -53,7 +56,8 @@ public:
 
     // The events of the next frame, oldest first: every event up to the
     // first press or release of a key or button that this batch already
-    // pressed or released, and at most one mouse button press, its last.
+    // pressed or released, and at most one mouse button press, its last; a
+    // modifier key's press or release alone.
     // Never empty while the queue is not.
     std::vector<InputEvent> takeFrame();
 

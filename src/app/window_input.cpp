@@ -59,7 +59,8 @@ bool keyboardTaken() { return ImGui::IsAnyItemActive(); }
 // ImGui's backend and to the lab, one frame's worth at a time.
 void LectureWindow::onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
     LectureWindow& app = self(window);
-    app.input_.push(InputEvent::key(key, scancode, actionOf(action), mods));
+    const bool modifier = key >= GLFW_KEY_LEFT_SHIFT && key <= GLFW_KEY_RIGHT_SUPER;  // GLFW numbers the eight in a row
+    app.input_.push(InputEvent::key(key, scancode, actionOf(action), mods, modifier));
     app.wakeUp();
 }
 

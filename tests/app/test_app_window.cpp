@@ -539,6 +539,23 @@ TEST_F(AppWindow, EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome) {
     EXPECT_EQ(end["euler_deg"], json::array({47.0, 17.0, 38.0}));
 }
 
+// The File field takes quick keys as typed: Ctrl+A selects what was there,
+// two Backspaces 12 ms apart remove two letters, Enter opens the name (both
+// were dropped when a press and its release fell into one frame).
+TEST_F(AppWindow, TheFileFieldTakesCtrlAAndQuickBackspaces) {
+    REQUIRE_XDOTOOL();
+    const json end = driveByHand({},
+                                 "xdotool mousemove --window $wid 200 671 click 1\n"
+                                 "xdotool type --delay 12 zz\n"
+                                 "xdotool key --delay 12 ctrl+a\n"
+                                 "xdotool type --delay 12 abcd\n"
+                                 "xdotool key --delay 12 BackSpace BackSpace\n"
+                                 "xdotool type --delay 12 .json\n"
+                                 "xdotool key --delay 12 Return");
+    EXPECT_EQ(end["message_kind"], "error");
+    EXPECT_EQ(end["message"], "ab.json: file not found");
+}
+
 // Step 1: a drag that starts on the R² plane turns θ and leaves the camera.
 // The window draws nothing while the pointer moves over the views, so at the
 // press ImGui's last frame had not seen the pointer over the plane; the press

@@ -83,33 +83,42 @@ TEST(InputQueue, EnterAfterATypedValueIsSeenEvenWhenEverythingCameInOneFrame) {
     EXPECT_EQ(seen.frames, 4);
 }
 
+// Ctrl+A as xdotool sends it, 12 ms apart: Ctrl down, A down, Ctrl up, A up.
+void ctrlA(InputQueue& queue) {
+    queue.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, 0, InputAction::Press, 0, true));
+    queue.push(InputEvent::key(GLFW_KEY_A, 0, InputAction::Press, GLFW_MOD_CONTROL));
+    queue.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, 0, InputAction::Release, GLFW_MOD_CONTROL, true));
+    queue.push(InputEvent::key(GLFW_KEY_A, 0, InputAction::Release, 0));
+}
+
 TEST(InputQueue, QuickBackspacesAndCtrlAEachGetTheirFrame) {
     InputQueue queue;
     for (int i = 0; i < 3; ++i) {
         queue.push(InputEvent::key(GLFW_KEY_BACKSPACE, 0, InputAction::Press, 0));
         queue.push(InputEvent::key(GLFW_KEY_BACKSPACE, 0, InputAction::Release, 0));
     }
-    queue.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, 0, InputAction::Press, GLFW_MOD_CONTROL));
-    queue.push(InputEvent::key(GLFW_KEY_A, 0, InputAction::Press, GLFW_MOD_CONTROL));
-    queue.push(InputEvent::key(GLFW_KEY_A, 0, InputAction::Release, GLFW_MOD_CONTROL));
-    queue.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, 0, InputAction::Release, 0));
+    ctrlA(queue);
     const SeenByImGui seen = drain(queue);
     EXPECT_EQ(seen.presses.at(GLFW_KEY_BACKSPACE), 3);
     EXPECT_EQ(seen.presses.at(GLFW_KEY_A), 1);
 }
 
-TEST(InputQueue, CtrlIsStillDownInTheFrameThatSeesA) {
+TEST(InputQueue, CtrlChangesInAFrameOfItsOwnAroundTheKeyItModifies) {
     InputQueue queue;
-    queue.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, 0, InputAction::Press, GLFW_MOD_CONTROL));
-    queue.push(InputEvent::key(GLFW_KEY_A, 0, InputAction::Press, GLFW_MOD_CONTROL));
-    queue.push(InputEvent::key(GLFW_KEY_A, 0, InputAction::Release, GLFW_MOD_CONTROL));
-    queue.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, 0, InputAction::Release, 0));
-    const std::vector<InputEvent> first = queue.takeFrame();
-    ASSERT_EQ(first.size(), 2u);
-    EXPECT_EQ(first[0].code, GLFW_KEY_LEFT_CONTROL);
-    EXPECT_EQ(first[1].code, GLFW_KEY_A);
-    EXPECT_EQ(first[1].action, InputAction::Press);
-    EXPECT_EQ(queue.takeFrame().size(), 2u);  // both releases
+    ctrlA(queue);
+    const std::vector<InputEvent> ctrlDown = queue.takeFrame();
+    ASSERT_EQ(ctrlDown.size(), 1u);
+    EXPECT_EQ(ctrlDown[0].code, GLFW_KEY_LEFT_CONTROL);
+    // A, with Ctrl already down in the frame before: a text field sees Ctrl+A.
+    const std::vector<InputEvent> a = queue.takeFrame();
+    ASSERT_EQ(a.size(), 1u);
+    EXPECT_EQ(a[0].code, GLFW_KEY_A);
+    EXPECT_EQ(a[0].action, InputAction::Press);
+    const std::vector<InputEvent> ctrlUp = queue.takeFrame();
+    ASSERT_EQ(ctrlUp.size(), 1u);
+    EXPECT_EQ(ctrlUp[0].code, GLFW_KEY_LEFT_CONTROL);
+    EXPECT_EQ(ctrlUp[0].action, InputAction::Release);
+    EXPECT_EQ(queue.takeFrame().size(), 1u);  // A's release
     EXPECT_TRUE(queue.empty());
 }
 
@@ -129,12 +138,13 @@ TEST(InputQueue, AClickEndsItsFrameSoTheKeysAfterItGoWhereItSent) {
     // Ctrl+click a slider and type at once: the click opens the entry in its
     // frame, the digit comes in the next one.
     InputQueue queue;
-    queue.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, 0, InputAction::Press, GLFW_MOD_CONTROL));
+    queue.push(InputEvent::key(GLFW_KEY_LEFT_CONTROL, 0, InputAction::Press, 0, true));
     queue.push(InputEvent::mouseButton(GLFW_MOUSE_BUTTON_LEFT, InputAction::Press, GLFW_MOD_CONTROL));
     queue.push(InputEvent::mouseButton(GLFW_MOUSE_BUTTON_LEFT, InputAction::Release, GLFW_MOD_CONTROL));
     type(queue, "4");
+    EXPECT_EQ(queue.takeFrame().size(), 1u);  // Ctrl
     const std::vector<InputEvent> first = queue.takeFrame();
-    ASSERT_EQ(first.size(), 2u);
+    ASSERT_EQ(first.size(), 1u);
     EXPECT_EQ(first.back().kind, InputEvent::Kind::MouseButton);
     // The release, then the digit's press and character; its release ends it.
     const std::vector<InputEvent> second = queue.takeFrame();
