@@ -327,6 +327,9 @@ void LectureWindow::recordDumpStep(const std::string& command) {
     step.historyJump = !lab_.history().empty() && lab_.history().latest().jump;
     step.tourStep = lab_.tourIndex() + 1;
     step.tourSteps = static_cast<int>(tourSteps().size());
+    step.angleSliderRects = lastDrawn_.angleSliderRects;
+    step.fileFieldRect = lastDrawn_.fileFieldRect;
+    step.lessonArea = lastLessonArea_;
     dump_.add(std::move(step));
 }
 
@@ -391,6 +394,7 @@ bool LectureWindow::drawFrame(double seconds) {
         return false;
     }
     lastDrawn_ = drawn;
+    lastLessonArea_ = result.value().lesson.area;
     return true;
 }
 

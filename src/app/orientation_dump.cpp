@@ -89,6 +89,13 @@ std::string OrientationDump::toJson() const {
         s["tour_step"] = step.tourStep;
         s["tour_steps"] = step.tourSteps;
         s["lesson"] = kLessonKindNames.nameOf(scene.lesson.kind);
+        const auto rect = [](const glm::vec4& r) { return json{r.x, r.y, r.z, r.w}; };
+        const glm::ivec4& area = step.lessonArea;
+        s["layout"] = {{"alpha", rect(step.angleSliderRects[0])},
+                       {"beta", rect(step.angleSliderRects[1])},
+                       {"gamma", rect(step.angleSliderRects[2])},
+                       {"file", rect(step.fileFieldRect)},
+                       {"lesson_area", {area.x, area.y, area.z, area.w}}};
         steps.push_back(std::move(s));
     }
     // Invalid UTF-8 in a message (a file name, say) must not abort the dump.

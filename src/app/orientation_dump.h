@@ -17,7 +17,10 @@
 //      "help_drawn": false, "panel_shown": true, "caption_shown": true,
 //      "history_jump": false, "tour_step": 0, "tour_steps": 11,
 //      "lesson": "none" | "rotation_2d" | "drift" | "optimiser"}, ...]}
-// tour_step is the step shown, from 1, or 0 outside the tour. A window that
+// tour_step is the step shown, from 1, or 0 outside the tour. "layout":
+// where the last frame drew the α, β, γ sliders and the File field
+// ([x0, y0, x1, y1]) and the lesson's picture ([x, y, width, height]), in
+// framebuffer pixels, zero when not drawn; the window tests click there. A window that
 // was not automated (no --frames: driven by hand or by xdotool) ends with a
 // step "(quit)", the state it was left in.
 //
@@ -29,6 +32,10 @@
 #include "core/result.h"
 #include "io/files.h"
 #include "scene/scene.h"
+
+#include <glm/vec4.hpp>
+
+#include <array>
 
 #include <string>
 #include <vector>
@@ -49,6 +56,12 @@ struct DumpStep {
     bool historyJump = false;  // the quaternion side's newest history sample is a jump
     int tourStep = 0;  // from 1; 0 outside the tour
     int tourSteps = 0;
+    // Where the last frame drew what a test clicks: (x0, y0, x1, y1) in
+    // framebuffer pixels, zero when not drawn; the lesson's picture as
+    // (x, y, width, height).
+    std::array<glm::vec4, 3> angleSliderRects{};
+    glm::vec4 fileFieldRect{0.0f};
+    glm::ivec4 lessonArea{0};
 };
 
 class OrientationDump {

@@ -50,6 +50,13 @@ void heading(const UiFonts& fonts, const char* text, const ImVec4& color) {
     ImGui::PopFont();
 }
 
+// The last item's rectangle, for PanelDrawn.
+glm::vec4 itemRect() {
+    const ImVec2 min = ImGui::GetItemRectMin();
+    const ImVec2 max = ImGui::GetItemRectMax();
+    return {min.x, min.y, max.x, max.y};
+}
+
 // One label column wide enough for the longest label, so the widgets line up.
 void rowLabel(const char* text, float labelWidth) {
     ImGui::AlignTextToFramePadding();
@@ -90,6 +97,7 @@ void sliders(const Scene& scene, float s, const CommandSink& act, PanelDrawn& dr
         if (ImGui::SliderScalar("##angle", ImGuiDataType_Double, &value, &range.minDeg, &range.maxDeg, "%.1f°")) {
             if (std::isfinite(value)) act(cmd::SetSlider{i, std::clamp(value, -kMaxTypedDeg, kMaxTypedDeg)});
         }
+        drawn.angleSliderRects[static_cast<std::size_t>(i)] = itemRect();
         ImGui::PopID();
     }
     if (!takeEdits) {
@@ -161,7 +169,7 @@ void presetRow(const PanelState& state, float labelWidth, const CommandSink& act
     }
 }
 
-void fileRow(PanelState& state, float labelWidth, const CommandSink& act) {
+void fileRow(PanelState& state, float labelWidth, const CommandSink& act, PanelDrawn& drawn) {
     rowLabel("File", labelWidth);
     const ImGuiStyle& style = ImGui::GetStyle();
     const float buttons = ImGui::CalcTextSize("Open").x + ImGui::CalcTextSize("Save").x + 4.0f * style.FramePadding.x +
@@ -169,6 +177,7 @@ void fileRow(PanelState& state, float labelWidth, const CommandSink& act) {
     ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - buttons));
     const bool entered =
         ImGui::InputTextWithHint("##file", "scene.json", &state.filePath, ImGuiInputTextFlags_EnterReturnsTrue);
+    drawn.fileFieldRect = itemRect();
     ImGui::SameLine();
     if ((ImGui::Button("Open") || entered) && !state.filePath.empty()) act(cmd::Open{state.filePath});
     ImGui::SameLine();
@@ -189,7 +198,7 @@ void controls(const Scene& scene, PanelState& state, float s, const CommandSink&
     sequenceRow(scene, s, labelWidth, act);
     quaternionRows(scene, labelWidth, act);
     presetRow(state, labelWidth, act);
-    fileRow(state, labelWidth, act);
+    fileRow(state, labelWidth, act, drawn);
     pathRow(scene, labelWidth, act);
 }
 

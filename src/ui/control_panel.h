@@ -29,6 +29,7 @@
 #include "scene/scene_edit.h"
 #include "ui/ui_context.h"
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -73,6 +74,11 @@ struct PanelDrawn {
     bool angleSliders = false;  // α, β, γ were shown
     bool angleSlidersTakeEdits = false;  // ...and could be moved
     glm::dvec3 angleSlidersDeg{0.0};  // the values they showed
+    // Where the α, β, γ sliders and the File field were drawn, as (x0, y0,
+    // x1, y1) in framebuffer pixels (zero when not drawn): the window tests
+    // click them wherever the layout puts them.
+    std::array<glm::vec4, 3> angleSliderRects{};
+    glm::vec4 fileFieldRect{0.0f};
 };
 
 // What drives the views where α, β, γ (the sliders, Q/A, W/S, E/D and the

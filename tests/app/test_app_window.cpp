@@ -30,6 +30,8 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "core/angles.h"
@@ -45,6 +47,7 @@ using nlohmann::json;
 // Large enough for every window the tests open, and the same on every run.
 constexpr const char* kXvfbScreen = "-screen 0 1600x1000x24";
 constexpr const char* kWindowSize = "1280x720";
+constexpr int kWindowWidth = 1280;
 
 struct RunResult {
     int status = -1;
@@ -194,6 +197,27 @@ protected:
         const json steps = json::parse(readWhole(dumpFile))["steps"];
         EXPECT_EQ(steps.back()["command"], "(quit)");
         return steps.back();
+    }
+
+    // Where the window lays out what a test clicks, for the same arguments:
+    // the "layout" of an automated run's first step (orientation_dump.h).
+    json layoutOf(const std::vector<std::string>& args) {
+        const fs::path dumpFile = folder_ / "layout.json";
+        std::vector<std::string> all = {"--window-size",       kWindowSize,      "--frames", "1",
+                                        "--dump-orientations", dumpFile.string()};
+        all.insert(all.end(), args.begin(), args.end());
+        const RunResult r = run(all);
+        EXPECT_EQ(r.status, 0) << r.err;
+        if (!fs::exists(dumpFile)) return json::object();
+        return json::parse(readWhole(dumpFile))["steps"][0]["layout"];
+    }
+
+    // "X Y": the middle of a rectangle [x0, y0, x1, y1] as xdotool takes it
+    // (the window's pixels are its framebuffer's under Xvfb).
+    static std::string middleOf(const json& rect) {
+        const int x = static_cast<int>(std::lround(0.5 * (rect[0].get<double>() + rect[2].get<double>())));
+        const int y = static_cast<int>(std::lround(0.5 * (rect[1].get<double>() + rect[3].get<double>())));
+        return std::to_string(x) + " " + std::to_string(y);
     }
 
     static glm::dvec3 axisOf(const json& side) {
@@ -528,14 +552,14 @@ TEST_F(AppWindow, KeysPresetsAndCamera) {
 // of the key after Enter, only if every Enter closed its entry.
 TEST_F(AppWindow, EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome) {
     REQUIRE_XDOTOOL();
-    // The α, β and γ sliders of a 1280×720 window (the _ui goldens' panel).
-    const json end = driveByHand({},
-                                 "for row in '482 42 q' '509 12 w' '536 33 e'; do\n"
-                                 "  set -- $row\n"
-                                 "  xdotool mousemove --window $wid 230 $1 keydown ctrl click 1 keyup ctrl\n"
-                                 "  xdotool type --delay 12 $2\n"
-                                 "  xdotool key --delay 12 Return $3\n"
-                                 "done");
+    const json layout = layoutOf({});
+    std::string moves;
+    for (const auto& [slider, typed, after] :
+         {std::tuple{"alpha", "42", "q"}, std::tuple{"beta", "12", "w"}, std::tuple{"gamma", "33", "e"}}) {
+        moves += "xdotool mousemove --window $wid " + middleOf(layout[slider]) + " keydown ctrl click 1 keyup ctrl\n" +
+                 "xdotool type --delay 12 " + typed + "\n" + "xdotool key --delay 12 Return " + after + "\n";
+    }
+    const json end = driveByHand({}, moves);
     EXPECT_EQ(end["euler_deg"], json::array({47.0, 17.0, 38.0}));
 }
 
@@ -544,14 +568,14 @@ TEST_F(AppWindow, EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome) {
 // were dropped when a press and its release fell into one frame).
 TEST_F(AppWindow, TheFileFieldTakesCtrlAAndQuickBackspaces) {
     REQUIRE_XDOTOOL();
-    const json end = driveByHand({},
-                                 "xdotool mousemove --window $wid 200 671 click 1\n"
-                                 "xdotool type --delay 12 zz\n"
-                                 "xdotool key --delay 12 ctrl+a\n"
-                                 "xdotool type --delay 12 abcd\n"
-                                 "xdotool key --delay 12 BackSpace BackSpace\n"
-                                 "xdotool type --delay 12 .json\n"
-                                 "xdotool key --delay 12 Return");
+    const json end = driveByHand({}, "xdotool mousemove --window $wid " + middleOf(layoutOf({})["file"]) +
+                                         " click 1\n"
+                                         "xdotool type --delay 12 zz\n"
+                                         "xdotool key --delay 12 ctrl+a\n"
+                                         "xdotool type --delay 12 abcd\n"
+                                         "xdotool key --delay 12 BackSpace BackSpace\n"
+                                         "xdotool type --delay 12 .json\n"
+                                         "xdotool key --delay 12 Return");
     EXPECT_EQ(end["message_kind"], "error");
     EXPECT_EQ(end["message"], "ab.json: file not found");
 }
@@ -562,22 +586,28 @@ TEST_F(AppWindow, TheFileFieldTakesCtrlAAndQuickBackspaces) {
 // was taken for a drag on the view and orbited the camera as well.
 TEST_F(AppWindow, ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera) {
     REQUIRE_XDOTOOL();
-    // From the right view onto the yellow tip of R·v (θ = 30°, 1280×720),
-    // then a quarter of a turn up and to the left.
-    const json end = driveByHand({"--tour", "1"},
-                                 "xdotool mousemove --window $wid 900 300\n"
-                                 "sleep 0.3\n"
-                                 "xdotool mousemove --window $wid 382 145\n"
-                                 "sleep 0.3\n"
-                                 "xdotool mousedown 1\n"
-                                 "for p in '370 120' '350 100' '320 90' '290 100'; do\n"
-                                 "  xdotool mousemove --window $wid $p; sleep 0.05\n"
-                                 "done\n"
-                                 "xdotool mouseup 1");
+    // From the right view straight onto the plane, right of its middle (the
+    // origin, near the middle of the left view: the lesson's area), then up
+    // and round to the left of straight up, within a fifth of the view's
+    // height of the middle, where any layout keeps the plane.
+    const json view = layoutOf({"--tour", "1"})["lesson_area"];
+    ASSERT_GT(view[3].get<int>(), 0) << "step 1 has no lesson area";
+    const auto at = [&](double right, double up) {
+        const double unit = 0.2 * view[3].get<double>();
+        const double x = view[0].get<double>() + 0.5 * view[2].get<double>() + right * unit;
+        const double y = view[1].get<double>() + 0.5 * view[3].get<double>() - up * unit;
+        return std::to_string(std::lround(x)) + " " + std::to_string(std::lround(y));
+    };
+    std::string moves = "xdotool mousemove --window $wid " + std::to_string(kWindowWidth - 100) + " 300\n" +
+                        "sleep 0.3\n" + "xdotool mousemove --window $wid " + at(0.9, 0.0) + "\n" +
+                        "sleep 0.3\nxdotool mousedown 1\n";
+    for (const auto& [right, up] : {std::pair{0.75, 0.45}, {0.45, 0.75}, {0.0, 0.9}, {-0.3, 0.85}})
+        moves += "xdotool mousemove --window $wid " + at(right, up) + "; sleep 0.05\n";
+    const json end = driveByHand({"--tour", "1"}, moves + "xdotool mouseup 1");
     EXPECT_EQ(end["tour_step"], 1);
     EXPECT_EQ(end["camera"], json({{"yaw_deg", 35.0}, {"pitch_deg", 25.0}, {"distance", 8.0}}));
-    // The right sword shows Rz(θ): θ followed the pointer from 30° to the
-    // angle from v to the pointer (about 76°).
+    // The right sword shows Rz(θ): θ followed the pointer, from 30° to the
+    // angle from v (26.6° above x) to the last point (about 110° above x).
     const double thetaDeg = radToDeg(2.0 * std::acos(end["quat"]["quaternion"][0].get<double>()));
     EXPECT_GT(thetaDeg, 60.0) << "θ did not follow the drag";
 }
