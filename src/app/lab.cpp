@@ -139,11 +139,11 @@ void Lab::execute(const Command& command) {
     std::visit(
         Overloaded{
             [&](const cmd::SetSlider& c) {
-                if (anglesIdle()) return;
+                if (anglesIdle("α, β, γ do not act here")) return;
                 moveSlider(scene_, c.slider, std::clamp(c.deg, -kMaxSliderDeg, kMaxSliderDeg));
             },
             [&](const cmd::NudgeSlider& c) {
-                if (anglesIdle()) return;
+                if (anglesIdle("α, β, γ do not act here")) return;
                 const double current = scene_.eulerDeg[c.slider];
                 double next = current + c.deg;
                 const SliderRange range = sliderRange(scene_.sequence, c.slider);
@@ -170,10 +170,12 @@ void Lab::execute(const Command& command) {
                 history_.clear();
             },
             [&](const cmd::SyncQuatToEuler&) {
+                if (anglesIdle("q ← Euler changes nothing here")) return;
                 syncQuatToEuler(scene_);
                 history_.clear();
             },
             [&](const cmd::ResetOrientation&) {
+                if (anglesIdle("Reset both changes nothing here")) return;
                 leaveSetUp();
                 resetOrientation(scene_);
                 history_.clear();
@@ -301,12 +303,12 @@ void Lab::leaveSetUp() {
     scene_.caption.clear();
 }
 
-bool Lab::anglesIdle() {
+bool Lab::anglesIdle(const std::string& what) {
     // A number the views do not show must not change behind the lecturer's
     // back: the note says what drives this step instead.
     const std::string drivenBy = anglesDrivenBy(scene_);
     if (drivenBy.empty()) return false;
-    note("α, β, γ do not act here: " + drivenBy);
+    note(what + ": " + drivenBy);
     return true;
 }
 

@@ -94,8 +94,9 @@ private:
     // The title and caption stop applying: the lecturer left the set-up
     // they describe.
     void leaveSetUp();
-    // True, with a note, where α, β, γ do not act (anglesDrivenBy).
-    bool anglesIdle();
+    // True, with a note beginning with `what`, where α, β, γ and the
+    // quaternion side do not act (anglesDrivenBy).
+    bool anglesIdle(const std::string& what);
     void openFile(const std::string& path);
     void openScene(const std::string& path);
     void openModel(const std::string& path);

@@ -196,7 +196,8 @@ TEST_F(LabCore, ANoteFadesAfterFourSecondsOfWallTimeHoweverFewFramesPassed) {
 
 // Tour steps 1, 3 and 11 (the lessons) and a followed path (steps 4 and 10)
 // show views that do not follow α, β, γ: a key or a script line that would
-// move them changes nothing, and a note says what drives the step.
+// move them, or sync or reset the quaternion side behind them, changes
+// nothing (the caption stays too), and a note says what drives the step.
 TEST_F(LabCore, WhereTheAnglesDoNotActTheirKeysChangeNothingAndSaySo) {
     Lab& lab = labs_[0];
     const struct {
@@ -207,8 +208,10 @@ TEST_F(LabCore, WhereTheAnglesDoNotActTheirKeysChangeNothingAndSaySo) {
         lab.execute(cmd::TourStep{step.step});
         lab.takeEffects();
         const std::string before = state(lab);
-        for (const Command& command : {key(GLFW_KEY_Q, 0, true), key(GLFW_KEY_S, 0, true), key(GLFW_KEY_E, 0, true),
-                                       scriptLine("set alpha 30"), scriptLine("move gamma 10")}) {
+        for (const Command& command :
+             {key(GLFW_KEY_Q, 0, true), key(GLFW_KEY_S, 0, true), key(GLFW_KEY_E, 0, true), scriptLine("set alpha 30"),
+              scriptLine("move gamma 10"), key(GLFW_KEY_BACKSPACE, 0, true), key(GLFW_KEY_ENTER, 0, true),
+              scriptLine("sync"), scriptLine("reset")}) {
             lab.execute(command);
             EXPECT_EQ(state(lab), before) << "step " << step.step + 1;
         }
