@@ -189,8 +189,8 @@ void LectureWindow::carryOutEffects() {
 // ---------------------------------------------------------------- the loop
 
 void LectureWindow::waitForWork() {
-    const bool busy = options_.automated() || framesToDraw_ > 0 || lab_.scene().path.playing || !scriptFinished() ||
-                      screenshotRequested_;
+    const bool busy = options_.automated() || framesToDraw_ > 0 || !input_.empty() || lab_.scene().path.playing ||
+                      !scriptFinished() || screenshotRequested_;
     if (busy) {
         glfwPollEvents();
         return;
@@ -239,6 +239,7 @@ int LectureWindow::loop() {
         const std::size_t scriptBefore = nextScript_;
         // The first frame shows the start state; the script begins after it.
         if (startRecorded) stepScript();
+        deliverInput();
         std::vector<Command> pending;
         pending.swap(pending_);
         for (const Command& command : pending) execute(command);
@@ -269,6 +270,7 @@ int LectureWindow::loop() {
         const bool drawnOk = drawFrame(seconds);
         if (!hiddenNote.empty() && panel.message.empty()) panel.message.swap(hiddenNote);
         if (!drawnOk) return exitStatus_;
+        placePress();
         // Read before the swap: the back buffer holds exactly this frame.
         if (!capture.empty()) {
             auto written = writeScreenshot(capture);
@@ -297,6 +299,9 @@ int LectureWindow::loop() {
             if (framesAfterScript >= options_.frames) break;
         }
     }
+    // A window driven by hand (or by xdotool) ends with the state it was
+    // left in; an automated run's last step is its script's.
+    if (!options_.automated()) recordDumpStep("(quit)");
     if (!options_.dumpPath.empty()) {
         auto written = dump_.write(options_.dumpPath, inputFiles());
         if (!written) {
@@ -324,6 +329,9 @@ void LectureWindow::recordDumpStep(const std::string& command) {
     step.historyJump = !lab_.history().empty() && lab_.history().latest().jump;
     step.tourStep = lab_.tourIndex() + 1;
     step.tourSteps = static_cast<int>(tourSteps().size());
+    step.angleSliderRects = lastDrawn_.angleSliderRects;
+    step.fileFieldRect = lastDrawn_.fileFieldRect;
+    step.lessonArea = lastLessonArea_;
     dump_.add(std::move(step));
 }
 
@@ -387,6 +395,7 @@ bool LectureWindow::drawFrame(double seconds) {
         return false;
     }
     lastDrawn_ = drawn;
+    lastLessonArea_ = result.value().lesson.area;
     return true;
 }
 

@@ -24,6 +24,12 @@ namespace fs = std::filesystem;
 
 constexpr double kMaxSliderDeg = 1e6;  // the scene format's bound on angles
 
+// A plain start (no scene, no tour) says what to do first, as every preset
+// and step does.
+constexpr const char* kPlainStartCaption =
+    "Drag β towards 90° (or press W until it stops): two rings fall into one plane and α and γ turn the left "
+    "sword about one axis, while the right one turns as each slider says. F1: keys.";
+
 std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -59,6 +65,8 @@ Result<bool> Lab::start(const std::string& scenePath, const std::string& modelPa
         scene_ = loaded.value().scene;
         scenePath_ = scenePath;
         panel_.filePath = scenePath;
+    } else {
+        scene_.caption = kPlainStartCaption;
     }
     homeCamera_ = scene_.camera;
     auto shown = modelToShow(modelPath, scenePath, scene_);
@@ -131,9 +139,11 @@ void Lab::execute(const Command& command) {
     std::visit(
         Overloaded{
             [&](const cmd::SetSlider& c) {
+                if (anglesIdle("α, β, γ do not act here")) return;
                 moveSlider(scene_, c.slider, std::clamp(c.deg, -kMaxSliderDeg, kMaxSliderDeg));
             },
             [&](const cmd::NudgeSlider& c) {
+                if (anglesIdle("α, β, γ do not act here")) return;
                 const double current = scene_.eulerDeg[c.slider];
                 double next = current + c.deg;
                 const SliderRange range = sliderRange(scene_.sequence, c.slider);
@@ -144,6 +154,7 @@ void Lab::execute(const Command& command) {
                 moveSlider(scene_, c.slider, std::clamp(next, -kMaxSliderDeg, kMaxSliderDeg));
             },
             [&](const cmd::SetSequence& c) {
+                if (c.sequence != scene_.sequence) leaveSetUp();
                 setSequence(scene_, c.sequence);
                 history_.clear();
             },
@@ -155,13 +166,17 @@ void Lab::execute(const Command& command) {
                 const EulerSeq& s = scene_.sequence;
                 setSequence(scene_, EulerSeq(s.axis(0), s.axis(1), s.axis(2),
                                              s.isIntrinsic() ? EulerFrame::Extrinsic : EulerFrame::Intrinsic));
+                leaveSetUp();
                 history_.clear();
             },
             [&](const cmd::SyncQuatToEuler&) {
+                if (anglesIdle("q ← Euler changes nothing here")) return;
                 syncQuatToEuler(scene_);
                 history_.clear();
             },
             [&](const cmd::ResetOrientation&) {
+                if (anglesIdle("Reset both changes nothing here")) return;
+                leaveSetUp();
                 resetOrientation(scene_);
                 history_.clear();
             },
@@ -198,19 +213,30 @@ void Lab::execute(const Command& command) {
                 showTourStep(tourIndex_ >= 0 ? std::max(tourIndex_ - 1, 0) : std::clamp(lastTourIndex_, 0, last));
             },
             [&](const cmd::TourStep& c) { showTourStep(c.index); },
-            [&](const cmd::FollowPath& c) { followPath(scene_, c.on); },
+            [&](const cmd::FollowPath& c) {
+                if (c.on != scene_.path.enabled) leaveSetUp();
+                followPath(scene_, c.on);
+            },
             [&](const cmd::SetKeyframe& c) {
+                leaveSetUp();
                 (c.which == Keyframe::A ? scene_.path.keyADeg : scene_.path.keyBDeg) = c.deg;
             },
-            [&](const cmd::CaptureKeyframe& c) { captureKeyframe(scene_, c.which); },
+            [&](const cmd::CaptureKeyframe& c) {
+                leaveSetUp();
+                captureKeyframe(scene_, c.which);
+            },
             [&](const cmd::SetPathT& c) { scene_.path.t = std::clamp(c.t, 0.0, 1.0); },
             [&](const cmd::PlayPath& c) {
+                if (c.play && !scene_.path.enabled) leaveSetUp();
                 if (c.play) followPath(scene_, true);
                 scene_.path.playing = c.play;
             },
             [&](const cmd::SetPathLoop& c) { scene_.path.loop = c.loop; },
             [&](const cmd::SetPathSpeed& c) { scene_.path.speed = c.perSecond; },
-            [&](const cmd::SetInterpolation& c) { scene_.path.interpolation = c.interpolation; },
+            [&](const cmd::SetInterpolation& c) {
+                if (c.interpolation != scene_.path.interpolation) leaveSetUp();
+                scene_.path.interpolation = c.interpolation;
+            },
             [&](const cmd::Open& c) {
                 const std::string& path = c.path.empty() ? panel_.filePath : c.path;
                 if (path.empty())
@@ -272,6 +298,25 @@ void Lab::execute(const Command& command) {
     // What the command's change asks to be worked out again, now rather
     // than while the next frame is drawn.
     refreshDerived(scene_);
+}
+
+void Lab::leaveSetUp() {
+    // A title and caption describe the set-up a preset, a tour step or a
+    // file came with: its sequence, its start and its path. The moves they
+    // invite (the sliders, sync, body axes, the camera, t, a lesson's rows)
+    // keep them; leaving the set-up (Reset both, another sequence or frame,
+    // another path) would leave them describing what is no longer on screen.
+    scene_.title.clear();
+    scene_.caption.clear();
+}
+
+bool Lab::anglesIdle(const std::string& what) {
+    // A number the views do not show must not change behind the lecturer's
+    // back: the note says what drives this step instead.
+    const std::string drivenBy = anglesDrivenBy(scene_);
+    if (drivenBy.empty()) return false;
+    note(what + ": " + drivenBy);
+    return true;
 }
 
 void Lab::openFile(const std::string& path) {

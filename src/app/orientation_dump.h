@@ -15,9 +15,14 @@
 //      "message": "", "message_kind": "none" | "note" | "error",
 //      "error_banner_drawn": false, "jump_highlight_drawn": false,
 //      "help_drawn": false, "panel_shown": true, "caption_shown": true,
-//      "history_jump": false, "tour_step": 0, "tour_steps": 10,
-//      "lesson": "none" | "rotation_2d" | "drift"}, ...]}
-// tour_step is the step shown, from 1, or 0 outside the tour.
+//      "history_jump": false, "tour_step": 0, "tour_steps": 11,
+//      "lesson": "none" | "rotation_2d" | "drift" | "optimiser"}, ...]}
+// tour_step is the step shown, from 1, or 0 outside the tour. "layout":
+// where the last frame drew the α, β, γ sliders and the File field
+// ([x0, y0, x1, y1]) and the lesson's picture ([x, y, width, height]), in
+// framebuffer pixels, zero when not drawn; the window tests click there. A window that
+// was not automated (no --frames: driven by hand or by xdotool) ends with a
+// step "(quit)", the state it was left in.
 //
 // Matrices are rows (v' = R·v). "turn" is the rotation from the previous
 // step to this one in world axes, R_now·R_beforeᵀ, as axis and angle (the
@@ -27,6 +32,10 @@
 #include "core/result.h"
 #include "io/files.h"
 #include "scene/scene.h"
+
+#include <glm/vec4.hpp>
+
+#include <array>
 
 #include <string>
 #include <vector>
@@ -47,6 +56,12 @@ struct DumpStep {
     bool historyJump = false;  // the quaternion side's newest history sample is a jump
     int tourStep = 0;  // from 1; 0 outside the tour
     int tourSteps = 0;
+    // Where the last frame drew what a test clicks: (x0, y0, x1, y1) in
+    // framebuffer pixels, zero when not drawn; the lesson's picture as
+    // (x, y, width, height).
+    std::array<glm::vec4, 3> angleSliderRects{};
+    glm::vec4 fileFieldRect{0.0f};
+    glm::ivec4 lessonArea{0};
 };
 
 class OrientationDump {

@@ -43,6 +43,13 @@ void heading(const UiFonts& fonts, const char* text, const ImVec4& color) {
     ImGui::PopFont();
 }
 
+// The last item's rectangle, for PanelDrawn.
+glm::vec4 itemRect() {
+    const ImVec2 min = ImGui::GetItemRectMin();
+    const ImVec2 max = ImGui::GetItemRectMax();
+    return {min.x, min.y, max.x, max.y};
+}
+
 // One label column wide enough for the longest label, so the widgets line up.
 void rowLabel(const char* text, float labelWidth) {
     ImGui::AlignTextToFramePadding();
@@ -52,7 +59,24 @@ void rowLabel(const char* text, float labelWidth) {
 
 using draw::roomForRow;
 
-void sliders(const Scene& scene, float s, const CommandSink& act) {
+void sliders(const Scene& scene, float s, const CommandSink& act, PanelDrawn& drawn) {
+    const std::string drivenBy = anglesDrivenBy(scene);
+    if (scene.lesson.kind != LessonKind::None) {
+        // A lesson's views never follow α, β, γ: one line in their place
+        // says which of the rows above does.
+        const std::string line = "α, β, γ: " + drivenBy;
+        if (roomForRow() && ImGui::CalcTextSize(line.c_str()).x <= ImGui::GetContentRegionAvail().x)
+            ImGui::TextColored(ink().panelDim, "%s", line.c_str());
+        return;
+    }
+    // Along a path the sliders show the angles the left view shows, and
+    // wait: the path has the views until it is turned off.
+    const glm::dvec3 shown = currentEulerDeg(scene);
+    const bool takeEdits = drivenBy.empty();
+    drawn.angleSliders = true;
+    drawn.angleSlidersTakeEdits = takeEdits;
+    drawn.angleSlidersDeg = shown;
+    if (!takeEdits) ImGui::BeginDisabled();
     for (int i = 0; i < kSliderCount && roomForRow(); ++i) {
         ImGui::PushID(i);
         const Axis axis = scene.sequence.axis(i);
@@ -74,12 +98,19 @@ void sliders(const Scene& scene, float s, const CommandSink& act) {
         ImGui::SameLine(50.0f * s);
         ImGui::SetNextItemWidth(-FLT_MIN);
         const SliderRange range = sliderRange(scene.sequence, i);
-        double value = scene.eulerDeg[i];
+        double value = shown[i];
         // No AlwaysClamp: a typed 270° stays 270°, as the scene format keeps it.
         if (ImGui::SliderScalar("##angle", ImGuiDataType_Double, &value, &range.minDeg, &range.maxDeg, "%.1f°")) {
             if (std::isfinite(value)) act(cmd::SetSlider{i, std::clamp(value, -kMaxTypedDeg, kMaxTypedDeg)});
         }
+        drawn.angleSliderRects[static_cast<std::size_t>(i)] = itemRect();
         ImGui::PopID();
+    }
+    if (!takeEdits) {
+        ImGui::EndDisabled();
+        // One line under the sliders, where it fits (the greyed sliders say it too).
+        if (roomForRow() && ImGui::CalcTextSize(drivenBy.c_str()).x <= ImGui::GetContentRegionAvail().x)
+            ImGui::TextColored(ink().panelDim, "%s", drivenBy.c_str());
     }
 }
 
@@ -165,7 +196,7 @@ void presetRow(const PanelState& state, float labelWidth, const CommandSink& act
     }
 }
 
-void fileRow(PanelState& state, float labelWidth, const CommandSink& act) {
+void fileRow(PanelState& state, float labelWidth, const CommandSink& act, PanelDrawn& drawn) {
     rowLabel("File", labelWidth);
     const ImGuiStyle& style = ImGui::GetStyle();
     const float buttons = ImGui::CalcTextSize("Open").x + ImGui::CalcTextSize("Save").x + 4.0f * style.FramePadding.x +
@@ -173,6 +204,7 @@ void fileRow(PanelState& state, float labelWidth, const CommandSink& act) {
     ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - buttons));
     const bool entered =
         ImGui::InputTextWithHint("##file", "scene.json", &state.filePath, ImGuiInputTextFlags_EnterReturnsTrue);
+    drawn.fileFieldRect = itemRect();
     ImGui::SameLine();
     if ((ImGui::Button("Open") || entered) && !state.filePath.empty()) act(cmd::Open{state.filePath});
     ImGui::SameLine();
@@ -189,20 +221,20 @@ void pathRow(const Scene& scene, float labelWidth, const CommandSink& act) {
 float labelWidthFor(float s) { return 84.0f * s; }
 
 // The controls column: what the lecturer reaches for all the time.
-void controls(const Scene& scene, float s, const CommandSink& act) {
+void controls(const Scene& scene, float s, const CommandSink& act, PanelDrawn& drawn) {
     const float labelWidth = labelWidthFor(s);
     drawLessonControls(scene, s, labelWidth, act);  // a tour step's own controls first
-    sliders(scene, s, act);
+    sliders(scene, s, act, drawn);
     if (roomForRow()) sequenceRow(scene, s, labelWidth, act);
     if (roomForRow()) quaternionAxesRow(scene, labelWidth, act);
 }
 
 // The Scene tab: both sides at once, presets, files and the path.
-void sceneRows(const Scene& scene, PanelState& state, float s, const CommandSink& act) {
+void sceneRows(const Scene& scene, PanelState& state, float s, const CommandSink& act, PanelDrawn& drawn) {
     const float labelWidth = labelWidthFor(s);
     if (roomForRow()) quaternionButtons(labelWidth, act);
     if (roomForRow()) presetRow(state, labelWidth, act);
-    if (roomForRow()) fileRow(state, labelWidth, act);
+    if (roomForRow()) fileRow(state, labelWidth, act, drawn);
     if (roomForRow()) pathRow(scene, labelWidth, act);
 }
 
@@ -278,7 +310,7 @@ bool readouts(const Scene& scene, const FrameDescription& frame, const UiFonts& 
         if (views[v]->isRotation)
             ImGui::Text("(%.3f, %.3f, %.3f, %.3f)", clean(q.w), clean(q.x), clean(q.y), clean(q.z));
         else
-            ImGui::TextColored(ink().lockText, "not a rotation: ‖RᵀR−I‖ %.3f", orthogonalityError(views[v]->matrix));
+            ImGui::TextColored(ink().lockText, "%s", notARotationReadout(views[v]->matrix).c_str());
     }
     row("axis θ");
     for (int v = 0; v < 2; ++v) {
@@ -418,8 +450,7 @@ bool compactReadouts(const Scene& scene, const FrameDescription& frame, const Ui
         for (int v = 0; v < 2; ++v) {
             const RotationForms& f = *views[v];
             if (!f.isRotation) {
-                ImGui::TextColored(ink().lockText, "%s not a rotation: ‖RᵀR−I‖ %s", sides[v],
-                                   formatNumber(orthogonalityError(f.matrix)).c_str());
+                ImGui::TextColored(ink().lockText, "%s %s", sides[v], notARotationReadout(f.matrix).c_str());
                 continue;
             }
             if (form == 0) {
@@ -511,14 +542,14 @@ void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDr
         ImGui::TableSetupColumn("##controls", ImGuiTableColumnFlags_WidthStretch, 1.1f);
         ImGui::TableSetupColumn("##tabs", ImGuiTableColumnFlags_WidthStretch, 1.0f);
         ImGui::TableNextColumn();
-        controls(scene, s, in.act);
+        controls(scene, s, in.act, drawn);
         ImGui::TableNextColumn();
         // A path that starts being followed opens its tab.
         if (scene.path.enabled && !state.followingShown) state.sideTab = SideTab::Plot;
         state.followingShown = scene.path.enabled;
         drawn.jumpHighlight = sideTabs(scene.path.enabled, jumpMarks(state, in.history).jump, state);
         switch (state.sideTab) {
-            case SideTab::Scene: sceneRows(scene, state, s, in.act); break;
+            case SideTab::Scene: sceneRows(scene, state, s, in.act, drawn); break;
             case SideTab::Numbers: {
                 finishControls();
                 const ReadoutMarks marks = jumpMarks(state, in.history);
@@ -621,6 +652,24 @@ const char* paletteLabel(Palette palette) {
         case Palette::Safe: return "colour-blind safe";
     }
     return "standard";
+}
+
+std::string notARotationReadout(const glm::dmat3& matrix) {
+    // The drift lesson's view writes the same number as %.2e
+    // (scene/lesson_drift.cpp): float's own round-off, about 1e-4, showed as
+    // 0.000 in three fixed decimals beside the view's 7.63e-05.
+    return formatted("not a rotation: ‖RᵀR−I‖ %.2e", orthogonalityError(matrix));
+}
+
+std::string anglesDrivenBy(const Scene& scene) {
+    switch (scene.lesson.kind) {
+        case LessonKind::Rotation2D: return "θ drives this step: its slider, or the plane";
+        case LessonKind::Drift: return "the products, step and round-off drive it";
+        case LessonKind::Optimiser: return "the iteration drives this step";
+        case LessonKind::None: break;
+    }
+    if (scene.path.enabled) return "the path drives them: its tab, or follow off";
+    return {};
 }
 
 const std::vector<Shortcut>& shortcuts() {

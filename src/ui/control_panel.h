@@ -29,6 +29,7 @@
 #include "scene/scene_edit.h"
 #include "ui/ui_context.h"
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -84,7 +85,26 @@ struct PanelDrawn {
     bool errorBanner = false;
     bool jumpHighlight = false;
     bool help = false;
+    bool angleSliders = false;  // α, β, γ were shown
+    bool angleSlidersTakeEdits = false;  // ...and could be moved
+    glm::dvec3 angleSlidersDeg{0.0};  // the values they showed
+    // Where the α, β, γ sliders and the File field were drawn, as (x0, y0,
+    // x1, y1) in framebuffer pixels (zero when not drawn): the window tests
+    // click them wherever the layout puts them.
+    std::array<glm::vec4, 3> angleSliderRects{};
+    glm::vec4 fileFieldRect{0.0f};
 };
+
+// What drives the views where α, β, γ (the sliders, Q/A, W/S, E/D and the
+// script's set and move) do not act: a lesson's own controls (its views
+// never follow the angles) or the path while it is followed. "" where they
+// turn the swords. The panel shows it in place of the sliders' effect, the
+// lab core as the note of a key that did nothing.
+std::string anglesDrivenBy(const Scene& scene);
+
+// The q readout of a matrix that is not a rotation (a drifted or LERPed
+// one): its ‖RᵀR − I‖, written as the views write it.
+std::string notARotationReadout(const glm::dmat3& matrix);
 
 // Describes the Scene as it is now (scene/frame.h), at most once a frame:
 // the panel asks for it after its controls have edited the Scene, so its

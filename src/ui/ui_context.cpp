@@ -134,6 +134,8 @@ UiContext::UiContext(float uiScale, Theme theme) : uiScale_(uiScale), theme_(the
     style.WindowRounding = 6.0f;
     style.FrameRounding = 4.0f;
     style.WindowBorderSize = 0.0f;
+    // Greyed widgets (the sliders along a path) still read at 7:1.
+    style.DisabledAlpha = 0.8f;
     style.ScaleAllSizes(uiScale);
     currentContext = this;
 }

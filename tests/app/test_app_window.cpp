@@ -30,6 +30,8 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "core/angles.h"
@@ -45,6 +47,7 @@ using nlohmann::json;
 // Large enough for every window the tests open, and the same on every run.
 constexpr const char* kXvfbScreen = "-screen 0 1600x1000x24";
 constexpr const char* kWindowSize = "1280x720";
+constexpr int kWindowWidth = 1280;
 
 struct RunResult {
     int status = -1;
@@ -57,6 +60,9 @@ struct RunOptions {
     bool noDisplay = false;  // DISPLAY and WAYLAND_DISPLAY unset
     long fileSizeLimit = 0;  // RLIMIT_FSIZE in bytes, 0 for none
     std::string workingDirectory;  // "" for the test's own
+    // Run between xvfb-run and gimbal-lab, given the program and its
+    // arguments (a driver script that sends it keys and clicks).
+    std::vector<std::string> wrapper;
 };
 
 std::string readWhole(const fs::path& path) {
@@ -101,6 +107,7 @@ protected:
         const bool limitThroughPrlimit = options.underXvfb && options.fileSizeLimit > 0;
         if (limitThroughPrlimit)
             argv.insert(argv.end(), {"/usr/bin/prlimit", "--fsize=" + std::to_string(options.fileSizeLimit)});
+        argv.insert(argv.end(), options.wrapper.begin(), options.wrapper.end());
         argv.push_back(GIMBAL_LAB);
         argv.insert(argv.end(), args.begin(), args.end());
         const fs::path outFile = folder_ / "stdout.txt";
@@ -158,6 +165,61 @@ protected:
         return json::parse(readWhole(dumpFile))["steps"];
     }
 
+    // Drives the window as a person does: gimbal-lab started plainly (not
+    // automated, so the pointer and the keys reach ImGui), the xdotool
+    // commands `moves` against its window ($wid; coordinates in the
+    // window's pixels), then Ctrl+Q. The dump's last step, "(quit)", is the
+    // state the window was left in.
+    json driveByHand(const std::vector<std::string>& args, const std::string& moves) {
+        const fs::path driver = folder_ / "driver.sh";
+        const fs::path dumpFile = folder_ / "orientations.json";
+        writeWhole(driver,
+                   "\"$@\" & pid=$!\n"
+                   "wid=$(" GIMBAL_XDOTOOL
+                   " search --sync --onlyvisible --pid $pid | head -n 1)\n"
+                   "xdotool() { " GIMBAL_XDOTOOL
+                   " \"$@\"; }\n"
+                   "sleep 0.5\n" +
+                       moves +
+                       "\nsleep 0.3\n"
+                       "xdotool key ctrl+q\n"
+                       "wait $pid\n");
+        std::vector<std::string> all = {"--window-size", kWindowSize, "--dump-orientations", dumpFile.string()};
+        all.insert(all.end(), args.begin(), args.end());
+        RunOptions options;
+        options.wrapper = {"/bin/sh", driver.string()};
+        const RunResult r = run(all, options);
+        EXPECT_EQ(r.status, 0) << r.err;
+        if (!fs::exists(dumpFile)) {
+            ADD_FAILURE() << "no orientation dump written; stderr: " << r.err;
+            return json::object();
+        }
+        const json steps = json::parse(readWhole(dumpFile))["steps"];
+        EXPECT_EQ(steps.back()["command"], "(quit)");
+        return steps.back();
+    }
+
+    // Where the window lays out what a test clicks, for the same arguments:
+    // the "layout" of an automated run's first step (orientation_dump.h).
+    json layoutOf(const std::vector<std::string>& args) {
+        const fs::path dumpFile = folder_ / "layout.json";
+        std::vector<std::string> all = {"--window-size",       kWindowSize,      "--frames", "1",
+                                        "--dump-orientations", dumpFile.string()};
+        all.insert(all.end(), args.begin(), args.end());
+        const RunResult r = run(all);
+        EXPECT_EQ(r.status, 0) << r.err;
+        if (!fs::exists(dumpFile)) return json::object();
+        return json::parse(readWhole(dumpFile))["steps"][0]["layout"];
+    }
+
+    // "X Y": the middle of a rectangle [x0, y0, x1, y1] as xdotool takes it
+    // (the window's pixels are its framebuffer's under Xvfb).
+    static std::string middleOf(const json& rect) {
+        const int x = static_cast<int>(std::lround(0.5 * (rect[0].get<double>() + rect[2].get<double>())));
+        const int y = static_cast<int>(std::lround(0.5 * (rect[1].get<double>() + rect[3].get<double>())));
+        return std::to_string(x) + " " + std::to_string(y);
+    }
+
     static glm::dvec3 axisOf(const json& side) {
         const json& a = side.at("turn").at("axis");
         return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
@@ -171,6 +233,12 @@ protected:
 #define REQUIRE_XVFB()                                                               \
     do {                                                                             \
         if (!haveXvfb()) GTEST_SKIP() << "xvfb-run was not found at configure time"; \
+    } while (0)
+
+#define REQUIRE_XDOTOOL()                                                                                   \
+    do {                                                                                                    \
+        REQUIRE_XVFB();                                                                                     \
+        if (std::string(GIMBAL_XDOTOOL).empty()) GTEST_SKIP() << "xdotool was not found at configure time"; \
     } while (0)
 
 TEST_F(AppWindow, WithoutADisplayItSaysSoInOneLine) {
@@ -415,7 +483,9 @@ TEST_F(AppWindow, SavingOverAnExistingSceneReplacesItAtomically) {
     ASSERT_TRUE(saved.ok()) << saved.error();
     EXPECT_EQ(saved.value().scene.eulerDeg.x, 33.0);
     EXPECT_EQ(saved.value().scene.sequence.name(), "zxz");
-    EXPECT_EQ(saved.value().scene.title, "Gimbal lock in XYZ");
+    // The new sequence left the set-up the preset's title described (Lab::leaveSetUp).
+    EXPECT_EQ(saved.value().scene.title, "");
+    EXPECT_EQ(saved.value().scene.caption, "");
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(saves)) names.push_back(entry.path().filename().string());
     EXPECT_EQ(names, std::vector<std::string>{"lecture.json"}) << "a temporary file was left behind";
@@ -499,6 +569,84 @@ TEST_F(AppWindow, ThePaletteFromTheCommandLineStaysThroughTheTourAndIsSaved) {
     const auto second = readSceneFile(standard.string());
     ASSERT_TRUE(second.ok()) << second.error();
     EXPECT_EQ(second.value().scene.view.palette, Palette::Standard);
+}
+
+// Typed values closed by Enter, with the keys 12 ms apart (xdotool's
+// default): ImGui 1.86 lost a press and release inside one frame, so Enter
+// was lost about half the time, the entry stayed open and the next key went
+// into it. Three sliders in turn: each ends at its typed value plus the nudge
+// of the key after Enter, only if every Enter closed its entry.
+TEST_F(AppWindow, EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome) {
+    REQUIRE_XDOTOOL();
+    const json layout = layoutOf({});
+    std::string moves;
+    for (const auto& [slider, typed, after] :
+         {std::tuple{"alpha", "42", "q"}, std::tuple{"beta", "12", "w"}, std::tuple{"gamma", "33", "e"}}) {
+        moves += "xdotool mousemove --window $wid " + middleOf(layout[slider]) + " keydown ctrl click 1 keyup ctrl\n" +
+                 "xdotool type --delay 12 " + typed + "\n" + "xdotool key --delay 12 Return " + after + "\n";
+    }
+    const json end = driveByHand({}, moves);
+    EXPECT_EQ(end["euler_deg"], json::array({47.0, 17.0, 38.0}));
+}
+
+// The File field takes quick keys as typed: Ctrl+A selects what was there,
+// two Backspaces 12 ms apart remove two letters, Enter opens the name (both
+// were dropped when a press and its release fell into one frame).
+TEST_F(AppWindow, TheFileFieldTakesCtrlAAndQuickBackspaces) {
+    REQUIRE_XDOTOOL();
+    const json end = driveByHand({}, "xdotool mousemove --window $wid " + middleOf(layoutOf({})["file"]) +
+                                         " click 1\n"
+                                         "xdotool type --delay 12 zz\n"
+                                         "xdotool key --delay 12 ctrl+a\n"
+                                         "xdotool type --delay 12 abcd\n"
+                                         "xdotool key --delay 12 BackSpace BackSpace\n"
+                                         "xdotool type --delay 12 .json\n"
+                                         "xdotool key --delay 12 Return");
+    EXPECT_EQ(end["message_kind"], "error");
+    EXPECT_EQ(end["message"], "ab.json: file not found");
+}
+
+// Step 1: a drag that starts on the R² plane turns θ and leaves the camera.
+// The window draws nothing while the pointer moves over the views, so at the
+// press ImGui's last frame had not seen the pointer over the plane; the press
+// was taken for a drag on the view and orbited the camera as well.
+TEST_F(AppWindow, ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera) {
+    REQUIRE_XDOTOOL();
+    // From the right view straight onto the plane, right of its middle (the
+    // origin, near the middle of the left view: the lesson's area), then up
+    // and round to the left of straight up, within a fifth of the view's
+    // height of the middle, where any layout keeps the plane.
+    const json view = layoutOf({"--tour", "1"})["lesson_area"];
+    ASSERT_GT(view[3].get<int>(), 0) << "step 1 has no lesson area";
+    const auto at = [&](double right, double up) {
+        const double unit = 0.2 * view[3].get<double>();
+        const double x = view[0].get<double>() + 0.5 * view[2].get<double>() + right * unit;
+        const double y = view[1].get<double>() + 0.5 * view[3].get<double>() - up * unit;
+        return std::to_string(std::lround(x)) + " " + std::to_string(std::lround(y));
+    };
+    std::string moves = "xdotool mousemove --window $wid " + std::to_string(kWindowWidth - 100) + " 300\n" +
+                        "sleep 0.3\n" + "xdotool mousemove --window $wid " + at(0.9, 0.0) + "\n" +
+                        "sleep 0.3\nxdotool mousedown 1\n";
+    for (const auto& [right, up] : {std::pair{0.75, 0.45}, {0.45, 0.75}, {0.0, 0.9}, {-0.3, 0.85}})
+        moves += "xdotool mousemove --window $wid " + at(right, up) + "; sleep 0.05\n";
+    const json end = driveByHand({"--tour", "1"}, moves + "xdotool mouseup 1");
+    EXPECT_EQ(end["tour_step"], 1);
+    EXPECT_EQ(end["camera"], json({{"yaw_deg", 35.0}, {"pitch_deg", 25.0}, {"distance", 8.0}}));
+    // The right sword shows Rz(θ): θ followed the pointer, from 30° to the
+    // angle from v (26.6° above x) to the last point (about 110° above x).
+    const double thetaDeg = radToDeg(2.0 * std::acos(end["quat"]["quaternion"][0].get<double>()));
+    EXPECT_GT(thetaDeg, 60.0) << "θ did not follow the drag";
+}
+
+// A note fades 4 s after it appears even when nothing else happens: the idle
+// window wakes for it. Ctrl+Q ends the run before its own wake counts the
+// time down, so the (quit) step shows what the idle window did.
+TEST_F(AppWindow, ANoteFadesInAnIdleWindow) {
+    REQUIRE_XDOTOOL();
+    const json end = driveByHand({}, "xdotool key --delay 100 t t\nsleep 5");
+    EXPECT_EQ(end["tour_step"], 0);
+    EXPECT_EQ(end["message"], "");
+    EXPECT_EQ(end["message_kind"], "none");
 }
 
 TEST_F(AppWindow, TheTourStartsAtItsStepAndTheClickerKeysWalkThroughIt) {

@@ -202,9 +202,10 @@ TEST_F(GimbalRender, FramesWriteAnAnimationOverT) {
     EXPECT_NE(first.value().rgba, middle.value().rgba);
 }
 
-// Each frame shows the pose of the path at its t, checked against a scene
-// without a path that is simply posed there: β = 90·t on the left, and on the
-// right the rotation of 90·t° about y, written as its quaternion.
+// Each frame shows the pose of the path at its t, checked against a path
+// that stays at that pose (A = B): β = 90·t on the left, and on the right
+// the rotation of 90·t° about y. (A path, so both show the same readout
+// lines: a pose set by the sliders' moves adds its ‖q‖.)
 TEST_F(GimbalRender, EachFrameShowsThePoseAtItsT) {
     {
         std::ofstream(path("path.json")) << R"({"gimbal_lab_scene": 1, "view": {"trail": false},
@@ -214,12 +215,9 @@ TEST_F(GimbalRender, EachFrameShowsThePoseAtItsT) {
     const gimbal::GoldenRule rule;
     for (int i = 0; i < 3; ++i) {
         const double betaDeg = 45.0 * i;
-        const double half = betaDeg * M_PI / 360.0;
         std::ofstream(path("posed.json")) << R"({"gimbal_lab_scene": 1, "view": {"trail": false},
-            "euler": {"seq": "XYZ", "deg": [0, )"
-                                          << betaDeg << R"(, 0]},
-            "quaternion": [)" << std::cos(half)
-                                          << ", 0, " << std::sin(half) << ", 0]}";
+            "path": {"enabled": true, "a_deg": [0, )"
+                                          << betaDeg << R"(, 0], "b_deg": [0, )" << betaDeg << R"(, 0]}})";
         ASSERT_EQ(run(quote(path("posed.json")) + " --size 320x180 -o " + quote(path("posed.png"))).status, 0);
         const auto frame = gimbal::readPng(path("f_" + std::to_string(i) + ".png"));
         const auto posed = gimbal::readPng(path("posed.png"));
@@ -337,10 +335,12 @@ std::string farAwayCubeGltf() {
 TEST_F(GimbalRender, AUserModelIsCentredAndScaledIntoTheRing) {
     { std::ofstream(path("cube.gltf")) << farAwayCubeGltf(); }
     // No title or caption: the caption band keeps two lines for the lock
-    // sentence, and the right view's centre is (720, 232).
+    // sentence, and the right view's centre is (720, 232). No axes at the
+    // pivot: only the model is drawn there, under the readout (above y = 140).
     {
         std::ofstream(path("plain.json"))
-            << R"({"gimbal_lab_scene": 1, "euler": {"seq": "XYZ", "deg": [0, 0, 0]}, "quaternion": [1, 0, 0, 0]})";
+            << R"({"gimbal_lab_scene": 1, "euler": {"seq": "XYZ", "deg": [0, 0, 0]}, "quaternion": [1, 0, 0, 0],
+                   "view": {"world_axes": false}})";
     }
     const ProcessResult r = run(quote(path("plain.json")) + " --model " + quote(path("cube.gltf")) +
                                 " --size 960x540 -o " + quote(path("cube.png")));
@@ -353,7 +353,7 @@ TEST_F(GimbalRender, AUserModelIsCentredAndScaledIntoTheRing) {
     const auto& px = image.value().rgba;
     int inside = 0;
     int outside = 0;
-    for (int y = 110; y < 392; ++y) {
+    for (int y = 140; y < 392; ++y) {
         for (int x = 490; x < 950; ++x) {
             const std::size_t i = (static_cast<std::size_t>(y) * 960 + x) * 4;
             const bool background =
