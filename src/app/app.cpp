@@ -370,7 +370,7 @@ bool LectureWindow::drawFrame(double seconds) {
         lastPanel_ = layout.panel;
         const CommandSink act = [&](const Command& command) { execute(command); };
         // The R² plane takes the pointer before the panel: a drag there turns θ.
-        lessonPointerInput(scene, layout, ui_->fonts(), ui_->uiScale(), act);
+        lastLessonArea_ = lessonPointerInput(scene, layout, ui_->fonts(), ui_->uiScale(), act);
         PanelInputs inputs;
         inputs.layout = &layout;
         inputs.describe = describe;
@@ -395,7 +395,6 @@ bool LectureWindow::drawFrame(double seconds) {
         return false;
     }
     lastDrawn_ = drawn;
-    lastLessonArea_ = result.value().lesson.area;
     return true;
 }
 

@@ -124,7 +124,7 @@ private:
     double lastPanelMs_ = 0.0;  // building the panel's ImGui windows, for --bench-frames
     bool benchmarking_ = false;  // --bench-frames sets the renderer's interactive mode itself
     glm::ivec4 lastPanel_{0};  // the panel's rectangle in the last frame, framebuffer pixels
-    glm::ivec4 lastLessonArea_{0};  // the lesson's picture in the last frame, for the dump
+    glm::ivec4 lastLessonArea_{0};  // where the lesson took the pointer in the last frame, for the dump
 };
 
 }  // namespace gimbal

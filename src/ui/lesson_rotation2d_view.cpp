@@ -250,11 +250,11 @@ void thetaControls(const Scene& scene, float, float labelWidth, const CommandSin
     }
 }
 
-void planePointer(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
-                  const CommandSink& act) {
+glm::ivec4 planePointer(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
+                        const CommandSink& act) {
     // The plane fills the left view (lesson_frame.cpp's adaptRotation2D).
     const Plane plane = planeOf(layout.euler, scene.lesson.vector, fonts, uiScale);
-    if (!plane.fits) return;
+    if (!plane.fits) return glm::ivec4(0);
     const float r = plane.radius;
     ImGui::SetNextWindowPos(ImVec2(plane.centre.x - r, plane.centre.y - r));
     ImGui::SetNextWindowSize(ImVec2(2.0f * r, 2.0f * r));
@@ -282,6 +282,8 @@ void planePointer(const Scene& scene, const FrameLayout& layout, const UiFonts& 
     }
     ImGui::End();
     ImGui::PopStyleVar();
+    return {static_cast<int>(std::lround(plane.centre.x - r)), static_cast<int>(std::lround(plane.centre.y - r)),
+            static_cast<int>(std::lround(2.0f * r)), static_cast<int>(std::lround(2.0f * r))};
 }
 
 }  // namespace

@@ -25,10 +25,11 @@ void drawLessonControls(const Scene& scene, float uiScale, float labelWidth, con
     if (const LessonView* view = lessonView(scene.lesson.kind)) view->controls(scene, uiScale, labelWidth, act);
 }
 
-void lessonPointerInput(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
-                        const CommandSink& act) {
+glm::ivec4 lessonPointerInput(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
+                              const CommandSink& act) {
     const LessonView* view = lessonView(scene.lesson.kind);
-    if (view != nullptr && view->pointer != nullptr) view->pointer(scene, layout, fonts, uiScale, act);
+    if (view != nullptr && view->pointer != nullptr) return view->pointer(scene, layout, fonts, uiScale, act);
+    return glm::ivec4(0);
 }
 
 }  // namespace gimbal

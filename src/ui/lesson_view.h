@@ -46,8 +46,9 @@ struct LessonView {
     void (*overlay)(const FrameDescription& frame, const UiFonts& fonts, float uiScale,
                     const LessonSpace& space) = nullptr;
     void (*controls)(const Scene& scene, float uiScale, float labelWidth, const CommandSink& act) = nullptr;
-    void (*pointer)(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
-                    const CommandSink& act) = nullptr;
+    // Returns the rectangle that takes the pointer (zero size: none).
+    glm::ivec4 (*pointer)(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
+                          const CommandSink& act) = nullptr;
 };
 
 const LessonView& rotation2dLessonView();
@@ -61,7 +62,8 @@ void drawLessonControls(const Scene& scene, float uiScale, float labelWidth, con
 
 // An invisible ImGui window over the R² plane that takes the pointer: a drag
 // sets θ to the angle from v to the pointer (a SetLesson to `act`).
-void lessonPointerInput(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
-                        const CommandSink& act);
+// Returns the window's rectangle (zero size when the lesson takes no pointer).
+glm::ivec4 lessonPointerInput(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
+                              const CommandSink& act);
 
 }  // namespace gimbal

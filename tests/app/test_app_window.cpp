@@ -613,11 +613,11 @@ TEST_F(AppWindow, TheFileFieldTakesCtrlAAndQuickBackspaces) {
 TEST_F(AppWindow, ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera) {
     REQUIRE_XDOTOOL();
     // From the right view straight onto the plane, right of its middle (the
-    // origin, near the middle of the left view: the lesson's area), then up
-    // and round to the left of straight up, within a fifth of the view's
-    // height of the middle, where any layout keeps the plane.
+    // origin: the middle of the square that takes the pointer, the dump's
+    // lesson area), then up and round to the left of straight up, within a
+    // fifth of the square's side of the middle.
     const json view = layoutOf({"--tour", "1"})["lesson_area"];
-    ASSERT_GT(view[3].get<int>(), 0) << "step 1 has no lesson area";
+    ASSERT_GT(view[3].get<int>(), 0) << "step 1 takes no pointer";
     const auto at = [&](double right, double up) {
         const double unit = 0.2 * view[3].get<double>();
         const double x = view[0].get<double>() + 0.5 * view[2].get<double>() + right * unit;
@@ -631,7 +631,12 @@ TEST_F(AppWindow, ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera) {
         moves += "xdotool mousemove --window $wid " + at(right, up) + "; sleep 0.05\n";
     const json end = driveByHand({"--tour", "1"}, moves + "xdotool mouseup 1");
     EXPECT_EQ(end["tour_step"], 1);
-    EXPECT_EQ(end["camera"], json({{"yaw_deg", 35.0}, {"pitch_deg", 25.0}, {"distance", 8.0}}));
+    const auto step = readSceneFile(std::string(GIMBAL_SCENES_DIR) + "/../lecture/01_rotation_2d.json");
+    ASSERT_TRUE(step.ok()) << step.error();
+    const Camera& camera = step.value().scene.camera;
+    EXPECT_EQ(end["camera"],
+              json({{"yaw_deg", camera.yawDeg}, {"pitch_deg", camera.pitchDeg}, {"distance", camera.distance}}))
+        << "the drag orbited the camera";
     // The right sword shows Rz(θ): θ followed the pointer, from 30° to the
     // angle from v (26.6° above x) to the last point (about 110° above x).
     const double thetaDeg = radToDeg(2.0 * std::acos(end["quat"]["quaternion"][0].get<double>()));
