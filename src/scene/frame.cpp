@@ -81,7 +81,8 @@ FrameLayout layoutFrame(const FrameOptions& options) {
             std::clamp(static_cast<int>(0.36f * static_cast<float>(options.height)),
                        std::min(options.height / 2, static_cast<int>(150 * options.uiScale)), options.height / 2);
     }
-    const int captionHeight = std::clamp(options.captionHeight, 0, (options.height - panelHeight) / 3);
+    // The views keep at least half of what the panel leaves.
+    const int captionHeight = std::clamp(options.captionHeight, 0, (options.height - panelHeight) / 2);
     const int viewHeight = options.height - panelHeight - captionHeight;
     if (viewHeight > options.width) {
         const int topHeight = viewHeight / 2;

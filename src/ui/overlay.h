@@ -33,7 +33,7 @@ std::vector<OverlayBox> drawOverlay(const FrameDescription& frame, const UiFonts
 // The caption band's text: the title and caption in one line of prose.
 std::string captionText(const std::string& title, const std::string& caption);
 // The most lines the caption band holds; a longer caption is shortened.
-inline constexpr int kMaxCaptionLines = 3;
+inline constexpr int kMaxCaptionLines = 4;
 // The band's height for `lines` lines of body text at UI scale `s`.
 int captionBandHeight(int lines, float s);
 

@@ -192,6 +192,25 @@ TEST(Layout, EveryReadoutLineIsShownAtTheDefaultScale) {
     }
 }
 
+// Every shipped caption is shown whole, at 16:9 and at 4:3, at the
+// lecturer's scale 1: the band's ellipsis is for a user's long caption.
+TEST(Layout, EveryShippedCaptionFitsItsBand) {
+    for (const Size& size : {Size{1920, 1080}, Size{1024, 768}}) {
+        UiContext ui(uiScaleFor(size.width, size.height));
+        for (const Shown& shown : everyScene()) {
+            Scene scene = shown.scene;
+            const BuiltPicture built = buildPicture(ui, scene, withPanel(size, shown.badge));
+            const std::string text = captionText(built.frame.title, built.frame.caption);
+            if (text.empty()) continue;
+            const bool whole = std::any_of(built.boxes.begin(), built.boxes.end(), [&](const OverlayBox& box) {
+                return box.area == OverlayArea::Caption && box.what == text;
+            });
+            EXPECT_TRUE(whole) << shown.name << " at " << describe(size, 1.0) << ": the caption is shortened ("
+                               << text.size() << " bytes)";
+        }
+    }
+}
+
 // The panel shows all it holds without scrolling, at every size and scale.
 TEST(Layout, ThePanelNeverScrolls) {
     const std::vector<Shown> scenes = everyScene();
