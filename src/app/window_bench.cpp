@@ -70,6 +70,18 @@ int LectureWindow::bench() {
         glfwSwapBuffers(window_->handle());
         still.push_back(millisecondsSince(start));
     }
+    // The floor under every frame in the same run, on the same load: a bare
+    // clear of the window and its swap.
+    std::vector<double> bare;
+    for (int i = 0; i < std::min(frames, 60); ++i) {
+        const Clock::time_point start = Clock::now();
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glFinish();
+        glfwSwapBuffers(window_->handle());
+        bare.push_back(millisecondsSince(start));
+    }
     const glm::ivec2 fb = window_->framebufferSize();
     // What the UI hands the renderer each frame: llvmpipe's cost grows with
     // the number of triangles as much as with the pixels they cover.
@@ -95,6 +107,8 @@ int LectureWindow::bench() {
                                   {"swap", rounded(percentile(swap, 0.5))}};
     report["ui_vertices"] = uiVertices;
     report["ui_triangles"] = uiTriangles;
+    report["baseline_clear_swap_ms_median"] = rounded(bare.empty() ? 0.0 : percentile(bare, 0.5));
+    report["baseline_clear_swap_ms_p95"] = rounded(bare.empty() ? 0.0 : percentile(bare, 0.95));
     report["still_frames"] = still.size();
     report["still_ms_median"] = rounded(still.empty() ? 0.0 : percentile(still, 0.5));
     report["antialiasing"] = antiAliasingName(renderer_->antiAliasing());

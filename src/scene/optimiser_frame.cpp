@@ -39,7 +39,7 @@ std::vector<double> errorsOf(const OptimiserRun& run) {
 
 // The right view's 3D picture keeps its upper part; the error plot takes
 // the rest, so it never covers the sword or the target.
-constexpr double kOptimiserViewShare = 0.56;
+constexpr double kOptimiserViewShare = 0.45;
 
 }  // namespace
 
@@ -114,6 +114,9 @@ void adaptOptimiser(const Scene& scene, const OptimiserLesson& lesson, FrameDesc
     frame.euler.readout.insert(frame.euler.readout.begin() + 2,
                                formatted("σ = %.2f, %.2f, %.2f · cond %.3g", lesson.singularValues.x,
                                          lesson.singularValues.y, lesson.singularValues.z, lesson.conditionNumber));
+    // The right view's q and axis give way to the plot below them: what
+    // the lesson compares is each run's iteration and error.
+    frame.quat.readout.clear();
     describe(frame.quat, runs.tangent, lesson.tangentShown, lesson.tangentConverged, colors.rightTrail,
              kRightTrailStyle, "Steps on the rotation");
 

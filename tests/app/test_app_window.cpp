@@ -646,6 +646,19 @@ TEST_F(AppWindow, ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera) {
 // A note fades 4 s after it appears even when nothing else happens: the idle
 // window wakes for it. Ctrl+Q ends the run before its own wake counts the
 // time down, so the (quit) step shows what the idle window did.
+// --bench-frames reports its frames beside the floor measured in the same
+// run, a bare clear and swap of the window (docs/performance.md compares
+// them); no figure is judged here.
+TEST_F(AppWindow, TheBenchReportsItsFramesBesideABareClearAndSwap) {
+    REQUIRE_XVFB();
+    const RunResult r = run({"--bench-frames", "5", "--window-size", kWindowSize});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json report = json::parse(r.out);
+    EXPECT_EQ(report.at("frames"), 5);
+    for (const char* key : {"ms_median", "ms_p95", "baseline_clear_swap_ms_median", "baseline_clear_swap_ms_p95"})
+        EXPECT_GT(report.at(key).get<double>(), 0.0) << key;
+}
+
 TEST_F(AppWindow, ANoteFadesInAnIdleWindow) {
     REQUIRE_XDOTOOL();
     const json end = driveByHand({}, "xdotool key --delay 100 t t\nsleep 5");
