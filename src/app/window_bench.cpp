@@ -26,6 +26,14 @@ int LectureWindow::bench() {
         if (!drawFrame(kAutomatedFrameSeconds)) return exitStatus_;
         glfwSwapBuffers(window_->handle());
     }
+    // A window made fullscreen reaches its size a few events later: the UI
+    // scale of the size measured, as the loop would choose it.
+    for (int i = 0; i < 3; ++i) {
+        glfwPollEvents();
+        if (!drawFrame(kAutomatedFrameSeconds)) return exitStatus_;
+        glfwSwapBuffers(window_->handle());
+    }
+    if (const float scale = wantedUiScale(); scale != ui_->uiScale()) rebuildUi(scale);
     const int frames = options_.benchFrames;
     std::vector<double> total, events, panel, picture, finish, swap;
     const double yaw = lab_.scene().camera.yawDeg;

@@ -616,27 +616,67 @@ void messageBanner(const PanelState& state, const PanelInputs& in, PanelDrawn& d
     drawn.errorBanner = error;
 }
 
+// The shortcuts in as many pairs of columns (one to three) as gives them
+// the largest text that fits the window whole: a reference card the
+// lecturer reads up close, shrunk where the body size would not fit.
 void helpOverlay(const PanelState& state, const PanelInputs& in, PanelDrawn& drawn) {
     if (!state.showHelp) return;
     const FrameLayout& frame = *in.layout;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const std::vector<Shortcut>& list = shortcuts();
+    float keysWidth = 0.0f;
+    float actionWidth = 0.0f;
+    for (const Shortcut& shortcut : list) {
+        keysWidth = std::max(keysWidth, ImGui::CalcTextSize(shortcut.keys).x);
+        actionWidth = std::max(actionWidth, ImGui::CalcTextSize(shortcut.action).x);
+    }
+    // Text scales with the font scale f, paddings do not: f is the largest
+    // for which the rows, the heading and the paddings fit.
+    const float lineHeight = ImGui::GetTextLineHeight();
+    const float headingHeight = in.fonts->heading->FontSize;
+    const float fixedHeight = 2.0f * style.WindowPadding.y + 4.0f * style.ItemSpacing.y;
+    const float fixedWidth = 2.0f * style.WindowPadding.x;
+    const float availableWidth = 0.96f * static_cast<float>(frame.width);
+    const float availableHeight = 0.96f * static_cast<float>(frame.height);
+    int pairs = 1;
+    float fontScale = 0.0f;
+    for (int p = 1; p <= 3; ++p) {
+        const float rows = static_cast<float>((static_cast<int>(list.size()) + p - 1) / p);
+        const float pairPadding = 4.0f * style.CellPadding.x + 2.0f * style.ItemSpacing.x;
+        const float byWidth = (availableWidth - fixedWidth - static_cast<float>(p) * pairPadding) /
+                              (static_cast<float>(p) * (keysWidth + actionWidth));
+        const float byHeight =
+            (availableHeight - fixedHeight - rows * 2.0f * style.CellPadding.y) / (rows * lineHeight + headingHeight);
+        const float f = std::min({1.0f, byWidth, byHeight});
+        if (f > fontScale + 1e-3f) {
+            fontScale = f;
+            pairs = p;
+        }
+    }
+    fontScale = std::max(fontScale, 0.2f);
+    const int rows = (static_cast<int>(list.size()) + pairs - 1) / pairs;
     ImGui::SetNextWindowPos(ImVec2(0.5f * static_cast<float>(frame.width), 0.5f * static_cast<float>(frame.height)),
                             ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.96f);
     ImGui::Begin("##help", nullptr,
                  fixedWindowFlags() | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
-                     ImGuiWindowFlags_NoNav);
+                     ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoScrollbar);
+    ImGui::SetWindowFontScale(fontScale);
     ImGui::PushFont(in.fonts->heading);
     ImGui::TextUnformatted("Keys and mouse");
     ImGui::PopFont();
     ImGui::SameLine();
     ImGui::TextColored(ink().panelDim, "   F1, ? or Esc closes this");
     ImGui::Separator();
-    if (ImGui::BeginTable("##shortcuts", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
-        for (const Shortcut& shortcut : shortcuts()) {
-            ImGui::TableNextColumn();
-            ImGui::TextColored(ink().jumpText, "%s", shortcut.keys);
-            ImGui::TableNextColumn();
-            ImGui::TextUnformatted(shortcut.action);
+    if (ImGui::BeginTable("##shortcuts", 2 * pairs, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+        for (int r = 0; r < rows; ++r) {
+            for (int p = 0; p < pairs; ++p) {
+                const std::size_t k = static_cast<std::size_t>(p * rows + r);
+                ImGui::TableNextColumn();
+                if (k < list.size()) ImGui::TextColored(ink().jumpText, "%s", list[k].keys);
+                ImGui::TableNextColumn();
+                if (k < list.size()) ImGui::TextUnformatted(list[k].action);
+            }
         }
         ImGui::EndTable();
     }

@@ -211,6 +211,36 @@ TEST(Layout, EveryShippedCaptionFitsItsBand) {
     }
 }
 
+// F1's list of keys fits the window whole, in every shape and scale.
+TEST(Layout, TheHelpFitsTheWindow) {
+    for (const Size& size : {Size{1280, 720}, Size{1024, 768}, Size{720, 1280}}) {
+        for (double userScale : {1.0, 2.5}) {
+            UiContext ui(uiScaleFor(size.width, size.height, 1.0, userScale));
+            PanelState state;
+            state.showHelp = true;
+            const PanelDrawer help = [&](Scene& scene, const FrameLayout& layout, const FrameSource& describe) {
+                PanelInputs inputs;
+                inputs.layout = &layout;
+                inputs.describe = describe;
+                inputs.fonts = &ui.fonts();
+                inputs.uiScale = ui.uiScale();
+                drawControlPanel(scene, state, inputs);
+            };
+            Scene scene;
+            buildPicture(ui, scene, withPanel(size, ""), help);
+            buildPicture(ui, scene, withPanel(size, ""), help);
+            const ImGuiWindow* window = ImGui::FindWindowByName("##help");
+            ASSERT_NE(window, nullptr);
+            const std::string where = describe(size, userScale);
+            EXPECT_GE(window->Pos.x, 0.0f) << where;
+            EXPECT_GE(window->Pos.y, 0.0f) << where;
+            EXPECT_LE(window->Pos.x + window->Size.x, static_cast<float>(size.width)) << where;
+            EXPECT_LE(window->Pos.y + window->Size.y, static_cast<float>(size.height)) << where;
+            EXPECT_LE(window->ScrollMax.y, 0.5f) << where;
+        }
+    }
+}
+
 // The panel shows all it holds without scrolling, at every size and scale.
 TEST(Layout, ThePanelNeverScrolls) {
     const std::vector<Shown> scenes = everyScene();
