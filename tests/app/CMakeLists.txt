@@ -22,6 +22,12 @@ target_compile_definitions(gimbal_app_tests PRIVATE GIMBAL_SWORD_GLB="${PROJECT_
                                                    GIMBAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gimbal_warnings(gimbal_app_tests)
 gimbal_gtests(gimbal_app_tests PREFIX "app." PROPERTIES LABELS app)
+if(GIMBAL_SANITIZE)
+  # A sweep of 24 sequences × 125 poses of the same geometry: its memory is
+  # checked by the other SwordViews tests.
+  set_tests_properties(app.gimbal_app_tests PROPERTIES ENVIRONMENT_MODIFICATION
+    "GTEST_FILTER=set:-SwordViews.TheSwordTurnsClearOfEveryRingAndPinInEverySequence")
+endif()
 
 # A tool the window tests run: its path in OUT, or "" and a note when it is
 # missing (the tests that need it are then reported skipped).
@@ -60,9 +66,10 @@ if(GIMBAL_SANITIZE)
   #
   # Typing at 12 ms a key into a window whose frames take ASan's 60–100 ms
   # loses one typed value in about half the runs (the normal build's frames
-  # never do; the cause is not found yet): that one test runs in the
-  # normal build only.
+  # never do; the cause is not found yet): that test runs in the normal
+  # build only, as do the other tests driven by hand through xdotool, which
+  # check timing of input (they wait seconds each), not memory.
   set_tests_properties(app.window.gimbal_app_window_tests PROPERTIES
     ENVIRONMENT_MODIFICATION
-      "ASAN_OPTIONS=string_append::detect_leaks=0;GTEST_FILTER=set:-AppWindow.EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome")
+      "ASAN_OPTIONS=string_append::detect_leaks=0;GTEST_FILTER=set:-AppWindow.EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome:AppWindow.TheFileFieldTakesCtrlAAndQuickBackspaces:AppWindow.ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera:AppWindow.ANoteFadesInAnIdleWindow")
 endif()

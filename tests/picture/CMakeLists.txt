@@ -14,6 +14,13 @@ add_executable(gimbal_layout_tests test_layout.cpp)
 target_link_libraries(gimbal_layout_tests PRIVATE gimbal_picture gimbal_app_lib GTest::gtest_main)
 gimbal_warnings(gimbal_layout_tests)
 gimbal_gtests(gimbal_layout_tests PREFIX "layout.")
+if(GIMBAL_SANITIZE)
+  # Two sweeps of the same code over 25 sizes and scales: the sanitized run
+  # checks that code's memory through the other layout tests and the goldens,
+  # and keeps its time for what only it finds.
+  set_tests_properties(layout.gimbal_layout_tests PROPERTIES ENVIRONMENT_MODIFICATION
+    "GTEST_FILTER=set:-Layout.NothingOverlapsOnAnySceneSizeOrScale:Layout.ThePanelNeverScrolls")
+endif()
 
 # Body text at 7:1 or more in both themes, on rendered pixels (OSMesa).
 add_executable(gimbal_contrast_tests test_contrast.cpp)
