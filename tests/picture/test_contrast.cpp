@@ -6,8 +6,7 @@
 
 #include "app/presets.h"
 #include "app/tour.h"
-#include "assets/builtin_sword.h"
-#include "headless/osmesa_context.h"
+#include "offscreen.h"
 
 #include <imgui.h>
 
@@ -25,8 +24,8 @@
 namespace gimbal {
 namespace {
 
-constexpr int kWidth = 1280;
-constexpr int kHeight = 720;
+constexpr int kWidth = kOffscreenWidth;
+constexpr int kHeight = kOffscreenHeight;
 
 double linear(std::uint8_t c) {
     const double v = c / 255.0;
@@ -73,31 +72,7 @@ struct Rendered {
 
 class ContrastTest : public ::testing::TestWithParam<Theme> {
 protected:
-    void SetUp() override {
-        auto context = OsMesaContext::create(kWidth, kHeight);
-        ASSERT_TRUE(context.ok()) << context.error();
-        context_ = context.take();
-        auto renderer = Renderer::create(OsMesaContext::loader());
-        ASSERT_TRUE(renderer.ok()) << renderer.error();
-        renderer_ = renderer.take();
-        auto sword = loadBuiltinSword();
-        ASSERT_TRUE(sword.ok()) << sword.error();
-        renderer_->setBody(sword.value(), false);
-        ui_ = std::make_unique<UiContext>(uiScaleFor(kWidth, kHeight), GetParam());
-        uploadFonts(*renderer_, *ui_);
-    }
-
-    // Top-down rows, RGBA.
-    std::vector<std::uint8_t> pixels() const {
-        glFinish();
-        const std::vector<std::uint8_t>& all = context_->pixels();
-        std::vector<std::uint8_t> rows(all.size());
-        const std::size_t stride = static_cast<std::size_t>(kWidth) * 4;
-        for (int y = 0; y < kHeight; ++y)
-            std::copy_n(all.begin() + static_cast<std::ptrdiff_t>((kHeight - 1 - y) * stride), stride,
-                        rows.begin() + static_cast<std::ptrdiff_t>(y * stride));
-        return rows;
-    }
+    void SetUp() override { off_.open(GetParam()); }
 
     Rendered render(Scene scene, const std::string& badge) {
         PictureOptions options;
@@ -106,22 +81,20 @@ protected:
         options.showPanel = true;
         options.badge = badge;
         Rendered out;
-        out.built = buildPicture(*ui_, scene, options, stillControlPanel(*ui_));
+        out.built = buildPicture(*off_.ui, scene, options, stillControlPanel(*off_.ui));
         ImDrawData* data = ImGui::GetDrawData();
-        EXPECT_TRUE(renderer_->render(out.built.frame, data, 0).ok());
-        out.withText = pixels();
+        EXPECT_TRUE(off_.renderer->render(out.built.frame, data, 0).ok());
+        out.withText = off_.topDownPixels();
         const ImFontAtlas& atlas = *ImGui::GetIO().Fonts;
         for (int l = 0; l < data->CmdListsCount; ++l)
             for (ImDrawVert& v : data->CmdLists[l]->VtxBuffer)
                 if (glyphVertex(v, atlas)) v.col &= ~IM_COL32_A_MASK;
-        EXPECT_TRUE(renderer_->render(out.built.frame, data, 0).ok());
-        out.without = pixels();
+        EXPECT_TRUE(off_.renderer->render(out.built.frame, data, 0).ok());
+        out.without = off_.topDownPixels();
         return out;
     }
 
-    std::unique_ptr<OsMesaContext> context_;
-    std::unique_ptr<Renderer> renderer_;
-    std::unique_ptr<UiContext> ui_;
+    Offscreen off_;
 };
 
 // The pixels of a rectangle that text covers whole: each glyph's core,

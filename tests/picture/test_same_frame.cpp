@@ -5,10 +5,9 @@
 #include "picture/picture.h"
 
 #include "app/lab.h"
-#include "assets/builtin_sword.h"
 #include "core/angles.h"
 #include "core/euler.h"
-#include "headless/osmesa_context.h"
+#include "offscreen.h"
 
 #include <imgui.h>
 
@@ -20,23 +19,13 @@
 namespace gimbal {
 namespace {
 
-constexpr int kWidth = 1280;
-constexpr int kHeight = 720;
+constexpr int kWidth = kOffscreenWidth;
+constexpr int kHeight = kOffscreenHeight;
 
 class SameFrame : public ::testing::Test {
 protected:
     void SetUp() override {
-        auto context = OsMesaContext::create(kWidth, kHeight);
-        ASSERT_TRUE(context.ok()) << context.error();
-        context_ = context.take();
-        auto renderer = Renderer::create(OsMesaContext::loader());
-        ASSERT_TRUE(renderer.ok()) << renderer.error();
-        renderer_ = renderer.take();
-        auto sword = loadBuiltinSword();
-        ASSERT_TRUE(sword.ok()) << sword.error();
-        renderer_->setBody(sword.value(), false);
-        ui_ = std::make_unique<UiContext>(uiScaleFor(kWidth, kHeight));
-        uploadFonts(*renderer_, *ui_);
+        off_.open();
         options_.width = kWidth;
         options_.height = kHeight;
         options_.showPanel = true;
@@ -60,8 +49,8 @@ protected:
                 readoutRotation_ = described.euler.bodyRotation;
                 return described;
             };
-            inputs.fonts = &ui_->fonts();
-            inputs.uiScale = ui_->uiScale();
+            inputs.fonts = &off_.ui->fonts();
+            inputs.uiScale = off_.ui->uiScale();
             inputs.history = &lab_.history();
             // The lab core carries the panel's commands out, as in gimbal-lab.
             inputs.act = [&](const Command& command) {
@@ -70,7 +59,7 @@ protected:
             };
             drawn_ = drawControlPanel(edited, lab_.panel(), inputs);
         };
-        auto drawn = drawPicture(*renderer_, *ui_, lab_.scene(), options_, panel);
+        auto drawn = drawPicture(*off_.renderer, *off_.ui, lab_.scene(), options_, panel);
         EXPECT_TRUE(drawn.ok()) << drawn.error();
         return drawn.ok() ? drawn.value() : FrameDescription{};
     }
@@ -79,7 +68,7 @@ protected:
     // and ImGui's style, as control_panel.cpp lays the row out.
     ImVec2 alphaSlider() const {
         const ImGuiStyle& style = ImGui::GetStyle();
-        const float s = ui_->uiScale();
+        const float s = off_.ui->uiScale();
         const float rowHeight = ImGui::GetFontSize() + 2.0f * style.FramePadding.y;
         return ImVec2(
             static_cast<float>(layout_.panel.x) + style.WindowPadding.x + 44.0f * s + 250.0f * s,
@@ -90,7 +79,7 @@ protected:
         glFinish();
         const glm::ivec4 vp = frame.euler.viewport;  // from the top left; the buffer's rows are bottom-up
         std::vector<std::uint8_t> pixels;
-        const std::vector<std::uint8_t>& all = context_->pixels();
+        const std::vector<std::uint8_t>& all = off_.context->pixels();
         for (int y = vp.y; y < vp.y + vp.w; ++y) {
             const std::size_t row = static_cast<std::size_t>(kHeight - 1 - y) * kWidth * 4;
             pixels.insert(pixels.end(), all.begin() + static_cast<std::ptrdiff_t>(row + vp.x * 4),
@@ -99,9 +88,7 @@ protected:
         return pixels;
     }
 
-    std::unique_ptr<OsMesaContext> context_;
-    std::unique_ptr<Renderer> renderer_;
-    std::unique_ptr<UiContext> ui_;
+    Offscreen off_;
     PictureOptions options_;
     Lab lab_;
     FrameLayout layout_;
@@ -152,7 +139,7 @@ TEST_F(SameFrame, ASceneChangedBeforeTheFrameIsDrawnAsItIs) {
     // Without a panel the description is the Scene's as given.
     Scene scene;
     scene.eulerDeg = {10.0, 20.0, 30.0};
-    auto drawn = drawPicture(*renderer_, *ui_, scene, options_);
+    auto drawn = drawPicture(*off_.renderer, *off_.ui, scene, options_);
     ASSERT_TRUE(drawn.ok()) << drawn.error();
     EXPECT_EQ(drawn.value().euler.readout[0].rfind(alphaReadout(10.0), 0), 0u) << drawn.value().euler.readout[0];
 }
