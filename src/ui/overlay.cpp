@@ -53,27 +53,35 @@ private:
 };
 
 // The byte where the last UTF-8 character of `s` starts.
-std::size_t lastCharacter(const std::string& s) {
-    std::size_t at = s.size();
-    while (at > 0) {
-        --at;
-        if ((static_cast<unsigned char>(s[at]) & 0xC0) != 0x80) break;
-    }
-    return at;
+// `s` cut before the byte `end` (a character's start), without the spaces and
+// commas it then ends with, and an ellipsis.
+std::string cutAt(const std::string& s, std::size_t end) {
+    std::string cut = s.substr(0, end);
+    while (!cut.empty() && (cut.back() == ' ' || cut.back() == ',')) cut.pop_back();
+    return cut + "…";
 }
 
-// `s` shortened at a character (with "…") until `fits` says so; empty when
-// not even the ellipsis fits.
+// `s` shortened at a character (with "…") to the longest that `fits`
+// accepts; empty when not even the ellipsis fits. A longer cut never takes
+// less room, so the longest is found by halving (a caption of a few
+// kilobytes is measured a dozen times a frame, not once per character).
 template <typename Fits>
 std::string shortened(const std::string& s, const Fits& fits) {
     if (fits(s)) return s;
-    std::string cut = s;
-    while (!cut.empty()) {
-        cut.erase(lastCharacter(cut));
-        while (!cut.empty() && (cut.back() == ' ' || cut.back() == ',')) cut.pop_back();
-        if (fits(cut + "…")) return cut + "…";
+    std::vector<std::size_t> starts;  // where each character begins
+    for (std::size_t at = 0; at < s.size(); ++at)
+        if ((static_cast<unsigned char>(s[at]) & 0xC0) != 0x80) starts.push_back(at);
+    // The longest fitting cut is before starts[found - 1]; 0: none fits.
+    std::size_t low = 0;
+    std::size_t high = starts.size();
+    while (low < high) {
+        const std::size_t middle = (low + high + 1) / 2;
+        if (fits(cutAt(s, starts[middle - 1])))
+            low = middle;
+        else
+            high = middle - 1;
     }
-    return {};
+    return low == 0 ? std::string() : cutAt(s, starts[low - 1]);
 }
 
 // World point to pixel position; false when behind the camera.
