@@ -3,17 +3,19 @@
 #include <imgui.h>
 
 #include <cstdint>
+#include <utility>
 
 namespace gimbal {
 
 Result<bool> ImGuiRenderer::init() {
-    auto program = buildProgram({"imgui.vert"}, {"imgui.frag"});
-    if (!program) return Result<bool>::failure(program.error());
-    program_ = program.take();
-    projectionLocation_ = glGetUniformLocation(program_.id(), "uProjection");
-    whiteTexcoordLocation_ = glGetUniformLocation(program_.id(), "uWhiteTexcoord");
-    glUseProgram(program_.id());
-    glUniform1i(glGetUniformLocation(program_.id(), "uTexture"), 0);
+    for (auto [target, fragment] : {std::pair{&textured_, "imgui.frag"}, std::pair{&solid_, "imgui_solid.frag"}}) {
+        auto program = buildProgram({"imgui.vert"}, {fragment});
+        if (!program) return Result<bool>::failure(program.error());
+        target->program = program.take();
+        target->projection = glGetUniformLocation(target->program.id(), "uProjection");
+    }
+    glUseProgram(textured_.program.id());
+    glUniform1i(glGetUniformLocation(textured_.program.id(), "uTexture"), 0);
 
     vao_ = GlObject::vertexArray();
     vbo_ = GlObject::buffer();
@@ -62,22 +64,27 @@ void ImGuiRenderer::render(ImDrawData* drawData, int framebufferWidth, int frame
     const float projection[16] = {
         2.0f / (r - l),    0, 0,   0, 0, 2.0f / (t - b), 0, 0, 0, 0, -1.0f, 0, (r + l) / (l - r),
         (t + b) / (b - t), 0, 1.0f};
-    glUseProgram(program_.id());
-    glUniformMatrix4fv(projectionLocation_, 1, GL_FALSE, projection);
+    for (const Program* program : {&solid_, &textured_}) {
+        glUseProgram(program->program.id());
+        glUniformMatrix4fv(program->projection, 1, GL_FALSE, projection);
+    }
     const ImVec2 white = ImGui::GetIO().Fonts->TexUvWhitePixel;
-    glUniform2f(whiteTexcoordLocation_, white.x, white.y);
     glBindVertexArray(vao_.id());
     glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());  // not part of the VAO's state
     glActiveTexture(GL_TEXTURE0);
 
     const ImVec2 scale = drawData->FramebufferScale;
-    constexpr GLenum kIndexType = sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
     for (int n = 0; n < drawData->CmdListsCount; ++n) {
         const ImDrawList* list = drawData->CmdLists[n];
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(list->VtxBuffer.Size) * sizeof(ImDrawVert),
                      list->VtxBuffer.Data, GL_STREAM_DRAW);
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(list->IdxBuffer.Size) * sizeof(ImDrawIdx),
                      list->IdxBuffer.Data, GL_STREAM_DRAW);
+        solidVertices_.resize(static_cast<std::size_t>(list->VtxBuffer.Size));
+        for (int i = 0; i < list->VtxBuffer.Size; ++i) {
+            const ImVec2 uv = list->VtxBuffer[i].uv;
+            solidVertices_[static_cast<std::size_t>(i)] = uv.x == white.x && uv.y == white.y;
+        }
         for (const ImDrawCmd& cmd : list->CmdBuffer) {
             if (cmd.UserCallback != nullptr) {
                 if (cmd.UserCallback != ImDrawCallback_ResetRenderState) cmd.UserCallback(list, &cmd);
@@ -91,14 +98,38 @@ void ImGuiRenderer::render(ImDrawData* drawData, int framebufferWidth, int frame
             glScissor(static_cast<GLint>(x0), static_cast<GLint>(static_cast<float>(framebufferHeight) - y1),
                       static_cast<GLsizei>(x1 - x0), static_cast<GLsizei>(y1 - y0));
             glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<std::uintptr_t>(cmd.GetTexID())));
-            glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount), kIndexType,
-                                     reinterpret_cast<const void*>(cmd.IdxOffset * sizeof(ImDrawIdx)),
-                                     static_cast<GLint>(cmd.VtxOffset));
+            drawCommand(*list, cmd);
         }
     }
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
     glBindVertexArray(0);
+}
+
+void ImGuiRenderer::drawCommand(const ImDrawList& list, const ImDrawCmd& command) {
+    constexpr GLenum kIndexType = sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
+    // A triangle is solid when all its corners sample the white texel; a
+    // frame has a few dozen runs of either kind, so the split costs a few
+    // dozen draws and saves the atlas read on every solid pixel.
+    const auto solidTriangle = [&](unsigned first) {
+        for (unsigned corner = 0; corner < 3; ++corner) {
+            const unsigned vertex =
+                command.VtxOffset + list.IdxBuffer[static_cast<int>(command.IdxOffset + first + corner)];
+            if (!solidVertices_[vertex]) return false;
+        }
+        return true;
+    };
+    unsigned runStart = 0;
+    while (runStart < command.ElemCount) {
+        const bool solid = solidTriangle(runStart);
+        unsigned runEnd = runStart + 3;
+        while (runEnd < command.ElemCount && solidTriangle(runEnd) == solid) runEnd += 3;
+        glUseProgram((solid ? solid_ : textured_).program.id());
+        glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(runEnd - runStart), kIndexType,
+                                 reinterpret_cast<const void*>((command.IdxOffset + runStart) * sizeof(ImDrawIdx)),
+                                 static_cast<GLint>(command.VtxOffset));
+        runStart = runEnd;
+    }
 }
 
 }  // namespace gimbal

@@ -7,7 +7,11 @@
 
 #include "render/gl.h"
 
+#include <vector>
+
 struct ImDrawData;
+struct ImDrawList;
+struct ImDrawCmd;
 
 namespace gimbal {
 
@@ -19,13 +23,23 @@ public:
     void render(ImDrawData* drawData, int framebufferWidth, int framebufferHeight);
 
 private:
-    GlObject program_;
+    struct Program {
+        GlObject program;
+        GLint projection = -1;
+    };
+    // Draws one command's triangles, each run of text with the textured
+    // program and each run of solid shapes with the solid one, in order.
+    void drawCommand(const ImDrawList& list, const ImDrawCmd& command);
+
+    Program textured_;  // imgui.frag: reads the font atlas
+    Program solid_;  // imgui_solid.frag: the vertex colour alone
     GlObject vao_;
     GlObject vbo_;
     GlObject ibo_;
     GlObject fontTexture_;
-    GLint projectionLocation_ = -1;
-    GLint whiteTexcoordLocation_ = -1;
+    // Per frame: which triangles of the list being drawn sample only the
+    // atlas's white texel.
+    std::vector<bool> solidVertices_;
 };
 
 }  // namespace gimbal
