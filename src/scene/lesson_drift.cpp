@@ -82,7 +82,7 @@ void adaptDrift(const Scene& scene, const DriftLesson& lesson, FrameDescription&
     view.readout = {formatted("‖RᵀR − I‖ = %.2e   det %.5f", last.matrixOrthoError, last.matrixDeterminant)};
     if (lesson.roundoffScale > 0.0) view.readout.push_back(formatted("round-off × %.0f", lesson.roundoffScale));
 
-    frame.lesson.area = splitViewForPlot(scene, kDriftViewShare, view);
+    frame.lesson.area = splitViewForPlot(scene, frame, kDriftViewShare, view);
 
     frame.quat.heading = "Normalised float quaternion";
     frame.quat.readout.insert(frame.quat.readout.begin(), formatted("|‖q‖ − 1| = %.1e", last.quatNormError));

@@ -48,7 +48,9 @@ void applyLesson(const Scene& scene, FrameDescription& frame) {
     if (const LessonModule* module = lessonModule(frame.lesson.kind)) module->adapt(scene, frame);
 }
 
-glm::ivec4 splitViewForPlot(const Scene& scene, double viewShare, ViewDescription& view) {
+glm::ivec4 splitViewForPlot(const Scene& scene, const FrameDescription& frame, double viewShare,
+                            ViewDescription& view) {
+    if (frame.panel.z > 0 && frame.panel.w > 0) return glm::ivec4(0);
     const glm::ivec4 whole = view.viewport;
     const int top = static_cast<int>(std::round(viewShare * whole.w));
     view.viewport.w = top;

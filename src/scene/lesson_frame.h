@@ -115,7 +115,10 @@ void applyLesson(const Scene& scene, FrameDescription& frame);
 
 // Gives the lower part of `view` to a lesson's plot: the 3D picture keeps the
 // top `viewShare` of the view (with its camera refitted to the shorter view)
-// and the rest is returned, so no plot is ever drawn over a sword.
-glm::ivec4 splitViewForPlot(const Scene& scene, double viewShare, ViewDescription& view);
+// and the rest is returned, so no plot is ever drawn over a sword. While the
+// panel is shown the plot is one of its tabs instead (a view above the panel
+// is too short for both at 16:9): the view stays whole and the area returned
+// is empty.
+glm::ivec4 splitViewForPlot(const Scene& scene, const FrameDescription& frame, double viewShare, ViewDescription& view);
 
 }  // namespace gimbal

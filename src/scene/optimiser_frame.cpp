@@ -120,7 +120,8 @@ void adaptOptimiser(const Scene& scene, const OptimiserLesson& lesson, FrameDesc
     describe(frame.quat, runs.tangent, lesson.tangentShown, lesson.tangentConverged, colors.rightTrail,
              kRightTrailStyle, "Steps on the rotation");
 
-    const glm::ivec4 below = splitViewForPlot(scene, kOptimiserViewShare, frame.quat);
+    const glm::ivec4 below = splitViewForPlot(scene, frame, kOptimiserViewShare, frame.quat);
+    if (below.z <= 0 || below.w <= 0) return;  // the plot is the panel's
     const int margin = std::max(8, below.z / 40);
     frame.lesson.area = {below.x + margin, below.y, below.z - 2 * margin, below.w - margin};
     frame.quat.showAxesGizmo = false;  // its corner is under the plot

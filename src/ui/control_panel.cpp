@@ -114,25 +114,6 @@ void sliders(const Scene& scene, float s, const CommandSink& act, PanelDrawn& dr
     }
 }
 
-// Two radio buttons on the rest of the row; where they do not fit, one
-// button that names the choice made and flips it. `chose(first)` is called
-// with the choice clicked.
-template <typename Chose>
-void twoChoices(const char* first, const char* second, bool firstChosen, const Chose& chose) {
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float radio = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x;
-    const float both =
-        2.0f * radio + ImGui::CalcTextSize(first).x + ImGui::CalcTextSize(second).x + 2.0f * style.ItemSpacing.x;
-    ImGui::SameLine();
-    if (both <= ImGui::GetContentRegionAvail().x) {
-        if (ImGui::RadioButton(first, firstChosen)) chose(true);
-        ImGui::SameLine();
-        if (ImGui::RadioButton(second, !firstChosen)) chose(false);
-    } else if (ImGui::Button(firstChosen ? first : second)) {
-        chose(!firstChosen);
-    }
-}
-
 void sequenceRow(const Scene& scene, float s, float labelWidth, const CommandSink& act) {
     rowLabel("Sequence", labelWidth);
     const EulerFrame frame = scene.sequence.frame();
@@ -155,19 +136,20 @@ void sequenceRow(const Scene& scene, float s, float labelWidth, const CommandSin
     const auto choose = [&](EulerFrame option) {
         act(cmd::SetSequence{EulerSeq(scene.sequence.axis(0), scene.sequence.axis(1), scene.sequence.axis(2), option)});
     };
-    twoChoices(kEulerFrameNames.nameOf(EulerFrame::Intrinsic), kEulerFrameNames.nameOf(EulerFrame::Extrinsic),
-               frame == EulerFrame::Intrinsic, [&](bool first) {
-                   const EulerFrame option = first ? EulerFrame::Intrinsic : EulerFrame::Extrinsic;
-                   if (option != frame) choose(option);
-               });
+    if (const auto first =
+            draw::twoChoices(kEulerFrameNames.nameOf(EulerFrame::Intrinsic),
+                             kEulerFrameNames.nameOf(EulerFrame::Extrinsic), frame == EulerFrame::Intrinsic)) {
+        const EulerFrame option = *first ? EulerFrame::Intrinsic : EulerFrame::Extrinsic;
+        if (option != frame) choose(option);
+    }
 }
 
 void quaternionAxesRow(const Scene& scene, float labelWidth, const CommandSink& act) {
     rowLabel("q turns", labelWidth);
-    twoChoices("world axes", "body axes", scene.sliderAxes == SliderAxes::World, [&](bool first) {
-        const SliderAxes axes = first ? SliderAxes::World : SliderAxes::Body;
+    if (const auto first = draw::twoChoices("world axes", "body axes", scene.sliderAxes == SliderAxes::World)) {
+        const SliderAxes axes = *first ? SliderAxes::World : SliderAxes::Body;
         if (axes != scene.sliderAxes) act(cmd::SetSliderAxes{axes});
-    });
+    }
 }
 
 void quaternionButtons(float labelWidth, const CommandSink& act) {
@@ -487,14 +469,13 @@ bool compactReadouts(const Scene& scene, const FrameDescription& frame, const Ui
 // While a jump's highlight runs and the numbers are not shown, their tab
 // is lit (kJumpFill, "↯"): the jump is seen whatever the panel shows.
 // Returns true when it is.
-bool sideTabs(bool following, bool jumped, PanelState& state) {
+bool sideTabs(const char* plotName, bool jumped, PanelState& state) {
     bool lit = false;
     const ImGuiStyle& style = ImGui::GetStyle();
     const struct {
         SideTab tab;
         const char* name;
-    } tabs[] = {
-        {SideTab::Scene, "Scene"}, {SideTab::Numbers, "Numbers"}, {SideTab::Plot, following ? "Path" : "History"}};
+    } tabs[] = {{SideTab::Scene, "Scene"}, {SideTab::Numbers, "Numbers"}, {SideTab::Plot, plotName}};
     for (const auto& entry : tabs) {
         if (entry.tab != SideTab::Scene) ImGui::SameLine();
         const bool chosen = state.sideTab == entry.tab;
@@ -544,10 +525,15 @@ void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDr
         ImGui::TableNextColumn();
         controls(scene, s, in.act, drawn);
         ImGui::TableNextColumn();
-        // A path that starts being followed opens its tab.
+        // A path that starts being followed opens its tab, and so does a
+        // lesson with a plot.
         if (scene.path.enabled && !state.followingShown) state.sideTab = SideTab::Plot;
         state.followingShown = scene.path.enabled;
-        drawn.jumpHighlight = sideTabs(scene.path.enabled, jumpMarks(state, in.history).jump, state);
+        const char* lessonPlot = lessonPlotTab(scene.lesson.kind);
+        if (lessonPlot != nullptr && state.lessonPlotShown != scene.lesson.kind) state.sideTab = SideTab::Plot;
+        state.lessonPlotShown = lessonPlot != nullptr ? scene.lesson.kind : LessonKind::None;
+        const char* plotName = scene.path.enabled ? "Path" : lessonPlot != nullptr ? lessonPlot : "History";
+        drawn.jumpHighlight = sideTabs(plotName, jumpMarks(state, in.history).jump, state);
         switch (state.sideTab) {
             case SideTab::Scene: sceneRows(scene, state, s, in.act, drawn); break;
             case SideTab::Numbers: {
@@ -568,6 +554,9 @@ void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDr
             case SideTab::Plot:
                 if (scene.path.enabled) {
                     drawPathControls(scene, fonts, s, in.act);
+                } else if (lessonPlot != nullptr) {
+                    finishControls();
+                    drawn.lessonPlot = drawLessonPanelPlot(in.describe(), fonts, s);
                 } else {
                     finishControls();
                     if (in.history != nullptr) historyPlot(scene, *in.history, fonts, s);

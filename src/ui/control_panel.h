@@ -72,6 +72,8 @@ struct PanelState {
     bool showHelp = false;
     SideTab sideTab = SideTab::Scene;
     bool followingShown = false;  // the panel last showed a followed path (its Path tab opens when one starts)
+    LessonKind lessonPlotShown =
+        LessonKind::None;  // the lesson whose plot tab was last open (one that starts opens it)
     double jumpHighlightSeconds = 0.0;  // > 0 while the jump highlight shows
     std::string message;  // shown in the banner while not empty
     MessageKind messageKind = MessageKind::Note;
@@ -87,6 +89,7 @@ struct PanelDrawn {
     bool help = false;
     bool angleSliders = false;  // α, β, γ were shown
     bool angleSlidersTakeEdits = false;  // ...and could be moved
+    bool lessonPlot = false;  // the lesson's plot was drawn in its tab
     glm::dvec3 angleSlidersDeg{0.0};  // the values they showed
     // Where the α, β, γ sliders and the File field were drawn, as (x0, y0,
     // x1, y1) in framebuffer pixels (zero when not drawn): the window tests

@@ -63,6 +63,22 @@ void controlLabel(const char* name, float labelWidth) {
     ImGui::SetNextItemWidth(-FLT_MIN);
 }
 
+std::optional<bool> twoChoices(const char* first, const char* second, bool firstChosen, bool afterLastItem) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float radio = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x;
+    const float both =
+        2.0f * radio + ImGui::CalcTextSize(first).x + ImGui::CalcTextSize(second).x + 2.0f * style.ItemSpacing.x;
+    if (afterLastItem) ImGui::SameLine();
+    if (both <= ImGui::GetContentRegionAvail().x) {
+        if (ImGui::RadioButton(first, firstChosen)) return true;
+        ImGui::SameLine();
+        if (ImGui::RadioButton(second, !firstChosen)) return false;
+    } else if (ImGui::Button(firstChosen ? first : second)) {
+        return !firstChosen;
+    }
+    return std::nullopt;
+}
+
 bool roomForRow() { return ImGui::GetContentRegionAvail().y + 0.5f >= ImGui::GetFrameHeight(); }
 
 float margin(float s) { return 10.0f * s; }

@@ -9,6 +9,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,11 @@ void arrow(ImDrawList* list, ImVec2 from, ImVec2 to, ImU32 color, float thicknes
 double niceStep(double extent, int lines);
 // A control's name, and the widget that follows it at labelWidth, as wide as the cell.
 void controlLabel(const char* name, float labelWidth);
+// Two radio buttons on the rest of the row (after the last item, or where
+// the cursor stands when `afterLastItem` is false); where they do not fit,
+// one button that names the choice made and flips it. Returns, on a click,
+// whether the first was chosen.
+std::optional<bool> twoChoices(const char* first, const char* second, bool firstChosen, bool afterLastItem = true);
 // Whether one more row of widgets fits above the panel's bottom: the panel
 // never scrolls, a row that would not fit is left out (the lecturer's larger
 // text takes the less used rows away first: they come last).

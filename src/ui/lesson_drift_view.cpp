@@ -35,42 +35,46 @@ constexpr const char* kShortTitle = "Error against products (log)";
 // exactly 1) are drawn on it.
 constexpr double kPlotFloor = 1e-9;
 
-void drawDrift(const FrameDescription& frame, const UiFonts& fonts, float s, const LessonSpace& space) {
-    const DriftLesson& lesson = frame.lesson.drift;
-    if (lesson.samples.empty()) return;
-    const glm::ivec4 area = frame.lesson.area;
-    const ImVec2 boxMin(static_cast<float>(area.x) + draw::margin(s),
-                        std::max(static_cast<float>(area.y), space.eulerTop) + draw::gap(s));
-    const ImVec2 boxMax(static_cast<float>(area.x + area.z) - draw::margin(s),
-                        static_cast<float>(area.y + area.w) - draw::margin(s));
+// The plot in a box: its title, the legend and the three curves; nothing
+// when the box is too small to read.
+// `compact` (in the panel, under the tab that names it): no title, and the
+// legend's short names on one line.
+void driftPlot(const DriftLesson& lesson, const UiFonts& fonts, float s, Canvas canvas, ImVec2 boxMin, ImVec2 boxMax,
+               bool compact) {
     const float small = kBodyFontPixels * s;
     if (boxMax.y - boxMin.y < 5.0f * small || boxMax.x - boxMin.x < 120.0f * s) return;
-    Canvas canvas = space.canvas(OverlayArea::EulerView, space.firstGroup);
     ImDrawList* list = canvas.list;
     list->AddRectFilled(boxMin, boxMax, ink().box, 5.0f * s);
     draw::mark(canvas, boxMin, boxMax, "drift plot", true);
 
     const float pad = 8.0f * s;
     const float innerWidth = boxMax.x - boxMin.x - 2.0f * pad;
-    const std::string title = textSize(fonts.body, small, kTitle).x <= innerWidth ? kTitle : kShortTitle;
-    text(canvas, fonts.body, small, ImVec2(boxMin.x + pad, boxMin.y + 4.0f * s), ink().text, title);
+    float legendY = boxMin.y + 4.0f * s;
+    if (!compact) {
+        const std::string title = textSize(fonts.body, small, kTitle).x <= innerWidth ? kTitle : kShortTitle;
+        text(canvas, fonts.body, small, ImVec2(boxMin.x + pad, legendY), ink().text, title);
+        legendY += small + draw::gap(s);
+    }
     // The legend under the title, its entries flowing onto a second line
     // when the box is narrow.
     float x = boxMin.x + pad;
-    float legendY = boxMin.y + 4.0f * s + small + draw::gap(s);
     const struct {
         ImU32 color;
         const char* name;
-    } legend[] = {{kPlain, "‖RᵀR − I‖ float matrix"}, {kReortho, "re-orthonormalised"}, {kQuat, "|‖q‖ − 1|"}};
+        const char* shortName;
+    } legend[] = {{kPlain, "‖RᵀR − I‖ float matrix", "matrix"},
+                  {kReortho, "re-orthonormalised", "Gram–Schmidt"},
+                  {kQuat, "|‖q‖ − 1|", "|‖q‖ − 1|"}};
     for (const auto& entry : legend) {
-        const float width = 18.0f * s + textSize(fonts.body, small, entry.name).x;
+        const char* name = compact ? entry.shortName : entry.name;
+        const float width = 18.0f * s + textSize(fonts.body, small, name).x;
         if (x > boxMin.x + pad && x + width > boxMax.x - pad) {
             x = boxMin.x + pad;
             legendY += small + draw::gap(s);
         }
         list->AddLine(ImVec2(x, legendY + 0.55f * small), ImVec2(x + 14.0f * s, legendY + 0.55f * small), entry.color,
                       3.0f * s);
-        text(canvas, fonts.body, small, ImVec2(x + 18.0f * s, legendY), ink().dimText, entry.name);
+        text(canvas, fonts.body, small, ImVec2(x + 18.0f * s, legendY), ink().dimText, name);
         x += width + 12.0f * s;
     }
 
@@ -140,6 +144,24 @@ void drawDrift(const FrameDescription& frame, const UiFonts& fonts, float s, con
     curve(&DriftSample::matrixOrthoError, kPlain);
 }
 
+// Over the views: in the lower part of the left view (frame.lesson.area,
+// empty while the panel shows the plot).
+void drawDrift(const FrameDescription& frame, const UiFonts& fonts, float s, const LessonSpace& space) {
+    const DriftLesson& lesson = frame.lesson.drift;
+    const glm::ivec4 area = frame.lesson.area;
+    if (lesson.samples.empty() || area.z <= 0 || area.w <= 0) return;
+    const ImVec2 boxMin(static_cast<float>(area.x) + draw::margin(s),
+                        std::max(static_cast<float>(area.y), space.eulerTop) + draw::gap(s));
+    const ImVec2 boxMax(static_cast<float>(area.x + area.z) - draw::margin(s),
+                        static_cast<float>(area.y + area.w) - draw::margin(s));
+    driftPlot(lesson, fonts, s, space.canvas(OverlayArea::EulerView, space.firstGroup), boxMin, boxMax, false);
+}
+
+void driftPanelPlot(const FrameDescription& frame, const UiFonts& fonts, float s, ImVec2 min, ImVec2 max) {
+    if (frame.lesson.drift.samples.empty()) return;
+    driftPlot(frame.lesson.drift, fonts, s, Canvas{ImGui::GetWindowDrawList()}, min, max, true);
+}
+
 void driftControls(const Scene& scene, float, float labelWidth, const CommandSink& act) {
     LessonState lesson = scene.lesson;
     bool edited = false;
@@ -176,7 +198,7 @@ void driftControls(const Scene& scene, float, float labelWidth, const CommandSin
 }  // namespace
 
 const LessonView& driftLessonView() {
-    static constexpr LessonView view{LessonKind::Drift, drawDrift, driftControls, nullptr};
+    static constexpr LessonView view{LessonKind::Drift, drawDrift, driftControls, nullptr, "Drift", driftPanelPlot};
     return view;
 }
 

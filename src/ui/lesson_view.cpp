@@ -21,6 +21,20 @@ void drawLessonOverlay(const FrameDescription& frame, const UiFonts& fonts, floa
     if (const LessonView* view = lessonView(frame.lesson.kind)) view->overlay(frame, fonts, uiScale, space);
 }
 
+const char* lessonPlotTab(LessonKind kind) {
+    const LessonView* view = lessonView(kind);
+    return view != nullptr && view->panelPlot != nullptr ? view->plotTab : nullptr;
+}
+
+bool drawLessonPanelPlot(const FrameDescription& frame, const UiFonts& fonts, float uiScale) {
+    const LessonView* view = lessonView(frame.lesson.kind);
+    if (view == nullptr || view->panelPlot == nullptr) return false;
+    const ImVec2 min = ImGui::GetCursorScreenPos();
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    view->panelPlot(frame, fonts, uiScale, min, ImVec2(min.x + avail.x, min.y + avail.y));
+    return true;
+}
+
 void drawLessonControls(const Scene& scene, float uiScale, float labelWidth, const CommandSink& act) {
     if (const LessonView* view = lessonView(scene.lesson.kind)) view->controls(scene, uiScale, labelWidth, act);
 }

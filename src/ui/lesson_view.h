@@ -49,6 +49,12 @@ struct LessonView {
     // Returns the rectangle that takes the pointer (zero size: none).
     glm::ivec4 (*pointer)(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,
                           const CommandSink& act) = nullptr;
+    // A lesson with a plot: while the panel is shown the plot is one of its
+    // tabs, named so, and drawn into the cell from `min` to `max` (the views
+    // keep their whole height: scene/lesson_frame.h, splitViewForPlot).
+    const char* plotTab = nullptr;
+    void (*panelPlot)(const FrameDescription& frame, const UiFonts& fonts, float uiScale, ImVec2 min,
+                      ImVec2 max) = nullptr;
 };
 
 const LessonView& rotation2dLessonView();
@@ -56,6 +62,13 @@ const LessonView& driftLessonView();
 const LessonView& optimiserLessonView();
 
 void drawLessonOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale, const LessonSpace& space);
+
+// The name of the panel tab that shows the lesson's plot; null for a lesson
+// without one (and outside lessons).
+const char* lessonPlotTab(LessonKind kind);
+// Draws the lesson's plot into the rest of the current ImGui cell; false for
+// a lesson without one.
+bool drawLessonPanelPlot(const FrameDescription& frame, const UiFonts& fonts, float uiScale);
 
 // What they change goes to `act` as a SetLesson.
 void drawLessonControls(const Scene& scene, float uiScale, float labelWidth, const CommandSink& act);

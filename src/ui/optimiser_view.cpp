@@ -26,26 +26,23 @@ constexpr double kFloorRad = 1e-9;
 constexpr float kDashLength = 6.0f;
 constexpr float kLegendLineWidth = 5.0f * kDashLength;  // ends on a whole dash
 
-}  // namespace
-
-void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, float s, const LessonSpace& space) {
-    const OptimiserLesson& lesson = frame.lesson.optimiser;
-    const glm::ivec4& area = frame.lesson.area;
+// The plot in a box: its title and legend, both curves and the iteration
+// shown; nothing when the box is too small to read.
+// `compact` (in the panel, under the tab that names it): no title.
+void optimiserPlot(const OptimiserLesson& lesson, Palette palette, const UiFonts& fonts, float s, draw::Canvas canvas,
+                   ImVec2 boxMin, ImVec2 boxMax, bool compact) {
     const float size = kBodyFontPixels * s;
     const float pad = 6.0f * s;
-    if (frame.lesson.kind != LessonKind::Optimiser || area.z < 60 || area.w < 40) return;
-    const ImVec2 boxMin(static_cast<float>(area.x), std::max(static_cast<float>(area.y), space.quatTop + draw::gap(s)));
-    const ImVec2 boxMax(static_cast<float>(area.x + area.z), static_cast<float>(area.y + area.w));
-    if (boxMax.y - boxMin.y < 5.0f * size) return;
-    draw::Canvas canvas = space.canvas(OverlayArea::QuatView, space.firstGroup);
+    if (boxMax.y - boxMin.y < 5.0f * size || boxMax.x - boxMin.x < 60.0f) return;
     ImDrawList* list = canvas.list;
     list->AddRectFilled(boxMin, boxMax, ink().box, 4.0f * s);
     draw::mark(canvas, boxMin, boxMax, "optimiser plot", true);
 
-    // The title, then which curve is which, in the colours and line styles
-    // of the tip paths, each entry flowing onto the next line when the box
-    // is narrow (left out when it is narrower than the entry).
-    const PaletteColors& colors = paletteColors(frame.palette);
+    // The title, then which curve is which: a line sample in the colour and
+    // line style of the tip path, the name in text ink (a coloured name
+    // falls under 7:1 on the light panel), each entry flowing onto the next
+    // line when the box is narrow (left out when it is narrower than the entry).
+    const PaletteColors& colors = paletteColors(palette);
     ImVec2 at(boxMin.x + pad, boxMin.y + pad);
     const auto entry = [&](const char* text, ImU32 color, const glm::vec4* lineColor, LineStyle style) {
         const float lineWidth = lineColor != nullptr ? kLegendLineWidth * s + 0.3f * size : 0.0f;
@@ -61,9 +58,9 @@ void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, floa
         draw::text(canvas, fonts.body, size, ImVec2(at.x + lineWidth, at.y), color, text);
         at.x += width + 1.5f * size;
     };
-    entry("error against iteration (log)", ink().text, nullptr, kEulerTrailStyle);
-    entry("Euler angles", imColor(colors.eulerTrail), &colors.eulerTrail, kEulerTrailStyle);
-    entry("on the rotation", imColor(colors.rightTrail), &colors.rightTrail, kRightTrailStyle);
+    if (!compact) entry("error against iteration (log)", ink().text, nullptr, kEulerTrailStyle);
+    entry("Euler angles", ink().text, &colors.eulerTrail, kEulerTrailStyle);
+    entry("on the rotation", ink().text, &colors.rightTrail, kRightTrailStyle);
     const float left = boxMin.x + pad + draw::textSize(fonts.mono, size, "1e-9").x + pad;
     const ImVec2 plotMin(left, at.y + size + pad + 0.5f * size);
     const ImVec2 plotMax(boxMax.x - pad, boxMax.y - 2.0f * pad - size);
@@ -111,6 +108,23 @@ void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, floa
         draw::text(canvas, fonts.mono, size, ImVec2(plotMin.x, plotMax.y + pad), ink().dimText, footer);
 }
 
+}  // namespace
+
+void drawOptimiserPlot(const FrameDescription& frame, const UiFonts& fonts, float s, const LessonSpace& space) {
+    const glm::ivec4& area = frame.lesson.area;
+    if (frame.lesson.kind != LessonKind::Optimiser || area.z < 60 || area.w < 40) return;
+    const ImVec2 boxMin(static_cast<float>(area.x), std::max(static_cast<float>(area.y), space.quatTop + draw::gap(s)));
+    const ImVec2 boxMax(static_cast<float>(area.x + area.z), static_cast<float>(area.y + area.w));
+    optimiserPlot(frame.lesson.optimiser, frame.palette, fonts, s,
+                  space.canvas(OverlayArea::QuatView, space.firstGroup), boxMin, boxMax, false);
+}
+
+void drawOptimiserPanelPlot(const FrameDescription& frame, const UiFonts& fonts, float s, ImVec2 min, ImVec2 max) {
+    if (frame.lesson.kind != LessonKind::Optimiser) return;
+    optimiserPlot(frame.lesson.optimiser, frame.palette, fonts, s, draw::Canvas{ImGui::GetWindowDrawList()}, min, max,
+                  true);
+}
+
 void drawOptimiserControls(const Scene& scene, float labelWidth, const CommandSink& act) {
     const LessonState& lesson = scene.lesson;
     LessonState changed = lesson;
@@ -135,13 +149,8 @@ void drawOptimiserControls(const Scene& scene, float labelWidth, const CommandSi
         return;
     }
     label("method");
-    if (ImGui::RadioButton("gradient descent", !lesson.optimiserGaussNewton)) {
-        changed.optimiserGaussNewton = false;
-        edited = true;
-    }
-    ImGui::SameLine();
-    if (ImGui::RadioButton("Gauss–Newton", lesson.optimiserGaussNewton)) {
-        changed.optimiserGaussNewton = true;
+    if (const auto first = draw::twoChoices("gradient descent", "Gauss–Newton", !lesson.optimiserGaussNewton, false)) {
+        changed.optimiserGaussNewton = !*first;
         edited = true;
     }
     const auto kept = optimiserRuns(lesson);
@@ -171,6 +180,8 @@ const LessonView& optimiserLessonView() {
             drawOptimiserControls(scene, labelWidth, act);
         },
         nullptr,
+        "Error",
+        drawOptimiserPanelPlot,
     };
     return view;
 }

@@ -242,6 +242,47 @@ TEST(Layout, TheHelpFitsTheWindow) {
 }
 
 // The panel shows all it holds without scrolling, at every size and scale.
+// At 16:9 a view above the panel is too short for a sword and a plot: with
+// the panel shown, a lesson's plot is the panel's tab (open when the step
+// starts) and the views keep their whole height; without it, the plot takes
+// the lower part of its view.
+TEST(Layout, WithThePanelShownALessonsPlotIsItsTabAndTheViewsStayWhole) {
+    const Size size{1280, 720};
+    UiContext ui(uiScaleFor(size.width, size.height));
+    int lessonsWithPlots = 0;
+    for (const Shown& shown : everyScene()) {
+        const LessonKind kind = shown.scene.lesson.kind;
+        if (kind != LessonKind::Drift && kind != LessonKind::Optimiser) continue;
+        ++lessonsWithPlots;
+        Scene scene = shown.scene;
+        PanelDrawn drawn;
+        const PanelDrawer panel = [&](Scene& s, const FrameLayout& layout, const FrameSource& describe) {
+            PanelState state;
+            PanelInputs inputs;
+            inputs.layout = &layout;
+            inputs.describe = describe;
+            inputs.fonts = &ui.fonts();
+            inputs.uiScale = ui.uiScale();
+            drawn = drawControlPanel(s, state, inputs);
+        };
+        const BuiltPicture built = buildPicture(ui, scene, withPanel(size, shown.badge), panel);
+        EXPECT_TRUE(drawn.lessonPlot) << shown.name;
+        EXPECT_EQ(built.frame.lesson.area.z * built.frame.lesson.area.w, 0) << shown.name;
+        EXPECT_EQ(built.frame.euler.viewport.w, built.layout.euler.w) << shown.name;
+        EXPECT_EQ(built.frame.quat.viewport.w, built.layout.quat.w) << shown.name;
+
+        PictureOptions bare = withPanel(size, shown.badge);
+        bare.showPanel = false;
+        Scene again = shown.scene;
+        const BuiltPicture alone = buildPicture(ui, again, bare);
+        EXPECT_GT(alone.frame.lesson.area.w, alone.layout.height / 5) << shown.name;
+        const ViewDescription& split = kind == LessonKind::Drift ? alone.frame.euler : alone.frame.quat;
+        const glm::ivec4& whole = kind == LessonKind::Drift ? alone.layout.euler : alone.layout.quat;
+        EXPECT_LT(split.viewport.w, whole.w) << shown.name;
+    }
+    EXPECT_EQ(lessonsWithPlots, 4);  // steps 3 and 11, the two optimiser presets
+}
+
 TEST(Layout, ThePanelNeverScrolls) {
     const std::vector<Shown> scenes = everyScene();
     for (const Size& size : {Size{1280, 720}, Size{1024, 768}, Size{720, 1280}}) {
