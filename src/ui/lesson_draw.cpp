@@ -11,7 +11,11 @@ namespace draw {
 
 void text(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s, float wrap,
           bool body) {
-    canvas.list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), ink().shadow, s.c_str(), nullptr, wrap);
+    // Body text stands on a plate or box that gives it its contrast; a
+    // shadow under it would only double its fill (on software GL the text
+    // is the costliest part of the frame).
+    if (!body)
+        canvas.list->AddText(font, size, ImVec2(at.x + 1.0f, at.y + 1.0f), ink().shadow, s.c_str(), nullptr, wrap);
     canvas.list->AddText(font, size, at, color, s.c_str(), nullptr, wrap);
     if (canvas.boxes == nullptr) return;
     const ImVec2 extent = textSize(font, size, s, wrap);

@@ -43,7 +43,8 @@ struct Canvas {
 
 // Text with a one-pixel drop shadow, readable over the views; its box is
 // recorded. `wrap` > 0 wraps at that width. `body`: it is body text and
-// stands on a box of the ink's (see plated).
+// stands on a box of the ink's (see plated), which gives it its contrast:
+// no shadow.
 void text(Canvas& canvas, ImFont* font, float size, ImVec2 at, ImU32 color, const std::string& s, float wrap = 0.0f,
           bool body = false);
 // Body text on a plate of the ink's box colour a little larger than the
