@@ -84,6 +84,7 @@ Result<std::unique_ptr<Window>> Window::create(int width, int height, const std:
     // a multisampled window would only cost time.
     glfwWindowHint(GLFW_SAMPLES, 0);
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);  // nothing uses one (renderer.cpp clears it anyway)
     glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
     std::unique_ptr<Window> window(new Window);
     window->window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);

@@ -85,7 +85,7 @@ int LectureWindow::bench() {
         const Clock::time_point start = Clock::now();
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);  // as the renderer clears
         glFinish();
         glfwSwapBuffers(window_->handle());
         bare.push_back(millisecondsSince(start));

@@ -445,7 +445,12 @@ Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLu
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
     glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // Depth and stencil together, though nothing uses the stencil: with a
+    // packed depth-stencil buffer a depth-only clear must keep the stencil
+    // bits, and llvmpipe then clears word by word under a mask (a fifth of a
+    // 1080p window frame's CPU time) instead of filling.
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);  // per mesh (drawMesh): double-sided glTF materials keep both sides
