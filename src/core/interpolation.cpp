@@ -1,5 +1,8 @@
 #include "core/interpolation.h"
 
+#include "core/angles.h"
+
+#include <cassert>
 #include <cmath>
 
 namespace gimbal {
@@ -8,22 +11,35 @@ namespace {
 
 double chord(const Quat& d) { return std::sqrt(glm::dot(d, d)); }
 
+Quat targetOf(const Quat& q0, const Quat& q1, Arc arc) {
+    assert(arc == Arc::Shorter || chord(q0 + q1) >= kOppositeKeyframeChord);
+    return arc == Arc::Shorter ? shorterArcTarget(q0, q1) : q1;
+}
+
 }  // namespace
+
+Quat shorterArcTarget(const Quat& q0, const Quat& q1) { return glm::dot(q0, q1) < 0.0 ? -q1 : q1; }
+
+double arcAngle(const Quat& q0, const Quat& q1) {
+    // For unit 4-vectors at angle Ω, ‖q1 − q0‖ = 2 sin(Ω/2) and
+    // ‖q1 + q0‖ = 2 cos(Ω/2). Take asin of the smaller half-chord, at most
+    // sin(π/4), where asin is well conditioned.
+    const double difference = chord(q1 - q0);
+    const double sum = chord(q1 + q0);
+    if (difference <= sum) return 2.0 * std::asin(0.5 * difference);
+    return kPi - 2.0 * std::asin(0.5 * sum);
+}
 
 Quat quatLerp(const Quat& q0, const Quat& q1, double t) { return (1.0 - t) * q0 + t * q1; }
 
-Quat nlerp(const Quat& q0, const Quat& q1, double t) {
-    const Quat target = glm::dot(q0, q1) < 0.0 ? -q1 : q1;
-    const Quat q = quatLerp(q0, target, t);
+Quat nlerp(const Quat& q0, const Quat& q1, double t, Arc arc) {
+    const Quat q = quatLerp(q0, targetOf(q0, q1, arc), t);
     return q / norm(q);
 }
 
-Quat slerp(const Quat& q0, const Quat& q1, double t) {
-    const Quat target = glm::dot(q0, q1) < 0.0 ? -q1 : q1;
-    // For unit 4-vectors at angle Ω, ‖q1 − q0‖ = 2 sin(Ω/2): Ω by asin, whose
-    // argument is at most sin(π/4) on the shorter arc, where asin is well
-    // conditioned (acos(dot) would lose half the digits for nearly equal inputs).
-    const double omega = 2.0 * std::asin(0.5 * chord(target - q0));
+Quat slerp(const Quat& q0, const Quat& q1, double t, Arc arc) {
+    const Quat target = targetOf(q0, q1, arc);
+    const double omega = arcAngle(q0, target);
     double w0, w1;
     if (omega < 1e-5) {
         // sin(xΩ)/sin Ω by its Taylor series, where the quotient would lose

@@ -42,9 +42,13 @@ Result<Quat> normalized(const Quat& q) {
     return Result<Quat>::success(scaled / norm(scaled));
 }
 
-glm::dvec3 rotateSandwich(const Quat& q, const glm::dvec3& v) {
+Quat sandwichProduct(const Quat& q, const glm::dvec3& v) {
     const Quat p(0.0, v.x, v.y, v.z);
-    const Quat r = hamilton(hamilton(q, p), inverse(q));
+    return hamilton(hamilton(q, p), inverse(q));
+}
+
+glm::dvec3 rotateSandwich(const Quat& q, const glm::dvec3& v) {
+    const Quat r = sandwichProduct(q, v);
     return {r.x, r.y, r.z};
 }
 

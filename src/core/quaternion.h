@@ -33,7 +33,10 @@ Quat inverse(const Quat& q);
 // q / ‖q‖; an error for a zero or non-finite norm (GLM would return the identity).
 Result<Quat> normalized(const Quat& q);
 
-// Rotation of v by the sandwich q·(0, v)·q⁻¹, computed with Hamilton products.
+// The whole sandwich q·(0, v)·q⁻¹, computed with Hamilton products: its w is
+// 0 up to round-off and its vector part is v rotated by q.
+Quat sandwichProduct(const Quat& q, const glm::dvec3& v);
+// Rotation of v by the sandwich: the vector part of sandwichProduct(q, v).
 glm::dvec3 rotateSandwich(const Quat& q, const glm::dvec3& v);
 // Rotation of v by the lecture's matrix R_q.
 glm::dvec3 rotateByMatrix(const Quat& q, const glm::dvec3& v);

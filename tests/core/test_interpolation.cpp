@@ -191,6 +191,124 @@ TEST(QuatLerp, IsTheRawFormulaAndShrinks) {
     }
 }
 
+// The 4D angle between unit quaternions, against acos of the dot product in
+// long double, and half the rotation angle (atan2-based) where acos is poor:
+// nearly equal and nearly opposite inputs.
+TEST(ArcAngle, MatchesAcosAndStaysAccurateAtBothEnds) {
+    std::mt19937_64 rng(11);
+    for (int n = 0; n < 1000; ++n) {
+        const Quat a = gimbal_test::randomUnitQuat(rng);
+        const Quat b = gimbal_test::randomUnitQuat(rng);
+        const long double dot = static_cast<long double>(a.w) * b.w + static_cast<long double>(a.x) * b.x +
+                                static_cast<long double>(a.y) * b.y + static_cast<long double>(a.z) * b.z;
+        ASSERT_NEAR(gimbal::arcAngle(a, b), static_cast<double>(std::acos(dot)), 1e-12) << str(a) << ", " << str(b);
+        ASSERT_NEAR(gimbal::arcAngle(a, -b), kPi - gimbal::arcAngle(a, b), 1e-15);
+    }
+    for (double apart : {1e-3, 1e-6, 1e-9}) {
+        const Quat q0 = gimbal_test::randomUnitQuat(rng);
+        const Quat q1 = gimbal::hamilton(q0, gimbal::quatFromAxisAngle(gimbal_test::randomUnitVector(rng), apart));
+        EXPECT_NEAR(gimbal::arcAngle(q0, q1), 0.5 * apart, 1e-7 * apart) << "rotations " << apart << " rad apart";
+        EXPECT_NEAR(kPi - gimbal::arcAngle(q0, -q1), 0.5 * apart, 1e-7 * apart) << "opposite, " << apart << " rad";
+    }
+    EXPECT_EQ(gimbal::arcAngle(Quat(1, 0, 0, 0), Quat(1, 0, 0, 0)), 0.0);
+    EXPECT_EQ(gimbal::arcAngle(Quat(1, 0, 0, 0), Quat(-1, 0, 0, 0)), kPi);
+}
+
+TEST(ShorterArcTarget, NegatesOnlyANegativeDot) {
+    const Quat q0 = gimbal::quatAbout(gimbal::Axis::Z, degToRad(170));
+    const Quat near = gimbal::quatAbout(gimbal::Axis::Z, degToRad(150));
+    const Quat across = gimbal::quatAbout(gimbal::Axis::Z, degToRad(-169));  // 21° away, through 180°
+    ASSERT_GT(gimbal_test::dot4(q0, near), 0.0);
+    ASSERT_LT(gimbal_test::dot4(q0, across), 0.0);
+    EXPECT_TRUE(gimbal_test::quatsNear(gimbal::shorterArcTarget(q0, near), near, 0.0));
+    EXPECT_TRUE(gimbal_test::quatsNear(gimbal::shorterArcTarget(q0, across), -across, 0.0));
+    const Quat orthogonal = gimbal::quatAbout(gimbal::Axis::X, kPi);  // dot 0: 180° either way
+    EXPECT_TRUE(gimbal_test::quatsNear(gimbal::shorterArcTarget(Quat(1, 0, 0, 0), orthogonal), orthogonal, 0.0));
+}
+
+// Keyframes 21° apart whose quaternions have a negative dot: yaw 170° and
+// yaw −169°. The shorter arc turns +21° through 180°; the keyframes as given
+// are the longer arc, −339° back through 0°. Both are known in closed form as
+// 4-vectors, sign included.
+TEST(SlerpAsGiven, TwentyOneDegreesApartGoTheLongWay) {
+    const Quat q0 = gimbal::quatAbout(gimbal::Axis::Z, degToRad(170));
+    const Quat q1 = gimbal::quatAbout(gimbal::Axis::Z, degToRad(-169));
+    ASSERT_LT(gimbal_test::dot4(q0, q1), 0.0);
+    EXPECT_NEAR(radToDeg(2.0 * gimbal::arcAngle(q0, q1)), 339.0, 1e-12);
+    EXPECT_NEAR(radToDeg(2.0 * gimbal::arcAngle(q0, gimbal::shorterArcTarget(q0, q1))), 21.0, 1e-12);
+    // A few ulps: SLERP's weights are sin(·)/sin Ω, and sin 169.5° is 0.18.
+    for (double t : {0.0, 0.1, 0.25, 0.5, 0.75, 1.0}) {
+        const Quat longWay = gimbal::quatAbout(gimbal::Axis::Z, degToRad(170 - 339 * t));
+        const Quat shortWay = gimbal::quatAbout(gimbal::Axis::Z, degToRad(170 + 21 * t));
+        EXPECT_TRUE(gimbal_test::quatsNear(gimbal::slerp(q0, q1, t, gimbal::Arc::AsGiven), longWay, 1e-14))
+            << "t = " << t;
+        EXPECT_TRUE(gimbal_test::quatsNear(gimbal::slerp(q0, q1, t), shortWay, 1e-15)) << "t = " << t;
+        EXPECT_TRUE(gimbal_test::quatsNear(gimbal::slerp(q0, q1, t, gimbal::Arc::Shorter), shortWay, 1e-15));
+    }
+    // NLERP along either arc meets SLERP at the middle.
+    EXPECT_TRUE(gimbal_test::quatsNear(gimbal::nlerp(q0, q1, 0.5, gimbal::Arc::AsGiven),
+                                       gimbal::quatAbout(gimbal::Axis::Z, degToRad(0.5)), 1e-15));
+    EXPECT_TRUE(
+        gimbal_test::quatsNear(gimbal::nlerp(q0, q1, 0.5), gimbal::quatAbout(gimbal::Axis::Z, degToRad(180.5)), 1e-15));
+}
+
+// As given, the path ends at q1 itself, at constant speed, and turns
+// 2π minus the rotation angle when the dot is negative; with a non-negative
+// dot it is the shorter arc, bit for bit. The long way's weights grow as
+// 1/sin Ω for a 4D angle Ω near π, so its round-off is a few ulps, not one.
+TEST(SlerpAsGiven, EndsAtQ1AtConstantSpeedEitherWay) {
+    constexpr int kSteps = 32;
+    int longArcs = 0;
+    for (const auto& [q0, q1] : keyframePairs()) {
+        const bool longWay = gimbal_test::dot4(q0, q1) < 0.0;
+        longArcs += longWay ? 1 : 0;
+        const double rotation = rotationDistance(q0, q1);
+        const double total = longWay ? 2.0 * kPi - rotation : rotation;
+        EXPECT_NEAR(2.0 * gimbal::arcAngle(q0, q1), total, 1e-12) << str(q0) << " → " << str(q1);
+        EXPECT_TRUE(gimbal_test::quatsNear(gimbal::slerp(q0, q1, 0.0, gimbal::Arc::AsGiven), q0, 0.0));
+        EXPECT_TRUE(gimbal_test::quatsNear(gimbal::slerp(q0, q1, 1.0, gimbal::Arc::AsGiven), q1, 1e-14));
+        EXPECT_TRUE(gimbal_test::quatsNear(gimbal::nlerp(q0, q1, 1.0, gimbal::Arc::AsGiven), q1, 4e-16));
+        double travelled = 0.0;
+        for (int i = 0; i < kSteps; ++i) {
+            const Quat a = gimbal::slerp(q0, q1, static_cast<double>(i) / kSteps, gimbal::Arc::AsGiven);
+            const Quat b = gimbal::slerp(q0, q1, static_cast<double>(i + 1) / kSteps, gimbal::Arc::AsGiven);
+            ASSERT_NEAR(gimbal_test::length4(b), 1.0, 1e-14);
+            const double step = rotationDistance(a, b);
+            ASSERT_NEAR(step, total / kSteps, 1e-12) << "step " << i << " from " << str(q0) << " to " << str(q1);
+            travelled += step;
+        }
+        EXPECT_NEAR(travelled, total, 1e-11);
+        if (!longWay) {
+            for (double t : {0.3, 0.5}) {
+                EXPECT_TRUE(gimbal_test::quatsNear(gimbal::slerp(q0, q1, t, gimbal::Arc::AsGiven),
+                                                   gimbal::slerp(q0, q1, t), 0.0));
+                EXPECT_TRUE(gimbal_test::quatsNear(gimbal::nlerp(q0, q1, t, gimbal::Arc::AsGiven),
+                                                   gimbal::nlerp(q0, q1, t), 0.0));
+            }
+        }
+    }
+    EXPECT_GT(longArcs, 10);
+}
+
+// Just outside kOppositeKeyframeChord the long way round is still a unit
+// path that turns at constant speed to within the stated 1e-10.
+TEST(SlerpAsGiven, NearlyOppositeKeyframesStayAccurate) {
+    std::mt19937_64 rng(12);
+    for (int n = 0; n < 20; ++n) {
+        const Quat q0 = gimbal_test::randomUnitQuat(rng);
+        const double apart = 4.0 * gimbal::kOppositeKeyframeChord;  // chord ‖q0 + q1‖ = 2e-6
+        const Quat q1 = -gimbal::hamilton(q0, gimbal::quatFromAxisAngle(gimbal_test::randomUnitVector(rng), apart));
+        ASSERT_GE(gimbal_test::length4(q0 + q1), gimbal::kOppositeKeyframeChord);
+        for (double t : {0.25, 0.5, 0.75}) {
+            const Quat s = gimbal::slerp(q0, q1, t, gimbal::Arc::AsGiven);
+            ASSERT_NEAR(gimbal_test::length4(s), 1.0, 1e-10) << "t = " << t;
+            ASSERT_NEAR(2.0 * gimbal::arcAngle(q0, s / gimbal_test::length4(s)), t * (2.0 * kPi - apart), 1e-9)
+                << "t = " << t;
+            ASSERT_NEAR(gimbal_test::length4(gimbal::nlerp(q0, q1, t, gimbal::Arc::AsGiven)), 1.0, 1e-15);
+        }
+    }
+}
+
 // Euler-LERP of XYZ keyframes near the lock: A = (0°, 88°, 0°) and
 // B = (170°, 88°, 170°) are only about 20° apart as rotations, but the per-angle
 // path swings the body about the near-locked axis almost a full turn, far from SLERP's.

@@ -170,7 +170,7 @@ TEST(LectureQuaternion, InverseTimesQIsOne) {
     }
 }
 
-// Rotation by q·p·q⁻¹, p = (0, v), equals R_q·v.
+// Rotation by q·p·q⁻¹, p = (0, v), equals R_q·v, and the product's w is 0.
 TEST(LectureQuaternion, SandwichEqualsMatrixRotation) {
     std::mt19937_64 rng(3);
     for (int n = 0; n < 2000; ++n) {
@@ -183,10 +183,18 @@ TEST(LectureQuaternion, SandwichEqualsMatrixRotation) {
         ASSERT_NEAR(glm::length(bySandwich), glm::length(v), 1e-14) << "rotation keeps length";
         // The sandwich does not care about the scale of q (q⁻¹ undoes it).
         ASSERT_TRUE(gimbal_test::vectorsNear(gimbal::rotateSandwich(3.0 * q, v), byMatrix, 1e-13));
+        // The whole product is a pure quaternion: w is round-off, whatever q's sign.
+        for (const Quat& scaled : {q, -q, 0.5 * q}) {
+            const Quat p = gimbal::sandwichProduct(scaled, v);
+            ASSERT_NEAR(p.w, 0.0, 1e-14) << "q = " << str(scaled) << ", v = " << str(v);
+            ASSERT_TRUE(gimbal_test::vectorsNear({p.x, p.y, p.z}, byMatrix, 1e-13)) << "q = " << str(scaled);
+        }
     }
-    // 90° about y takes x̂ to −ẑ.
+    // 90° about y takes x̂ to −ẑ; 90° about z takes x̂ to ŷ, (0, 0, 1, 0) whole.
     EXPECT_TRUE(gimbal_test::vectorsNear(
         gimbal::rotateSandwich(gimbal::quatAbout(gimbal::Axis::Y, kPi / 2.0), {1, 0, 0}), {0, 0, -1}, 1e-15));
+    const Quat p = gimbal::sandwichProduct(gimbal::quatAbout(gimbal::Axis::Z, kPi / 2.0), {1, 0, 0});
+    EXPECT_TRUE(gimbal_test::quatsNear(p, Quat(0, 0, 1, 0), 1e-15)) << str(p);
 }
 
 // The lecture's R_q, entry by entry.
