@@ -1,11 +1,13 @@
-# gimbal-convert: conversions between rotation forms, from flags or as JSON
-# lines. The logic is a library so the tests and fuzzers call it directly;
-# the executable only wires it to stdin, stdout and stderr.
+# gimbal-convert: conversions between rotation forms and operations on them
+# (compose, apply, interp), from flags or as JSON lines. The logic is a
+# library so the tests and fuzzers call it directly; the executable only
+# wires it to stdin, stdout and stderr.
 add_library(gimbal_convert_lib STATIC
   batch.cpp
   batch_scan.cpp
   command_line.cpp
   convert.cpp
+  operations.cpp
   optimise.cpp
   output.cpp)
 target_include_directories(gimbal_convert_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)

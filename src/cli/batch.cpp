@@ -12,6 +12,8 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <initializer_list>
+#include <optional>
 #include <vector>
 
 #include <unistd.h>
@@ -30,6 +32,7 @@ constexpr std::size_t kReadChunkBytes = std::size_t{64} << 10;
 constexpr std::size_t kFlushBytes = std::size_t{256} << 10;
 
 constexpr const char* kInputKinds = "euler, quat, matrix, axis_angle, rotvec";
+constexpr const char* kOperations = "compose, apply, interp";
 
 constexpr JsonLimits kBatchJsonLimits{static_cast<std::size_t>(kMaxBatchJsonDepth), kNoJsonLimit};
 
@@ -94,15 +97,36 @@ Result<std::string> readString(const Json& value, const std::string& field, cons
     return Result<std::string>::success(value.get<std::string>());
 }
 
-// An object with exactly the keys `first` and `second`; the value is always true.
-Result<bool> checkObjectKeys(const Json& value, const std::string& field, const char* first, const char* second) {
+// "\"a\", \"b\" and \"t\"".
+std::string keyList(std::initializer_list<const char*> keys) {
+    std::string list;
+    std::size_t n = 0;
+    for (const char* key : keys) {
+        if (n > 0) list += n + 1 == keys.size() ? " and " : ", ";
+        list += std::string("\"") + key + "\"";
+        ++n;
+    }
+    return list;
+}
+
+bool isOneOf(const std::string& key, std::initializer_list<const char*> keys) {
+    for (const char* candidate : keys)
+        if (key == candidate) return true;
+    return false;
+}
+
+// An object with exactly the keys `required`, and perhaps some of `optional`;
+// the value is always true.
+Result<bool> checkObjectKeys(const Json& value, const std::string& field, std::initializer_list<const char*> required,
+                             std::initializer_list<const char*> optional = {}) {
     using R = Result<bool>;
-    const std::string expected = std::string("an object with keys \"") + first + "\" and \"" + second + "\"";
+    std::string expected = "an object with keys " + keyList(required);
+    if (optional.size() > 0) expected += ", and optionally " + keyList(optional);
     if (!value.is_object()) return R::failure(field + ": expected " + expected + ", got " + describe(value));
     for (const auto& item : value.items())
-        if (item.key() != first && item.key() != second)
+        if (!isOneOf(item.key(), required) && !isOneOf(item.key(), optional))
             return R::failure(field + ": unknown key " + quoteForMessage(item.key()) + "; expected " + expected);
-    for (const char* key : {first, second})
+    for (const char* key : required)
         if (!value.contains(key)) return R::failure(field + ": missing key \"" + key + "\"; expected " + expected);
     return R::success(true);
 }
@@ -110,7 +134,7 @@ Result<bool> checkObjectKeys(const Json& value, const std::string& field, const 
 Result<RotationInput> readInput(const std::string& kind, const Json& value) {
     using R = Result<RotationInput>;
     if (kind == "euler") {
-        if (const auto keys = checkObjectKeys(value, "euler", "seq", "deg"); !keys) return R::failure(keys.error());
+        if (const auto keys = checkObjectKeys(value, "euler", {"seq", "deg"}); !keys) return R::failure(keys.error());
         auto seq = readString(value["seq"], "euler.seq", "\"XYZ\"");
         if (!seq) return R::failure(seq.error());
         const auto deg = readNumbers<3>(value["deg"], "euler.deg");
@@ -134,7 +158,7 @@ Result<RotationInput> readInput(const std::string& kind, const Json& value) {
         return R::success(matrix);
     }
     if (kind == "axis_angle") {
-        if (const auto keys = checkObjectKeys(value, "axis_angle", "axis", "deg"); !keys)
+        if (const auto keys = checkObjectKeys(value, "axis_angle", {"axis", "deg"}); !keys)
             return R::failure(keys.error());
         const auto axis = readNumbers<3>(value["axis"], "axis_angle.axis");
         if (!axis) return R::failure(axis.error());
@@ -147,8 +171,67 @@ Result<RotationInput> readInput(const std::string& kind, const Json& value) {
     return R::success(RotvecInput{rad.value()});
 }
 
-bool isInputKind(const std::string& key) {
-    return key == "euler" || key == "quat" || key == "matrix" || key == "axis_angle" || key == "rotvec";
+bool isInputKind(const std::string& key) { return isOneOf(key, {"euler", "quat", "matrix", "axis_angle", "rotvec"}); }
+
+bool isOperation(const std::string& key) { return isOneOf(key, {"compose", "apply", "interp"}); }
+
+// An operand: an object with exactly one rotation key, {"quat": [...]}.
+// Messages start with its path, "compose.a".
+Result<RotationInput> readRotation(const Json& value, const std::string& path) {
+    using R = Result<RotationInput>;
+    if (!value.is_object())
+        return R::failure(path + ": expected an object with one rotation such as {\"quat\": [1, 0, 0, 0]}, got " +
+                          describe(value));
+    std::string kind;
+    for (const auto& item : value.items()) {
+        if (!isInputKind(item.key()))
+            return R::failure(path + ": unknown key " + quoteForMessage(item.key()) + "; expected one of " +
+                              kInputKinds);
+        if (!kind.empty())
+            return R::failure(path + ": more than one rotation given (" + kind + " and " + item.key() +
+                              "); expected exactly one of " + kInputKinds);
+        kind = item.key();
+    }
+    if (kind.empty()) return R::failure(path + ": no rotation given; expected exactly one of " + kInputKinds);
+    auto input = readInput(kind, value[kind]);
+    if (!input) return R::failure(path + "." + input.error());
+    return input;
+}
+
+// toSeq is the line's "to_seq", which only compose takes.
+Result<Request> readOperation(const std::string& operation, const Json& value, std::optional<std::string> toSeq) {
+    using R = Result<Request>;
+    if (toSeq && operation != "compose")
+        return R::failure("to_seq: only a conversion and compose answer with Euler angles; " + operation + " has none");
+    if (operation == "apply") {
+        if (const auto keys = checkObjectKeys(value, "apply", {"rotation", "vector"}); !keys)
+            return R::failure(keys.error());
+        auto rotation = readRotation(value["rotation"], "apply.rotation");
+        if (!rotation) return R::failure(rotation.error());
+        const auto vector = readNumbers<3>(value["vector"], "apply.vector");
+        if (!vector) return R::failure(vector.error());
+        return R::success(ApplyRequest{rotation.take(), vector.value()});
+    }
+    const bool interp = operation == "interp";
+    const auto keys = interp ? checkObjectKeys(value, "interp", {"a", "b", "t"}, {"shortest"})
+                             : checkObjectKeys(value, "compose", {"a", "b"});
+    if (!keys) return R::failure(keys.error());
+    auto a = readRotation(value["a"], operation + ".a");
+    if (!a) return R::failure(a.error());
+    auto b = readRotation(value["b"], operation + ".b");
+    if (!b) return R::failure(b.error());
+    if (!interp) return R::success(ComposeRequest{a.take(), b.take(), std::move(toSeq)});
+    InterpRequest request{a.take(), b.take()};
+    const auto t = readNumber(value["t"], "interp.t");
+    if (!t) return R::failure(t.error());
+    request.t = t.value();
+    if (value.contains("shortest")) {
+        const Json& shortest = value["shortest"];
+        if (!shortest.is_boolean())
+            return R::failure("interp.shortest: expected true or false, got " + describe(shortest));
+        request.shortest = shortest.get<bool>();
+    }
+    return R::success(std::move(request));
 }
 
 bool isBlank(std::string_view line) { return line.find_first_not_of(" \t\r") == std::string_view::npos; }
@@ -170,19 +253,19 @@ bool writeAll(int fd, std::string& buffer, std::string& ioError) {
 
 }  // namespace
 
-Result<ConversionRequest> parseBatchRequest(std::string_view line) {
+Result<Request> parseBatchRequest(std::string_view line) {
     // nlohmann's lexer (and so the fast scanner, which agrees with it) would
     // stop at a NUL byte and ignore the rest of the line.
     if (const std::size_t nul = line.find('\0'); nul != std::string_view::npos)
-        return Result<ConversionRequest>::failure("malformed JSON at column " + std::to_string(nul + 1) +
-                                                  ": a NUL byte, which JSON text may not hold");
+        return Result<Request>::failure("malformed JSON at column " + std::to_string(nul + 1) +
+                                        ": a NUL byte, which JSON text may not hold");
     ConversionRequest request;
-    if (scanBatchRequest(line, request)) return Result<ConversionRequest>::success(std::move(request));
+    if (scanBatchRequest(line, request)) return Result<Request>::success(std::move(request));
     return parseBatchRequestJson(line);
 }
 
-Result<ConversionRequest> parseBatchRequestJson(std::string_view line) {
-    using R = Result<ConversionRequest>;
+Result<Request> parseBatchRequestJson(std::string_view line) {
+    using R = Result<Request>;
     if (isBlank(line)) return R::failure("empty line; expected one JSON object such as {\"quat\": [1, 0, 0, 0]}");
     const auto document = readJson(line, kBatchJsonLimits, batchJsonWording);
     if (!document) return R::failure(document.error());
@@ -190,29 +273,40 @@ Result<ConversionRequest> parseBatchRequestJson(std::string_view line) {
     if (!root.is_object())
         return R::failure("expected a JSON object such as {\"quat\": [1, 0, 0, 0]}, got " + describe(root));
 
-    ConversionRequest request;
+    std::optional<std::string> toSeq;
     std::string kind;
+    std::string operation;
     for (const auto& item : root.items()) {
         const std::string& key = item.key();
         if (key == "to_seq") {
-            auto toSeq = readString(item.value(), "to_seq", "\"ZYX\"");
-            if (!toSeq) return R::failure(toSeq.error());
-            request.toSeq = toSeq.take();
+            auto seq = readString(item.value(), "to_seq", "\"ZYX\"");
+            if (!seq) return R::failure(seq.error());
+            toSeq = seq.take();
         } else if (isInputKind(key)) {
             if (!kind.empty())
                 return R::failure("more than one rotation given (" + kind + " and " + key +
                                   "); expected exactly one of " + kInputKinds);
             kind = key;
+        } else if (isOperation(key)) {
+            if (!operation.empty())
+                return R::failure("more than one operation given (" + operation + " and " + key +
+                                  "); expected exactly one of " + kOperations);
+            operation = key;
         } else {
-            return R::failure("unknown key " + quoteForMessage(key) + "; expected one of " + kInputKinds +
-                              ", and optionally to_seq");
+            return R::failure("unknown key " + quoteForMessage(key) + "; expected one of " + kInputKinds + ", " +
+                              kOperations + ", and optionally to_seq");
         }
     }
-    if (kind.empty()) return R::failure(std::string("no rotation given; expected exactly one of ") + kInputKinds);
+    if (!kind.empty() && !operation.empty())
+        return R::failure("a rotation and an operation given (" + kind + " and " + operation +
+                          "); a line holds one rotation to convert or one operation");
+    if (!operation.empty()) return readOperation(operation, root[operation], std::move(toSeq));
+    if (kind.empty())
+        return R::failure(std::string("no rotation given; expected exactly one of ") + kInputKinds +
+                          ", or an operation: " + kOperations);
     auto input = readInput(kind, root[kind]);
     if (!input) return R::failure(input.error());
-    request.input = input.take();
-    return R::success(std::move(request));
+    return R::success(ConversionRequest{input.take(), std::move(toSeq)});
 }
 
 void appendLineError(std::uint64_t lineNumber, std::string_view message, std::string& out) {
@@ -228,12 +322,11 @@ bool convertBatchLine(std::string_view line, std::uint64_t lineNumber, std::stri
         appendLineError(lineNumber, request.error(), out);
         return false;
     }
-    const auto conversion = convert(request.value());
-    if (!conversion) {
-        appendLineError(lineNumber, conversion.error(), out);
+    const auto answered = appendAnswer(request.value(), AnswerForm::Json, out);
+    if (!answered) {
+        appendLineError(lineNumber, answered.error(), out);
         return false;
     }
-    appendConversionJson(conversion.value(), out);
     out += '\n';
     return true;
 }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cassert>
+#include <optional>
 #include <utility>
 
 namespace gimbal {
@@ -40,14 +41,15 @@ Result<double> parseDecimal(const std::string& text, const std::string& field) {
     return R::failure(field + ": " + quoteForMessage(text) + " is not a decimal number");
 }
 
-// The values after flag, checked for count; the caller parses them.
+// The values after flag, checked for count; the caller parses them. They end
+// early at a flag or at stopWord, an operation's "then" or "to".
 Result<std::vector<std::string>> takeValues(const std::vector<std::string>& args, std::size_t& next,
-                                            const InputFlag& flag) {
+                                            const InputFlag& flag, const char* stopWord = nullptr) {
     using R = Result<std::vector<std::string>>;
     std::vector<std::string> values;
     while (values.size() < flag.valueCount && next < args.size()) {
         const std::string& arg = args[next];
-        if (isFlagLike(arg)) break;
+        if (isFlagLike(arg) || (stopWord && arg == stopWord)) break;
         values.push_back(arg);
         ++next;
     }
@@ -72,37 +74,39 @@ Result<std::array<double, N>> parseNumbers(const std::vector<std::string>& texts
 }
 
 // The input of one input flag. Fields are named as in the batch JSON, so that
-// a message reads the same in both modes.
-Result<RotationInput> parseInput(const InputFlag& flag, const std::vector<std::string>& values) {
+// a message reads the same in both modes; in an operation, after the
+// operand's path (prefix "compose.a.").
+Result<RotationInput> parseInput(const InputFlag& flag, const std::vector<std::string>& values,
+                                 const std::string& prefix = "") {
     using R = Result<RotationInput>;
     const std::string name = flag.name;
     if (name == "--euler") {
-        const auto deg = parseNumbers<3>(values, 1, "euler.deg");
+        const auto deg = parseNumbers<3>(values, 1, prefix + "euler.deg");
         if (!deg) return R::failure(deg.error());
         return R::success(EulerInput{values[0], deg.value()});
     }
     if (name == "--quat") {
-        const auto wxyz = parseNumbers<4>(values, 0, "quat");
+        const auto wxyz = parseNumbers<4>(values, 0, prefix + "quat");
         if (!wxyz) return R::failure(wxyz.error());
         return R::success(QuatInput{wxyz.value()});
     }
     if (name == "--matrix") {
         MatrixInput matrix;
         for (std::size_t r = 0; r < 3; ++r) {
-            const auto row = parseNumbers<3>(values, 3 * r, "matrix[" + std::to_string(r) + "]");
+            const auto row = parseNumbers<3>(values, 3 * r, prefix + "matrix[" + std::to_string(r) + "]");
             if (!row) return R::failure(row.error());
             matrix.rows[r] = row.value();
         }
         return R::success(matrix);
     }
     if (name == "--axis-angle") {
-        const auto axis = parseNumbers<3>(values, 0, "axis_angle.axis");
+        const auto axis = parseNumbers<3>(values, 0, prefix + "axis_angle.axis");
         if (!axis) return R::failure(axis.error());
-        const auto deg = parseDecimal(values[3], "axis_angle.deg");
+        const auto deg = parseDecimal(values[3], prefix + "axis_angle.deg");
         if (!deg) return R::failure(deg.error());
         return R::success(AxisAngleInput{axis.value(), deg.value()});
     }
-    const auto rad = parseNumbers<3>(values, 0, "rotvec");
+    const auto rad = parseNumbers<3>(values, 0, prefix + "rotvec");
     if (!rad) return R::failure(rad.error());
     return R::success(RotvecInput{rad.value()});
 }
@@ -208,6 +212,134 @@ Result<OptimiseRequest> parseOptimise(const std::vector<std::string>& args, std:
     return R::success(request);
 }
 
+const InputFlag* findInputFlag(const std::string& arg) {
+    for (const InputFlag& candidate : kInputFlags)
+        if (arg == candidate.name) return &candidate;
+    return nullptr;
+}
+
+constexpr InputFlag kVectorFlag = {"--vector", "VX VY VZ", 3};
+
+// How an operation reads: its name, the word between its two rotations
+// (none for one rotation), its operands' paths and an example.
+struct OperationSyntax {
+    CliMode mode;
+    const char* name;
+    const char* separator;
+    const char* operands[2];
+    const char* example;
+};
+
+constexpr OperationSyntax kOperationSyntaxes[] = {
+    {CliMode::Compose,
+     "compose",
+     "then",
+     {"compose.a", "compose.b"},
+     "compose --axis-angle 0 1 0 90 then --axis-angle 1 0 0 -30"},
+    {CliMode::Apply, "apply", nullptr, {"apply.rotation", nullptr}, "apply --axis-angle 0 0 1 90 --vector 1 0 0"},
+    {CliMode::Interp,
+     "interp",
+     "to",
+     {"interp.a", "interp.b"},
+     "interp --axis-angle 0 0 1 170 to --axis-angle 0 0 1 -169 --t 0.5"},
+};
+
+// The arguments after an operation's name (see command_line.h).
+Result<CommandLine> parseOperation(const std::vector<std::string>& args, const OperationSyntax& syntax) {
+    using R = Result<CommandLine>;
+    const std::string name = syntax.name;
+    const std::string example = "; for example " + std::string(syntax.example);
+    CommandLine commandLine;
+    commandLine.mode = syntax.mode;
+    std::array<std::optional<RotationInput>, 2> operands;
+    std::array<const InputFlag*, 2> operandFlags{};
+    std::size_t current = 0;
+    std::vector<std::string> seen;
+    bool vectorGiven = false;
+    bool tGiven = false;
+    for (std::size_t next = 1; next < args.size();) {
+        const std::string& arg = args[next++];
+        if (const InputFlag* flag = findInputFlag(arg)) {
+            if (operandFlags[current] && !syntax.separator)
+                return R::failure(name + ": give exactly one rotation: " + operandFlags[current]->name + " and " +
+                                  flag->name + " both given");
+            if (operandFlags[current])
+                return R::failure(name + ": two rotations (" + operandFlags[current]->name + " and " + flag->name +
+                                  ") where one is expected; put " + syntax.separator + " between the two");
+            const std::string path = syntax.operands[current];
+            const auto values = takeValues(args, next, *flag, syntax.separator);
+            if (!values) return R::failure(path + ": " + values.error());
+            auto input = parseInput(*flag, values.value(), path + ".");
+            if (!input) return R::failure(input.error());
+            operands[current] = input.take();
+            operandFlags[current] = flag;
+            continue;
+        }
+        if (syntax.separator && arg == syntax.separator) {
+            if (current == 1) return R::failure(name + ": " + arg + " given twice" + example);
+            if (!operandFlags[0]) return R::failure(name + ": no rotation before " + arg + example);
+            current = 1;
+            continue;
+        }
+        if (!isFlagLike(arg)) {
+            if (arg.size() > 1 && arg[0] == '-') return R::failure(name + ": unknown flag " + quoteForMessage(arg));
+            return R::failure(name + ": unexpected argument " + quoteForMessage(arg) + example);
+        }
+        for (const std::string& earlier : seen)
+            if (earlier == arg) return R::failure(name + ": " + arg + " given twice");
+        seen.push_back(arg);
+        if (arg == "--json") {
+            commandLine.json = true;
+        } else if (arg == "--to-seq" && syntax.mode == CliMode::Compose) {
+            const auto seq = takeValue(args, next, arg, "a sequence such as ZYX");
+            if (!seq) return R::failure(seq.error());
+            commandLine.compose.toSeq = seq.value();
+        } else if (arg == "--to-seq") {
+            return R::failure("--to-seq: only a conversion and compose answer with Euler angles; " + name +
+                              " has none");
+        } else if (arg == kVectorFlag.name && syntax.mode == CliMode::Apply) {
+            const auto values = takeValues(args, next, kVectorFlag);
+            if (!values) return R::failure(values.error());
+            const auto vector = parseNumbers<3>(values.value(), 0, "apply.vector");
+            if (!vector) return R::failure(vector.error());
+            commandLine.apply.vector = vector.value();
+            vectorGiven = true;
+        } else if (arg == "--t" && syntax.mode == CliMode::Interp) {
+            const auto text = takeValue(args, next, arg, "a number from 0 (at A) to 1 (at B)");
+            if (!text) return R::failure(text.error());
+            const auto t = parseDecimal(text.value(), "interp.t");
+            if (!t) return R::failure(t.error());
+            commandLine.interp.t = t.value();
+            tGiven = true;
+        } else if (arg == "--no-shortest" && syntax.mode == CliMode::Interp) {
+            commandLine.interp.shortest = false;
+        } else {
+            return R::failure(name + ": unknown flag " + quoteForMessage(arg));
+        }
+    }
+    if (!operandFlags[0]) return R::failure(name + ": no rotation given" + example);
+    if (syntax.separator && current == 0)
+        return R::failure(name + ": expected " + syntax.separator + " and a second rotation" + example);
+    if (syntax.separator && !operandFlags[1])
+        return R::failure(name + ": no rotation after " + syntax.separator + example);
+    switch (syntax.mode) {
+        case CliMode::Compose:
+            commandLine.compose.a = *operands[0];
+            commandLine.compose.b = *operands[1];
+            break;
+        case CliMode::Apply:
+            if (!vectorGiven) return R::failure("apply: --vector VX VY VZ is missing, the vector to rotate" + example);
+            commandLine.apply.rotation = *operands[0];
+            break;
+        default:
+            if (!tGiven) return R::failure("interp: --t T is missing, from 0 (at A) to 1 (at B)" + example);
+            commandLine.interp.a = *operands[0];
+            commandLine.interp.b = *operands[1];
+            break;
+    }
+    return R::success(commandLine);
+}
+
 }  // namespace
 
 Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
@@ -219,6 +351,9 @@ Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
             return R::success(commandLine);
         }
     }
+
+    for (const OperationSyntax& syntax : kOperationSyntaxes)
+        if (!args.empty() && args[0] == syntax.name) return parseOperation(args, syntax);
 
     if (!args.empty() && args[0] == "optimise") {
         auto optimise = parseOptimise(args, 1);
@@ -233,10 +368,7 @@ Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
     bool toSeqGiven = false;
     for (std::size_t next = 0; next < args.size();) {
         const std::string& arg = args[next++];
-        const InputFlag* flag = nullptr;
-        for (const InputFlag& candidate : kInputFlags)
-            if (arg == candidate.name) flag = &candidate;
-        if (flag) {
+        if (const InputFlag* flag = findInputFlag(arg)) {
             if (inputFlag)
                 return R::failure(std::string("give exactly one rotation: ") + inputFlag->name + " and " + flag->name +
                                   " both given");
@@ -278,11 +410,15 @@ Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
 const char* helpText() {
     return R"(gimbal-convert: convert one 3D rotation into every form the lecture uses:
 quaternion, rotation matrix, axis-angle, rotation vector and Euler angles,
-with the gimbal-lock flag.
+with the gimbal-lock flag; compose two rotations in both orders, apply one to
+a vector, interpolate between two.
 
 Usage:
   gimbal-convert ROTATION [--to-seq SEQ] [--json]
   gimbal-convert --batch  < lines.jsonl > answers.jsonl
+  gimbal-convert compose ROTATION then ROTATION [--to-seq SEQ] [--json]
+  gimbal-convert apply ROTATION --vector VX VY VZ [--json]
+  gimbal-convert interp ROTATION to ROTATION --t T [--no-shortest] [--json]
   gimbal-convert optimise (--preset NAME | [--seq SEQ] --from-deg A1 A2 A3 --to-quat W X Y Z)
                           [--method gd|gn] [--max-iter N] [--tol RAD] [--trace]
   gimbal-convert --help
@@ -324,6 +460,32 @@ Examples (from the lecture):
   gimbal-convert --euler xyz 10 20 30 --to-seq XYZ --json
       extrinsic xyz (10°, 20°, 30°) written as intrinsic XYZ, as one JSON object.
 
+Operations (the first ROTATION is A, the second B; each is any of the forms above):
+  compose A then B          both orders of the product: "A then B" = qB·qA (the
+                            lecture's "q0 then q1" is q1·q0) and "B then A" =
+                            qA·qB, each in every form, Euler angles in --to-seq
+                            (default: the sequence of the first --euler, else
+                            XYZ), and the angle between the two, 0 only when A
+                            and B commute.
+  apply R --vector VX VY VZ v rotated by R as R·v, and the whole quaternion
+                            sandwich q·(0, v)·q⁻¹ (its w is 0): the two agree.
+  interp A to B --t T       at T in [0, 1]: LERP (1 − T)·qA + T·qB, not
+                            normalised, with its norm; NLERP; SLERP. If
+                            dot(qA, qB) < 0, qB is negated first, which takes
+                            the shorter arc, and the output says so.
+                            --no-shortest keeps qB's sign: then the path may go
+                            the long way round (339° for keyframes 21° apart).
+                            A --quat keeps the sign it is given; the other forms
+                            are canonical (w >= 0). Both arcs' angles are shown.
+  Examples:
+    gimbal-convert compose --axis-angle 0 1 0 90 then --axis-angle 1 0 0 -30
+        the lecture's sword: A then B = q1·q0 = (0.683013, -0.183013, 0.683013, -0.183013)
+    gimbal-convert apply --axis-angle 0 1 0 90 --vector 1 0 0
+        90° about y takes x to -z.
+    gimbal-convert interp --axis-angle 0 0 1 170 to --axis-angle 0 0 1 -169 --t 0.5 --no-shortest
+        21° apart, the long way: 339°.
+  Messages name the operand as --batch does: compose.a.quat, interp.t.
+
 Batch mode (--batch):
   Reads stdin, one JSON object per line; writes one JSON object per line, in
   the same order. Each line holds exactly one of
@@ -335,7 +497,13 @@ Batch mode (--batch):
   and optionally "to_seq": "ZYX". The answer has the keys
     "quat", "matrix", "axis_angle" {"axis", "deg"}, "rotvec",
     "euler" {"seq", "deg", "gimbal_lock"}
-  with numbers at full precision. A bad line (malformed JSON, unknown or
+  with numbers at full precision. A line may instead hold one operation, its
+  rotations written as {"quat": [...]} and so on:
+    "compose": {"a": {...}, "b": {...}}       (and optionally "to_seq")
+    "apply": {"rotation": {...}, "vector": [x, y, z]}
+    "interp": {"a": {...}, "b": {...}, "t": t, "shortest": true}  (shortest optional)
+  answered with the keys of the JSON form of the same command line
+  (gimbal-convert compose ... --json). A bad line (malformed JSON, unknown or
   duplicate key, wrong count or type, not a rotation, an empty line, a line
   over 1 MiB) is answered by {"error": "line N: ..."} and the rest goes on.
   Example:

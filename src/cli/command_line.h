@@ -4,17 +4,24 @@
 //                   | --axis-angle AX AY AZ DEG | --rotvec RX RY RZ)
 //                  [--to-seq SEQ] [--json]
 //   gimbal-convert --batch
+//   gimbal-convert compose ROTATION then ROTATION [--to-seq SEQ] [--json]
+//   gimbal-convert apply ROTATION --vector VX VY VZ [--json]
+//   gimbal-convert interp ROTATION to ROTATION --t T [--no-shortest] [--json]
 //   gimbal-convert optimise (--preset NAME | [--seq SEQ] --from-deg A1 A2 A3 --to-quat W X Y Z)
 //                           [--method gd|gn] [--max-iter N] [--tol RAD] [--trace]
 //   gimbal-convert --help
 //
+// ROTATION is one input flag (--euler, --quat, ...); in an operation its values
+// are named by the operand's path, as --batch names them ("compose.a.quat[1]").
 // Parsing only reads the command line: a flag that is unknown, a value that is
 // missing or is not a decimal number (so "nan", "inf", 0x1p3 and 1e999 are
 // refused here) is a usage error, exit status kExitUsage. Whether the numbers
-// make a rotation is convert()'s business (exit status kExitBadInput).
+// make a rotation is convert()'s business, or the operation's (exit status
+// kExitBadInput).
 #pragma once
 
 #include "cli/convert.h"
+#include "cli/operations.h"
 #include "cli/optimise.h"
 
 #include <string>
@@ -26,12 +33,15 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;  // not a rotation; in --batch, any bad line
 inline constexpr int kExitUsage = 2;  // the command line cannot be read
 
-enum class CliMode { Convert, Batch, Optimise, Help };
+enum class CliMode { Convert, Batch, Compose, Apply, Interp, Optimise, Help };
 
 struct CommandLine {
     CliMode mode = CliMode::Convert;
     ConversionRequest request;
     bool json = false;  // one JSON object, as --batch writes, instead of text
+    ComposeRequest compose;  // for CliMode::Compose
+    ApplyRequest apply;  // for CliMode::Apply
+    InterpRequest interp;  // for CliMode::Interp
     OptimiseRequest optimise;  // for CliMode::Optimise
 };
 

@@ -153,27 +153,38 @@ Result<EulerSeq> parseEulerSeq(std::string_view text, std::string_view field) {
         "(intrinsic, e.g. \"XYZ\") or all lowercase (extrinsic, e.g. \"zxz\")");
 }
 
-Result<Conversion> convert(const ConversionRequest& request) {
-    const Result<Quat> q = std::visit([](const auto& input) { return quatOf(input); }, request.input);
-    if (!q) return Result<Conversion>::failure(q.error());
+Result<Quat> unitQuatOf(const RotationInput& input) {
+    const Result<Quat> q = std::visit([](const auto& form) { return quatOf(form); }, input);
+    if (!q || std::holds_alternative<QuatInput>(input)) return q;
+    return Result<Quat>::success(canonical(q.value()));
+}
 
-    EulerSeq seq;  // intrinsic XYZ unless told otherwise
-    if (request.toSeq) {
-        const auto parsed = parseEulerSeq(*request.toSeq, "to_seq");
-        if (!parsed) return Result<Conversion>::failure(parsed.error());
-        seq = parsed.value();
-    } else if (const auto* euler = std::get_if<EulerInput>(&request.input)) {
-        seq = *EulerSeq::parse(euler->seq);  // checked by quatOf above
-    }
+Result<EulerSeq> outputSeq(const std::optional<std::string>& toSeq,
+                           std::initializer_list<const RotationInput*> inputs) {
+    if (toSeq) return parseEulerSeq(*toSeq, "to_seq");
+    for (const RotationInput* input : inputs)
+        if (const auto* euler = std::get_if<EulerInput>(input))
+            if (auto seq = EulerSeq::parse(euler->seq)) return Result<EulerSeq>::success(*seq);
+    return Result<EulerSeq>::success(EulerSeq{});  // intrinsic XYZ
+}
 
+Conversion conversionOf(const Quat& unitQ, const EulerSeq& seq) {
     Conversion result;
-    result.quat = canonical(q.value());
+    result.quat = canonical(unitQ);
     result.matrix = quatToMatrix(result.quat);
     result.axisAngle = toAxisAngle(result.quat);
     result.rotationVectorRad = toRotationVector(result.quat);
     result.seq = seq;
     result.euler = quatToEuler(seq, result.quat);
-    return Result<Conversion>::success(result);
+    return result;
+}
+
+Result<Conversion> convert(const ConversionRequest& request) {
+    const Result<Quat> q = unitQuatOf(request.input);
+    if (!q) return Result<Conversion>::failure(q.error());
+    const Result<EulerSeq> seq = outputSeq(request.toSeq, {&request.input});
+    if (!seq) return Result<Conversion>::failure(seq.error());
+    return Result<Conversion>::success(conversionOf(q.value(), seq.value()));
 }
 
 }  // namespace gimbal

@@ -19,6 +19,7 @@
 #include "core/result.h"
 
 #include <array>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -97,8 +98,20 @@ std::string cutForMessage(std::string_view text, std::size_t maxBytes);
 // control bytes shown as '?'.
 std::string quoteForMessage(std::string_view text);
 
-// Checks the request (finite numbers, angle range, known sequences, unit
-// quaternion, proper rotation matrix, non-zero axis) and converts it.
+// The unit quaternion of one input, checked (finite numbers, angle range,
+// known sequence, unit quaternion, proper rotation matrix, non-zero axis):
+// a quat input keeps the sign it was given, every other form is canonical.
+Result<Quat> unitQuatOf(const RotationInput& input);
+
+// The Euler sequence of an answer: toSeq (an error naming "to_seq" if it is
+// not a sequence), else that of the first of inputs given as Euler angles,
+// else intrinsic XYZ.
+Result<EulerSeq> outputSeq(const std::optional<std::string>& toSeq, std::initializer_list<const RotationInput*> inputs);
+
+// A unit quaternion in every representation, Euler angles in seq.
+Conversion conversionOf(const Quat& unitQ, const EulerSeq& seq);
+
+// Checks the request (unitQuatOf, outputSeq) and converts it.
 Result<Conversion> convert(const ConversionRequest& request);
 
 }  // namespace gimbal

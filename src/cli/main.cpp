@@ -1,5 +1,6 @@
-// main.cpp — gimbal-convert: one rotation from flags, --batch JSON lines, or
-// the optimiser lab (optimise).
+// main.cpp — gimbal-convert: one rotation from flags, an operation on
+// rotations (compose, apply, interp), --batch JSON lines, or the optimiser lab
+// (optimise).
 // The work is in gimbal_convert_lib; this file only wires it to the streams.
 // Every message is one bounded line (io/messages.h), and output that does not
 // reach standard output (a full disk, a closed descriptor) is an error.
@@ -46,17 +47,21 @@ int run(const std::vector<std::string>& args) {
             gimbal::writeStandardOutput(json.value());
             return finish(gimbal::kExitOk);
         }
-        case gimbal::CliMode::Convert: break;
+        case gimbal::CliMode::Convert:
+        case gimbal::CliMode::Compose:
+        case gimbal::CliMode::Apply:
+        case gimbal::CliMode::Interp: break;
     }
-    const auto conversion = gimbal::convert(commandLine.value().request);
-    if (!conversion) return printError(gimbal::kExitBadInput, conversion.error());
+    const gimbal::CommandLine& c = commandLine.value();
+    const gimbal::Request request = c.mode == gimbal::CliMode::Compose  ? gimbal::Request(c.compose)
+                                    : c.mode == gimbal::CliMode::Apply  ? gimbal::Request(c.apply)
+                                    : c.mode == gimbal::CliMode::Interp ? gimbal::Request(c.interp)
+                                                                        : gimbal::Request(c.request);
     std::string out;
-    if (commandLine.value().json) {
-        gimbal::appendConversionJson(conversion.value(), out);
-        out += '\n';
-    } else {
-        out = gimbal::formatConversionText(conversion.value());
-    }
+    const auto answered =
+        gimbal::appendAnswer(request, c.json ? gimbal::AnswerForm::Json : gimbal::AnswerForm::Text, out);
+    if (!answered) return printError(gimbal::kExitBadInput, answered.error());
+    if (c.json) out += '\n';
     gimbal::writeStandardOutput(out);
     return finish(gimbal::kExitOk);
 }

@@ -45,6 +45,24 @@ public:
         numbers(components, 3);
     }
 
+    void numbers(const Quat& q) {
+        const double wxyz[4] = {q.w, q.x, q.y, q.z};
+        numbers(wxyz, 4);
+    }
+
+    void rows(const glm::dmat3& m) {
+        text("[");
+        for (int r = 0; r < 3; ++r) {
+            if (r > 0) text(",");
+            // GLM indexes [column][row].
+            const double row[3] = {m[0][r], m[1][r], m[2][r]};
+            numbers(row, 3);
+        }
+        text("]");
+    }
+
+    void boolean(bool value) { text(value ? "true" : "false"); }
+
     void appendTo(std::string& out) const { out.append(buffer_, static_cast<std::size_t>(cursor_ - buffer_)); }
 
 private:
@@ -66,6 +84,35 @@ std::string formatTuple(const glm::dvec3& values, const char* unit) {
            ")";
 }
 
+std::string formatQuat(const Quat& q) {
+    return "(" + formatText(q.w) + ", " + formatText(q.x) + ", " + formatText(q.y) + ", " + formatText(q.z) + ")";
+}
+
+std::string formatDeg(double angleRad) { return formatText(radToDeg(angleRad)) + "°"; }
+
+// The first kLabelColumns columns of a text line: the label, then spaces.
+constexpr std::size_t kLabelColumns = 25;
+
+std::string label(std::string_view name) {
+    std::size_t columns = 0;  // UTF-8 letters, not bytes: "R·v" is three
+    for (const char byte : name)
+        if ((static_cast<unsigned char>(byte) & 0xC0) != 0x80) ++columns;
+    return std::string(name) + std::string(columns < kLabelColumns ? kLabelColumns - columns : 1, ' ');
+}
+
+// Three lines, the first after the label, the others under it.
+void appendMatrixText(std::string_view name, const glm::dmat3& m, std::string& text) {
+    for (int r = 0; r < 3; ++r) {
+        text += label(r == 0 ? name : "") + "[";
+        for (int c = 0; c < 3; ++c) {
+            char cell[40];
+            std::snprintf(cell, sizeof cell, " %10s", formatText(m[c][r]).c_str());
+            text += cell;
+        }
+        text += " ]\n";
+    }
+}
+
 // "R = Rx(a1)·Ry(a2)·Rz(a3)" for intrinsic XYZ, "R = Rz(a3)·Ry(a2)·Rx(a1)"
 // for extrinsic xyz: the product the angles stand for.
 std::string productFormula(const EulerSeq& seq) {
@@ -83,19 +130,12 @@ std::string productFormula(const EulerSeq& seq) {
 }  // namespace
 
 void appendConversionJson(const Conversion& conversion, std::string& out) {
-    const Quat& q = conversion.quat;
-    const double wxyz[4] = {q.w, q.x, q.y, q.z};
     JsonLineWriter json;
     json.text("{\"quat\":");
-    json.numbers(wxyz, 4);
-    json.text(",\"matrix\":[");
-    for (int r = 0; r < 3; ++r) {
-        if (r > 0) json.text(",");
-        // GLM indexes [column][row].
-        const double row[3] = {conversion.matrix[0][r], conversion.matrix[1][r], conversion.matrix[2][r]};
-        json.numbers(row, 3);
-    }
-    json.text("],\"axis_angle\":{\"axis\":");
+    json.numbers(conversion.quat);
+    json.text(",\"matrix\":");
+    json.rows(conversion.matrix);
+    json.text(",\"axis_angle\":{\"axis\":");
     json.numbers(conversion.axisAngle.axis);
     json.text(",\"deg\":");
     json.number(radToDeg(conversion.axisAngle.angleRad));
@@ -118,22 +158,11 @@ void appendErrorJson(std::string_view message, std::string& out) {
 }
 
 std::string formatConversionText(const Conversion& conversion) {
-    const Quat& q = conversion.quat;
-    const glm::dmat3& m = conversion.matrix;
     const glm::dvec3 eulerDeg(radToDeg(conversion.euler.anglesRad.x), radToDeg(conversion.euler.anglesRad.y),
                               radToDeg(conversion.euler.anglesRad.z));
     std::string text;
-    text += "quaternion (w, x, y, z)  (" + formatText(q.w) + ", " + formatText(q.x) + ", " + formatText(q.y) + ", " +
-            formatText(q.z) + ")\n";
-    for (int r = 0; r < 3; ++r) {
-        text += r == 0 ? "matrix (rows)            [" : "                         [";
-        for (int c = 0; c < 3; ++c) {
-            char cell[40];
-            std::snprintf(cell, sizeof cell, " %10s", formatText(m[c][r]).c_str());
-            text += cell;
-        }
-        text += " ]\n";
-    }
+    text += "quaternion (w, x, y, z)  " + formatQuat(conversion.quat) + "\n";
+    appendMatrixText("matrix (rows)", conversion.matrix, text);
     text += "axis-angle               axis " + formatTuple(conversion.axisAngle.axis, "") + ", angle " +
             formatText(radToDeg(conversion.axisAngle.angleRad)) + "°\n";
     text += "rotation vector (rad)    " + formatTuple(conversion.rotationVectorRad, "") + "\n";
@@ -147,6 +176,173 @@ std::string formatConversionText(const Conversion& conversion) {
         text += "gimbal lock              no\n";
     }
     return text;
+}
+
+void appendCompositionJson(const Composition& composition, std::string& out) {
+    JsonLineWriter head;
+    head.text("{\"a\":{\"quat\":");
+    head.numbers(composition.a);
+    head.text("},\"b\":{\"quat\":");
+    head.numbers(composition.b);
+    head.text("},\"a_then_b\":");
+    head.appendTo(out);
+    appendConversionJson(composition.aThenB, out);
+    out += ",\"b_then_a\":";
+    appendConversionJson(composition.bThenA, out);
+    JsonLineWriter tail;
+    tail.text(",\"angle_between_deg\":");
+    tail.number(radToDeg(composition.angleBetweenRad));
+    tail.text("}");
+    tail.appendTo(out);
+}
+
+void appendApplicationJson(const Application& application, std::string& out) {
+    JsonLineWriter json;
+    json.text("{\"quat\":");
+    json.numbers(application.quat);
+    json.text(",\"matrix\":");
+    json.rows(application.matrix);
+    json.text(",\"vector\":");
+    json.numbers(application.vector);
+    json.text(",\"matrix_times_vector\":");
+    json.numbers(application.byMatrix);
+    json.text(",\"sandwich\":");
+    json.numbers(application.sandwich);
+    json.text(",\"largest_difference\":");
+    json.number(application.largestDifference);
+    json.text("}");
+    json.appendTo(out);
+}
+
+void appendInterpolationJson(const Interpolation& interpolation, std::string& out) {
+    const Interpolation& i = interpolation;
+    JsonLineWriter json;
+    json.text("{\"a\":{\"quat\":");
+    json.numbers(i.a);
+    json.text("},\"b\":{\"quat\":");
+    json.numbers(i.b);
+    json.text("},\"t\":");
+    json.number(i.t);
+    json.text(",\"dot\":");
+    json.number(i.dot);
+    json.text(",\"shortest\":");
+    json.boolean(i.shortest);
+    json.text(",\"negated\":");
+    json.boolean(i.negated);
+    json.text(",\"target\":");
+    json.numbers(i.target);
+    json.text(",\"arc_deg\":{\"shorter\":");
+    json.number(radToDeg(i.shorterArcRad));
+    json.text(",\"longer\":");
+    json.number(radToDeg(i.longerArcRad));
+    json.text(",\"path\":");
+    json.number(radToDeg(i.pathArcRad));
+    json.text("},\"lerp\":{\"quat\":");
+    json.numbers(i.lerp);
+    json.text(",\"norm\":");
+    json.number(i.lerpNorm);
+    json.text("},\"nlerp\":{\"quat\":");
+    json.numbers(i.nlerp.quat);
+    json.text(",\"turned_deg\":");
+    json.number(radToDeg(i.nlerp.turnedRad));
+    json.text("},\"slerp\":{\"quat\":");
+    json.numbers(i.slerp.quat);
+    json.text(",\"turned_deg\":");
+    json.number(radToDeg(i.slerp.turnedRad));
+    json.text("}}");
+    json.appendTo(out);
+}
+
+std::string formatCompositionText(const Composition& composition) {
+    std::string text;
+    text += label("A (before then)") + "quaternion " + formatQuat(composition.a) + "\n";
+    text += label("B (after then)") + "quaternion " + formatQuat(composition.b) + "\n";
+    text += "\nA then B = qB·qA\n" + formatConversionText(composition.aThenB);
+    text += "\nB then A = qA·qB\n" + formatConversionText(composition.bThenA);
+    text += "\n" + label("the two orders") + formatDeg(composition.angleBetweenRad) + " apart: ";
+    // Zero as printed: the products are equal up to round-off.
+    text += composition.angleBetweenRad < kTextZeroBelow ? "the same rotation; these two commute\n"
+                                                         : "the order matters, rotations do not commute\n";
+    return text;
+}
+
+std::string formatApplicationText(const Application& application) {
+    const Quat& p = application.sandwich;
+    std::string text;
+    text += label("rotation") + "quaternion " + formatQuat(application.quat) + "\n";
+    appendMatrixText("R (rows)", application.matrix, text);
+    text += label("v") + formatTuple(application.vector, "") + "\n";
+    text += label("R·v") + formatTuple(application.byMatrix, "") + "\n";
+    text += label("q·(0, v)·q⁻¹") + formatQuat(p) + "   w = 0, (x, y, z) = v rotated\n";
+    char difference[32];
+    std::snprintf(difference, sizeof difference, "%.2g", application.largestDifference);
+    text += label("they agree") +
+            (application.largestDifference == 0.0
+                 ? std::string("exactly")
+                 : "within " + std::string(difference) + " (round-off), component by component") +
+            "\n";
+    return text;
+}
+
+std::string formatInterpolationText(const Interpolation& interpolation) {
+    const Interpolation& i = interpolation;
+    std::string text;
+    text += label("A") + "quaternion " + formatQuat(i.a) + "\n";
+    text += label("B") + "quaternion " + formatQuat(i.b) + "\n";
+    text += label("dot(qA, qB)") + formatText(i.dot);
+    if (i.negated) {
+        text += " < 0: qB is negated to take the shorter arc (−qB is the same rotation)\n";
+    } else if (i.dot < 0.0) {
+        text += " < 0: qB is kept as given (--no-shortest), so the path takes the longer arc\n";
+    } else {
+        text += " ≥ 0: qB is already at the end of the shorter arc; nothing is negated";
+        text += i.shortest ? "\n" : " (--no-shortest changes nothing)\n";
+    }
+    text += label("arcs from A to B") + "shorter " + formatDeg(i.shorterArcRad) + ", longer " +
+            formatDeg(i.longerArcRad) + ": this path turns " + formatDeg(i.pathArcRad) + "\n";
+    text += label("t") + formatText(i.t) + "\n";
+    const char* target = i.negated ? "(−qB)" : "qB";
+    text += label("LERP") + formatQuat(i.lerp) + "   norm " + formatText(i.lerpNorm) + ": (1 − t)·qA + t·" + target +
+            ", not normalised\n";
+    text += label("NLERP") + formatQuat(i.nlerp.quat) + "   turned " + formatDeg(i.nlerp.turnedRad) + " of " +
+            formatDeg(i.pathArcRad) + "\n";
+    text += label("SLERP") + formatQuat(i.slerp.quat) + "   turned " + formatDeg(i.slerp.turnedRad) + " of " +
+            formatDeg(i.pathArcRad) + "\n";
+    return text;
+}
+
+namespace {
+
+Result<Conversion> compute(const ConversionRequest& request) { return convert(request); }
+Result<Composition> compute(const ComposeRequest& request) { return composeRotations(request); }
+Result<Application> compute(const ApplyRequest& request) { return applyRotation(request); }
+Result<Interpolation> compute(const InterpRequest& request) { return interpolateRotations(request); }
+
+void appendJson(const Conversion& answer, std::string& out) { appendConversionJson(answer, out); }
+void appendJson(const Composition& answer, std::string& out) { appendCompositionJson(answer, out); }
+void appendJson(const Application& answer, std::string& out) { appendApplicationJson(answer, out); }
+void appendJson(const Interpolation& answer, std::string& out) { appendInterpolationJson(answer, out); }
+
+std::string textOf(const Conversion& answer) { return formatConversionText(answer); }
+std::string textOf(const Composition& answer) { return formatCompositionText(answer); }
+std::string textOf(const Application& answer) { return formatApplicationText(answer); }
+std::string textOf(const Interpolation& answer) { return formatInterpolationText(answer); }
+
+}  // namespace
+
+Result<bool> appendAnswer(const Request& request, AnswerForm form, std::string& out) {
+    return std::visit(
+        [form, &out](const auto& asked) {
+            const auto answer = compute(asked);
+            if (!answer) return Result<bool>::failure(answer.error());
+            if (form == AnswerForm::Json) {
+                appendJson(answer.value(), out);
+            } else {
+                out += textOf(answer.value());
+            }
+            return Result<bool>::success(true);
+        },
+        request);
 }
 
 }  // namespace gimbal

@@ -1,13 +1,14 @@
 # Tests of gimbal-convert: the library (conversions against DESIGN.md's
 # reference table, every bad input and the field its message names, the fast
-# batch scanner against the full parser), the optimise subcommand, and the built
-# binary end to end.
+# batch scanner against the full parser), the operations compose, apply and
+# interp, the optimise subcommand, and the built binary end to end.
 add_executable(gimbal_convert_tests
   test_batch.cpp
   test_batch_scan.cpp
   test_command_line.cpp
   test_convert.cpp
   test_gimbal_convert_binary.cpp
+  test_operations.cpp
   test_optimise.cpp)
 target_link_libraries(gimbal_convert_tests PRIVATE gimbal_convert_lib GTest::gtest_main)
 # The end-to-end tests run the binary by its build path, never by the

@@ -151,7 +151,7 @@ TEST(BatchParse, OverflowingNumbersNameTheirField) {
 TEST(BatchParse, UnderflowingNumbersAreZero) {
     const auto request = parseBatchRequest("{\"rotvec\": [1e-400, 0, 0]}");
     ASSERT_TRUE(request.ok()) << request.error();
-    EXPECT_EQ(std::get<RotvecInput>(request.value().input).rad[0], 0.0);
+    EXPECT_EQ(std::get<RotvecInput>(std::get<ConversionRequest>(request.value()).input).rad[0], 0.0);
 }
 
 TEST(BatchParse, NestingIsBounded) {

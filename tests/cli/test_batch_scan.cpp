@@ -49,8 +49,11 @@ bool checkAgainstFullParser(const std::string& line) {
     const auto full = parseBatchRequestJson(line);
     EXPECT_TRUE(full.ok()) << "the scanner accepted a line the full parser refuses: " << line << "\n  " << full.error();
     if (!full.ok()) return true;
-    EXPECT_TRUE(sameInput(scanned.input, full.value().input)) << "different input for " << line;
-    EXPECT_EQ(scanned.toSeq, full.value().toSeq) << line;
+    const auto* conversion = std::get_if<ConversionRequest>(&full.value());
+    EXPECT_TRUE(conversion) << "the full parser read an operation: " << line;
+    if (!conversion) return true;
+    EXPECT_TRUE(sameInput(scanned.input, conversion->input)) << "different input for " << line;
+    EXPECT_EQ(scanned.toSeq, conversion->toSeq) << line;
     return true;
 }
 

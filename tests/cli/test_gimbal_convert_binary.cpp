@@ -1,6 +1,7 @@
 // test_gimbal_convert_binary.cpp — the built gimbal-convert, end to end: exit
-// statuses, stdout and stderr in both modes, the 1 MiB line limit on a 5 MB
-// line, and answers arriving while the input is still open.
+// statuses, stdout and stderr in both modes and for the operations (compose,
+// apply, interp), the 1 MiB line limit on a 5 MB line, and answers arriving
+// while the input is still open.
 // The binary's path comes from the build (GIMBAL_CONVERT_PATH), never from the
 // working directory.
 #include <gtest/gtest.h>
@@ -99,6 +100,13 @@ std::vector<std::string> lines(const std::string& text) {
     return result;
 }
 
+// --batch on the lines, each given its newline.
+ToolRun runBatch(const std::vector<std::string>& input) {
+    std::string text;
+    for (const std::string& line : input) text += line + "\n";
+    return runTool({"--batch"}, text);
+}
+
 void expectOneErrorLine(const ToolRun& run, const std::string& part) {
     EXPECT_TRUE(run.out.empty()) << run.out;
     ASSERT_EQ(lines(run.err).size(), 1u) << run.err;
@@ -172,9 +180,7 @@ TEST(GimbalConvertBinary, BatchInterleavesAnswersAndErrorsInOrder) {
         R"({"rotvec": [0, 0, 1e999]})",
         R"({"rotvec": [0, 0, 1]})",
     };
-    std::string text;
-    for (const std::string& line : input) text += line + "\n";
-    const ToolRun run = runTool({"--batch"}, text);
+    const ToolRun run = runBatch(input);
     EXPECT_EQ(run.exitStatus, 1);
     EXPECT_TRUE(run.err.empty()) << run.err;
     const auto output = lines(run.out);
@@ -199,6 +205,87 @@ TEST(GimbalConvertBinary, BatchOfGoodLinesExitsZero) {
     const ToolRun run = runTool({"--batch"}, "{\"quat\": [1, 0, 0, 0]}\n{\"rotvec\": [0, 1, 0]}\n");
     EXPECT_EQ(run.exitStatus, 0);
     EXPECT_EQ(lines(run.out).size(), 2u);
+}
+
+TEST(GimbalConvertBinary, ComposeTheLecturesSwordAsTextAndJson) {
+    const std::vector<std::string> args = {"compose", "--axis-angle", "0", "1", "0", "90",
+                                           "then",    "--axis-angle", "1", "0", "0", "-30"};
+    ToolRun run = runTool(args);
+    EXPECT_EQ(run.exitStatus, 0) << run.err;
+    EXPECT_TRUE(run.err.empty());
+    EXPECT_NE(run.out.find("A then B = qB·qA\nquaternion (w, x, y, z)  (0.683013, -0.183013, 0.683013, -0.183013)"),
+              std::string::npos)
+        << run.out;
+    EXPECT_NE(run.out.find("42.1812° apart: the order matters"), std::string::npos) << run.out;
+    std::vector<std::string> json = args;
+    json.push_back("--json");
+    run = runTool(json);
+    EXPECT_EQ(run.exitStatus, 0) << run.err;
+    ASSERT_EQ(lines(run.out).size(), 1u);
+    const Json answer = Json::parse(run.out);
+    EXPECT_NEAR(answer["a_then_b"]["quat"][3].get<double>(), -0.183013, 1e-6);
+    EXPECT_NEAR(answer["b_then_a"]["quat"][3].get<double>(), 0.183013, 1e-6);
+}
+
+TEST(GimbalConvertBinary, ApplyAndInterpPrintWhatTheyCompute) {
+    ToolRun run = runTool({"apply", "--axis-angle", "0", "1", "0", "90", "--vector", "1", "0", "0"});
+    EXPECT_EQ(run.exitStatus, 0) << run.err;
+    EXPECT_NE(run.out.find("R·v                      (0, 0, -1)\n"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("q·(0, v)·q⁻¹             (0, 0, 0, -1)"), std::string::npos) << run.out;
+    const std::vector<std::string> keyframes = {
+        "interp", "--axis-angle", "0", "0", "1", "170", "to", "--axis-angle", "0", "0", "1", "-169", "--t", "0.5"};
+    run = runTool(keyframes);
+    EXPECT_EQ(run.exitStatus, 0) << run.err;
+    EXPECT_NE(run.out.find("qB is negated to take the shorter arc"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("this path turns 21°"), std::string::npos) << run.out;
+    std::vector<std::string> longWay = keyframes;
+    longWay.push_back("--no-shortest");
+    run = runTool(longWay);
+    EXPECT_EQ(run.exitStatus, 0) << run.err;
+    EXPECT_NE(run.out.find("this path turns 339°"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("turned 169.5° of 339°"), std::string::npos) << run.out;
+}
+
+TEST(GimbalConvertBinary, OperationErrorsAreOneLineAndExitOneOrTwo) {
+    ToolRun run = runTool({"compose", "--quat", "1", "0", "0", "0"});
+    EXPECT_EQ(run.exitStatus, 2);
+    expectOneErrorLine(run, "compose: expected then and a second rotation");
+    run = runTool({"apply", "--quat", "1", "0", "0", "0", "--vector", "1", "nan", "0"});
+    EXPECT_EQ(run.exitStatus, 2);
+    expectOneErrorLine(run, "apply.vector[1]: \"nan\" is not a decimal number");
+    run = runTool({"compose", "--quat", "1", "0", "0", "0", "then", "--quat", "0", "0", "0", "3"});
+    EXPECT_EQ(run.exitStatus, 1);
+    expectOneErrorLine(run, "compose.b.quat: norm 3 is not within 0.001 of 1");
+    run = runTool({"interp", "--quat", "1", "0", "0", "0", "to", "--quat", "1", "0", "0", "0", "--t", "2"});
+    EXPECT_EQ(run.exitStatus, 1);
+    expectOneErrorLine(run, "interp.t: 2 is outside [0, 1]");
+    run = runTool(
+        {"interp", "--quat", "1", "0", "0", "0", "to", "--quat", "-1", "0", "0", "0", "--t", "0.5", "--no-shortest"});
+    EXPECT_EQ(run.exitStatus, 1);
+    expectOneErrorLine(run, "interp.b: −qA");
+}
+
+TEST(GimbalConvertBinary, BatchAnswersOperationsLineByLine) {
+    const std::vector<std::string> input = {
+        R"({"compose": {"a": {"quat": [1, 0, 0, 0]}, "b": {"rotvec": [0, 0, 1]}}, "to_seq": "ZXZ"})",
+        R"({"apply": {"rotation": {"euler": {"seq": "XYZ", "deg": [0, 90, 0]}}, "vector": [1, 0, 0]}})",
+        R"({"interp": {"a": {"quat": [1, 0, 0, 0]}, "b": {"quat": [0, 0, 0, 1]}, "t": 0.5}})",
+        R"({"compose": {"a": {"quat": [1, 0, 0, 0]}}})",
+        R"({"apply": {"rotation": {"quat": [1, 0, 0, 0]}, "vector": [1, 0, 0]}, "to_seq": "XYZ"})",
+        R"({"quat": [1, 0, 0, 0]})",
+    };
+    const ToolRun run = runBatch(input);
+    EXPECT_EQ(run.exitStatus, 1);
+    EXPECT_TRUE(run.err.empty()) << run.err;
+    const auto output = lines(run.out);
+    ASSERT_EQ(output.size(), input.size());
+    EXPECT_EQ(Json::parse(output[0])["a_then_b"]["euler"]["seq"], "ZXZ");
+    EXPECT_NEAR(Json::parse(output[1])["matrix_times_vector"][2].get<double>(), -1.0, 1e-15);
+    EXPECT_NEAR(Json::parse(output[2])["slerp"]["quat"][3].get<double>(), std::sqrt(0.5), 1e-15);
+    EXPECT_EQ(Json::parse(output[3])["error"],
+              "line 4: compose: missing key \"b\"; expected an object with keys \"a\" and \"b\"");
+    EXPECT_EQ(Json::parse(output[4])["error"].get<std::string>().rfind("line 5: to_seq: only a conversion", 0), 0u);
+    EXPECT_EQ(Json::parse(output[5])["quat"][0].get<double>(), 1.0);
 }
 
 TEST(GimbalConvertBinary, FiveMegabyteLineIsRejectedAndTheNextConverts) {

@@ -32,7 +32,9 @@ void checkLine(std::string_view line, std::uint64_t number) {
     if (!gimbal::scanBatchRequest(line, scanned)) return;
     const auto full = gimbal::parseBatchRequestJson(line);
     if (!full.ok()) failOn(line, "the scanner accepted a line the full parser refuses");
-    if (!gimbal::sameRequestBits(scanned, full.value()))
+    const auto* conversion = std::get_if<gimbal::ConversionRequest>(&full.value());
+    if (!conversion) failOn(line, "the scanner accepted an operation");
+    if (!gimbal::sameRequestBits(scanned, *conversion))
         failOn(line, "the scanner and the full parser read different requests");
 }
 
