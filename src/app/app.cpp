@@ -345,7 +345,16 @@ bool LectureWindow::drawFrame(double seconds) {
         // picture must not depend on it.
         io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
         for (bool& down : io.MouseDown) down = false;
-    } else if (io.MousePos.x > -FLT_MAX) {
+    } else {
+        // The backend read the live pointer and buttons; ImGui must see them
+        // as the queued events shown so far left them (input_queue.h). The
+        // pointer is live again once the queue has caught up.
+        for (std::size_t i = 0; i < buttonsShown_.size(); ++i) io.MouseDown[i] = buttonsShown_[i];
+        if (replayingClick_ && io.MousePos.x > -FLT_MAX)
+            io.MousePos = ImVec2(static_cast<float>(shownClickAt_.x), static_cast<float>(shownClickAt_.y));
+        if (input_.empty()) replayingClick_ = false;
+    }
+    if (!options_.automated() && io.MousePos.x > -FLT_MAX) {
         // The backend reports screen coordinates; the picture is drawn in
         // framebuffer pixels (they differ on high-DPI screens).
         const glm::ivec2 size = window_->windowSize();

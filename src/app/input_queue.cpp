@@ -36,12 +36,14 @@ InputEvent InputEvent::character(unsigned int codepoint) {
     return event;
 }
 
-InputEvent InputEvent::mouseButton(int button, InputAction action, int mods) {
+InputEvent InputEvent::mouseButton(int button, InputAction action, int mods, double x, double y) {
     InputEvent event;
     event.kind = Kind::MouseButton;
     event.code = button;
     event.action = action;
     event.mods = mods;
+    event.x = x;
+    event.y = y;
     return event;
 }
 

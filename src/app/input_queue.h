@@ -39,10 +39,17 @@ struct InputEvent {
     unsigned int codepoint = 0;  // Char
     double dx = 0.0;  // Scroll
     double dy = 0.0;
+    // MouseButton: where the pointer was when the button changed, in window
+    // coordinates. ImGui 1.86's backend reads the pointer when a frame
+    // starts, and by the time a queued click is shown the pointer may be on
+    // the next control (at 60-100 ms a frame under a sanitizer, a Ctrl+click
+    // on β was taken on γ).
+    double x = 0.0;
+    double y = 0.0;
 
     static InputEvent key(int key, int scancode, InputAction action, int mods, bool modifier = false);
     static InputEvent character(unsigned int codepoint);
-    static InputEvent mouseButton(int button, InputAction action, int mods);
+    static InputEvent mouseButton(int button, InputAction action, int mods, double x = 0.0, double y = 0.0);
     static InputEvent scroll(double dx, double dy);
 };
 

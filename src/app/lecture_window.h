@@ -20,6 +20,7 @@
 #include <glm/vec4.hpp>
 
 #include <chrono>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -120,6 +121,15 @@ private:
     bool dragging_ = false;
     bool pressToPlace_ = false;  // a press on the views or on ImGui: the next frame tells
     glm::dvec2 dragFrom_{0.0};
+    // The pointer as the events in order saw it (window coordinates), and
+    // the buttons as the queue has shown them: while queued events are
+    // still being shown, ImGui takes the pointer from the last click shown
+    // and the buttons from the queue, not the live ones (input_queue.h).
+    glm::dvec2 lastCursor_{0.0};
+    bool cursorSeen_ = false;
+    glm::dvec2 shownClickAt_{0.0};
+    bool replayingClick_ = false;
+    std::array<bool, 5> buttonsShown_{};
     int exitStatus_ = 0;
     double lastPanelMs_ = 0.0;  // building the panel's ImGui windows, for --bench-frames
     bool benchmarking_ = false;  // --bench-frames sets the renderer's interactive mode itself

@@ -72,7 +72,11 @@ void LectureWindow::onChar(GLFWwindow* window, unsigned int codepoint) {
 
 void LectureWindow::onMouseButton(GLFWwindow* window, int button, int action, int mods) {
     LectureWindow& app = self(window);
-    app.input_.push(InputEvent::mouseButton(button, actionOf(action), mods));
+    // GLFW reports moves and buttons in the order they happened; before the
+    // first move the pointer is asked for.
+    glm::dvec2 at = app.lastCursor_;
+    if (!app.cursorSeen_) glfwGetCursorPos(window, &at.x, &at.y);
+    app.input_.push(InputEvent::mouseButton(button, actionOf(action), mods, at.x, at.y));
     app.wakeUp();
 }
 
@@ -106,6 +110,10 @@ void LectureWindow::deliverInput() {
                 break;
             case InputEvent::Kind::MouseButton:
                 ImGui_ImplGlfw_MouseButtonCallback(window, event.code, action, event.mods);
+                shownClickAt_ = {event.x, event.y};
+                replayingClick_ = true;
+                if (event.code >= 0 && event.code < static_cast<int>(buttonsShown_.size()))
+                    buttonsShown_[static_cast<std::size_t>(event.code)] = event.action == InputAction::Press;
                 if (event.code != GLFW_MOUSE_BUTTON_LEFT && event.code != GLFW_MOUSE_BUTTON_RIGHT) break;
                 if (event.action == InputAction::Press && !options_.automated()) {
                     // Whether the press is on a view or on an ImGui window (the
@@ -140,6 +148,8 @@ void LectureWindow::placePress() {
 
 void LectureWindow::onCursorPos(GLFWwindow* window, double x, double y) {
     LectureWindow& app = self(window);
+    app.lastCursor_ = {x, y};
+    app.cursorSeen_ = true;
     if (app.dragging_) {
         app.pending_.push_back(cmd::Orbit{x - app.dragFrom_.x, y - app.dragFrom_.y});
         app.dragFrom_ = {x, y};
@@ -179,6 +189,7 @@ void LectureWindow::onFocus(GLFWwindow* window, int focused) {
         // A release outside the window never arrives.
         app.dragging_ = false;
         app.pressToPlace_ = false;
+        app.buttonsShown_.fill(false);
     }
     app.wakeUp();
 }

@@ -64,12 +64,11 @@ if(GIMBAL_SANITIZE)
   # tests/sanitizer/lsan.supp): LeakSanitizer off for the window alone, so
   # these run in the same ctest run as everything else.
   #
-  # Typing at 12 ms a key into a window whose frames take ASan's 60–100 ms
-  # loses one typed value in about half the runs (the normal build's frames
-  # never do; the cause is not found yet): that test runs in the normal
-  # build only, as do the other tests driven by hand through xdotool, which
-  # check timing of input (they wait seconds each), not memory.
+  # The tests driven by hand through xdotool check the timing of input (they
+  # wait seconds each), not memory: they run in the normal build only. Slow
+  # frames, such as ASan's 60–100 ms, are tried there with Mesa's softpipe
+  # (AClickShownLateIsTakenWhereItHappened).
   set_tests_properties(app.window.gimbal_app_window_tests PROPERTIES
     ENVIRONMENT_MODIFICATION
-      "ASAN_OPTIONS=string_append::detect_leaks=0;GTEST_FILTER=set:-AppWindow.EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome:AppWindow.TheFileFieldTakesCtrlAAndQuickBackspaces:AppWindow.ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera:AppWindow.ANoteFadesInAnIdleWindow")
+      "ASAN_OPTIONS=string_append::detect_leaks=0;GTEST_FILTER=set:-AppWindow.EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome:AppWindow.AClickShownLateIsTakenWhereItHappened:AppWindow.TheFileFieldTakesCtrlAAndQuickBackspaces:AppWindow.ADragOnTheRotationPlaneTurnsThetaAndNotTheCamera:AppWindow.ANoteFadesInAnIdleWindow")
 endif()

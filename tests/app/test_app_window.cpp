@@ -170,20 +170,23 @@ protected:
     // commands `moves` against its window ($wid; coordinates in the
     // window's pixels), then Ctrl+Q. The dump's last step, "(quit)", is the
     // state the window was left in.
-    json driveByHand(const std::vector<std::string>& args, const std::string& moves) {
+    // `environment`: assignments for the window alone (sh syntax, e.g.
+    // "GALLIUM_DRIVER=softpipe").
+    json driveByHand(const std::vector<std::string>& args, const std::string& moves,
+                     const std::string& environment = "") {
         const fs::path driver = folder_ / "driver.sh";
         const fs::path dumpFile = folder_ / "orientations.json";
-        writeWhole(driver,
-                   "\"$@\" & pid=$!\n"
-                   "wid=$(" GIMBAL_XDOTOOL
-                   " search --sync --onlyvisible --pid $pid | head -n 1)\n"
-                   "xdotool() { " GIMBAL_XDOTOOL
-                   " \"$@\"; }\n"
-                   "sleep 0.5\n" +
-                       moves +
-                       "\nsleep 0.3\n"
-                       "xdotool key ctrl+q\n"
-                       "wait $pid\n");
+        writeWhole(driver, environment + (environment.empty() ? "" : " ") +
+                               "\"$@\" & pid=$!\n"
+                               "wid=$(" GIMBAL_XDOTOOL
+                               " search --sync --onlyvisible --pid $pid | head -n 1)\n"
+                               "xdotool() { " GIMBAL_XDOTOOL
+                               " \"$@\"; }\n"
+                               "sleep 0.5\n" +
+                               moves +
+                               "\nsleep 0.3\n"
+                               "xdotool key ctrl+q\n"
+                               "wait $pid\n");
         std::vector<std::string> all = {"--window-size", kWindowSize, "--dump-orientations", dumpFile.string()};
         all.insert(all.end(), args.begin(), args.end());
         RunOptions options;
@@ -218,6 +221,19 @@ protected:
         const int x = static_cast<int>(std::lround(0.5 * (rect[0].get<double>() + rect[2].get<double>())));
         const int y = static_cast<int>(std::lround(0.5 * (rect[1].get<double>() + rect[3].get<double>())));
         return std::to_string(x) + " " + std::to_string(y);
+    }
+
+    // Ctrl+click each slider, type a value, Enter, then a nudge key, at a
+    // typist's 12 ms a key.
+    static std::string typeIntoEverySlider(const json& layout) {
+        std::string moves;
+        for (const auto& [slider, typed, after] :
+             {std::tuple{"alpha", "42", "q"}, std::tuple{"beta", "12", "w"}, std::tuple{"gamma", "33", "e"}}) {
+            moves += "xdotool mousemove --window $wid " + middleOf(layout[slider]) +
+                     " keydown ctrl click 1 keyup ctrl\n" + "xdotool type --delay 12 " + typed + "\n" +
+                     "xdotool key --delay 12 Return " + after + "\n";
+        }
+        return moves;
     }
 
     static glm::dvec3 axisOf(const json& side) {
@@ -578,14 +594,18 @@ TEST_F(AppWindow, ThePaletteFromTheCommandLineStaysThroughTheTourAndIsSaved) {
 // of the key after Enter, only if every Enter closed its entry.
 TEST_F(AppWindow, EnterClosesATypedValueAndTheNextKeyActsHoweverFastTheyCome) {
     REQUIRE_XDOTOOL();
-    const json layout = layoutOf({});
-    std::string moves;
-    for (const auto& [slider, typed, after] :
-         {std::tuple{"alpha", "42", "q"}, std::tuple{"beta", "12", "w"}, std::tuple{"gamma", "33", "e"}}) {
-        moves += "xdotool mousemove --window $wid " + middleOf(layout[slider]) + " keydown ctrl click 1 keyup ctrl\n" +
-                 "xdotool type --delay 12 " + typed + "\n" + "xdotool key --delay 12 Return " + after + "\n";
-    }
-    const json end = driveByHand({}, moves);
+    const json end = driveByHand({}, typeIntoEverySlider(layoutOf({})));
+    EXPECT_EQ(end["euler_deg"], json::array({47.0, 17.0, 38.0}));
+}
+
+// The same typing into a window whose frames take 100 ms and more (Mesa's
+// softpipe, as slow as a sanitizer build): the queue falls behind the
+// pointer, and a click shown late must still land where it happened. ImGui
+// 1.86's backend took the live pointer, already on γ, for β's Ctrl+click:
+// β kept 5° (the nudge) and its 12 went to γ.
+TEST_F(AppWindow, AClickShownLateIsTakenWhereItHappened) {
+    REQUIRE_XDOTOOL();
+    const json end = driveByHand({}, typeIntoEverySlider(layoutOf({})), "GALLIUM_DRIVER=softpipe");
     EXPECT_EQ(end["euler_deg"], json::array({47.0, 17.0, 38.0}));
 }
 
