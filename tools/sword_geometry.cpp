@@ -1,11 +1,8 @@
 // sword_geometry.cpp — builds the sword's four parts from a few profiles.
 //
-// Every part is made of grid patches: rows × columns of points. Inside a patch
-// normals are smooth (area-weighted face normals averaged over each position),
-// across a patch border they are split, which is how sharp edges (the blade's
-// edges, bevels and fuller walls) stay sharp. Points that coincide (poles of a
-// lathe, the clamped ends of the grip's wrap, the tip) weld into one vertex;
-// the triangles they collapse are dropped.
+// Every part is made of grid patches (mesh_builder.h): the creases between
+// patches keep the blade's edges, bevels and fuller walls sharp; the poles of
+// a lathe, the clamped ends of the grip's wrap and the tip weld.
 //
 //   blade   diamond-bevelled edges, a flat on each side, a rounded fuller down
 //           the middle of each flat that fades out at two thirds of the blade,
@@ -16,22 +13,13 @@
 //   pommel  a slightly flattened ball whose far end is at x = −0.30
 #include "sword_geometry.h"
 
-#include <glm/geometric.hpp>
-#include <glm/vec3.hpp>
-
 #include <algorithm>
-#include <array>
-#include <cassert>
 #include <cmath>
-#include <limits>
-#include <map>
-#include <sstream>
+#include <string>
 #include <utility>
 
 namespace gimbal {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Blade. Widths and thicknesses are half-extents (from the centre plane).
 constexpr double kBladeBaseX = -0.005;  // starts hidden inside the guard
@@ -72,74 +60,6 @@ constexpr double kPommelCentreX = kPommelEndX + kPommelHalfLength;
 constexpr int kPommelRows = 13;
 constexpr int kPommelColumns = 18;
 
-using Grid = std::vector<std::vector<glm::dvec3>>;  // grid[row][column]
-using Key = std::array<std::int64_t, 3>;  // a point in units of kGridStep
-
-Key toKey(const glm::dvec3& p) {
-    return {std::llround(p.x / kGridStep), std::llround(p.y / kGridStep), std::llround(p.z / kGridStep)};
-}
-
-glm::dvec3 fromKey(const Key& k) { return glm::dvec3(double(k[0]), double(k[1]), double(k[2])) * kGridStep; }
-
-double smoothstep(double edge0, double edge1, double x) {
-    const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
-    return t * t * (3.0 - 2.0 * t);
-}
-
-double lerp(double a, double b, double t) { return a + (b - a) * t; }
-
-class PartBuilder {
-public:
-    explicit PartBuilder(std::string name) { part_.name = std::move(name); }
-
-    // Faces run (row, col) → (row+1, col) → (row+1, col+1): counter-clockwise
-    // seen from the side that d(row) × d(column) points to, which must be out.
-    void addPatch(const Grid& grid) {
-        std::vector<std::array<Key, 3>> triangles;
-        std::map<Key, glm::dvec3> normalSums;
-        for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
-            assert(grid[i].size() == grid[i + 1].size());
-            for (std::size_t j = 0; j + 1 < grid[i].size(); ++j) {
-                const Key a = toKey(grid[i][j]);
-                const Key b = toKey(grid[i + 1][j]);
-                const Key c = toKey(grid[i + 1][j + 1]);
-                const Key d = toKey(grid[i][j + 1]);
-                for (const std::array<Key, 3>& t : {std::array<Key, 3>{a, b, c}, std::array<Key, 3>{a, c, d}}) {
-                    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
-                    const glm::dvec3 p0 = fromKey(t[0]);
-                    const glm::dvec3 areaNormal = glm::cross(fromKey(t[1]) - p0, fromKey(t[2]) - p0);
-                    for (const Key& k : t) normalSums[k] += areaNormal;
-                    triangles.push_back(t);
-                }
-            }
-        }
-        for (const std::array<Key, 3>& t : triangles) {
-            for (const Key& k : t) {
-                part_.indices.push_back(vertex(k, glm::normalize(normalSums[k])));
-            }
-        }
-    }
-
-    SwordPart finish() && { return std::move(part_); }
-
-private:
-    std::uint16_t vertex(const Key& position, const glm::dvec3& normal) {
-        const Key n = toKey(normal);
-        const std::array<std::int64_t, 6> key{position[0], position[1], position[2], n[0], n[1], n[2]};
-        const auto found = vertices_.find(key);
-        if (found != vertices_.end()) return found->second;
-        assert(part_.positions.size() < std::numeric_limits<std::uint16_t>::max());
-        const auto index = static_cast<std::uint16_t>(part_.positions.size());
-        part_.positions.push_back(glm::vec3(fromKey(position)));
-        part_.normals.push_back(glm::vec3(fromKey(n)));
-        vertices_.emplace(key, index);
-        return index;
-    }
-
-    SwordPart part_;
-    std::map<std::array<std::int64_t, 6>, std::uint16_t> vertices_;
-};
-
 // ---- blade ------------------------------------------------------------------
 
 // Shape of the point: 1 at kPointStartX, 0 at the tip.
@@ -162,7 +82,7 @@ double bladeHalfThickness(double x) {
 // The fuller begins just past the guard and runs out before the point.
 double fullerDepth(double x) { return kFullerDepth * smoothstep(0.015, 0.07, x) * (1.0 - smoothstep(0.52, 0.67, x)); }
 
-SwordPart buildBlade() {
+MeshPart buildBlade() {
     // Rows only where something changes along X: between 0.07 and 0.52 the
     // width and thickness are linear and the fuller is uniform.
     const std::vector<double> rowsX{kBladeBaseX, 0.015, 0.03, 0.05, 0.07, 0.52, 0.56, 0.60,
@@ -216,7 +136,7 @@ double guardCentreX(double y) {
     return kGuardCurve * s * s;
 }
 
-SwordPart buildGuard() {
+MeshPart buildGuard() {
     struct Ring {
         double y, halfX, halfZ;
     };
@@ -254,7 +174,7 @@ SwordPart buildGuard() {
 
 // ---- grip -------------------------------------------------------------------
 
-SwordPart buildGrip() {
+MeshPart buildGrip() {
     const double length = kGripStartX - kGripEndX;
     const double pitch = length / kWrapTurns;
     // Rows are helices: row u (in turns) sits at x = start − pitch·(u + φ/2π),
@@ -289,7 +209,7 @@ SwordPart buildGrip() {
 
 // ---- pommel -----------------------------------------------------------------
 
-SwordPart buildPommel() {
+MeshPart buildPommel() {
     Grid grid;
     for (int i = 0; i <= kPommelRows; ++i) {
         const double theta = kPi * i / kPommelRows;  // 0 at the grip side, π at the end
@@ -321,55 +241,8 @@ glm::dvec3 corePoint(const std::string& part, const glm::dvec3& p) {
 
 }  // namespace
 
-std::vector<SwordPart> buildSword() { return {buildBlade(), buildGuard(), buildGrip(), buildPommel()}; }
+std::vector<MeshPart> buildSword() { return {buildBlade(), buildGuard(), buildGrip(), buildPommel()}; }
 
-std::string checkSword(const std::vector<SwordPart>& parts) {
-    // Looser than kGridStep rounding can cause, tighter than glTF validators allow.
-    constexpr double kUnitTolerance = 1e-4;
-    std::ostringstream problems;
-    for (const SwordPart& part : parts) {
-        if (part.normals.size() != part.positions.size()) {
-            problems << part.name << ": " << part.normals.size() << " normals for " << part.positions.size()
-                     << " positions\n";
-            continue;
-        }
-        for (std::size_t v = 0; v < part.normals.size(); ++v) {
-            const double length = glm::length(glm::dvec3(part.normals[v]));
-            if (std::abs(length - 1.0) > kUnitTolerance) {
-                problems << part.name << ": normal " << v << " has length " << length << "\n";
-            }
-        }
-        if (part.indices.empty() || part.indices.size() % 3 != 0) {
-            problems << part.name << ": " << part.indices.size() << " indices\n";
-            continue;
-        }
-        for (std::size_t t = 0; t < part.indices.size(); t += 3) {
-            std::array<glm::dvec3, 3> p;
-            for (std::size_t k = 0; k < 3; ++k) {
-                if (part.indices[t + k] >= part.positions.size()) {
-                    problems << part.name << ": index " << t + k << " out of range\n";
-                    return problems.str();
-                }
-                p[k] = glm::dvec3(part.positions[part.indices[t + k]]);
-            }
-            const glm::dvec3 areaNormal = glm::cross(p[1] - p[0], p[2] - p[0]);
-            if (glm::length(areaNormal) == 0.0) {
-                problems << part.name << ": triangle " << t / 3 << " is degenerate\n";
-                continue;
-            }
-            const glm::dvec3 centroid = (p[0] + p[1] + p[2]) / 3.0;
-            if (glm::dot(areaNormal, centroid - corePoint(part.name, centroid)) <= 0.0) {
-                problems << part.name << ": triangle " << t / 3 << " faces inward\n";
-            }
-            for (std::size_t k = 0; k < 3; ++k) {
-                if (glm::dot(areaNormal, glm::dvec3(part.normals[part.indices[t + k]])) <= 0.0) {
-                    problems << part.name << ": triangle " << t / 3 << " disagrees with its vertex normal " << k
-                             << "\n";
-                }
-            }
-        }
-    }
-    return problems.str();
-}
+std::string checkSword(const std::vector<MeshPart>& parts) { return checkParts(parts, corePoint); }
 
 }  // namespace gimbal

@@ -6,38 +6,23 @@
 // and lies at x = 1.0; the pommel ends at x = −0.30; the blade's width and the
 // guard run along Y, the blade's thickness along Z. Triangles are
 // counter-clockwise seen from outside; normals are unit and point outward.
-// Every coordinate is a multiple of kGridStep, so the output does not depend on
-// the last bit of the maths library. Depends on GLM and the standard library.
+// Every coordinate is a multiple of kGridStep (mesh_builder.h), so the output
+// does not depend on the last bit of the maths library. Depends on GLM and
+// the standard library.
 #pragma once
 
-#include <glm/vec3.hpp>
+#include "mesh_builder.h"
 
-#include <cstddef>
-#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace gimbal {
 
-// Positions and normal components are rounded to this step (2⁻¹⁶): far below
-// what a projector shows, far above libm's rounding differences.
-inline constexpr double kGridStep = 1.0 / 65536.0;
-
-struct SwordPart {
-    std::string name;  // "blade", "guard", "grip" or "pommel": node, mesh and material
-    std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;  // one per position, unit length
-    std::vector<std::uint16_t> indices;  // three per triangle
-
-    std::size_t triangleCount() const { return indices.size() / 3; }
-};
-
 // Builds the four parts, in the order blade, guard, grip, pommel.
-std::vector<SwordPart> buildSword();
+std::vector<MeshPart> buildSword();
 
-// Checks what buildSword promises: unit normals, indices in range, no
-// degenerate triangles, and every face turned outward from its part's core.
+// Checks what buildSword promises (checkParts, with each part's own core).
 // Returns an empty string when all hold, otherwise what broke.
-std::string checkSword(const std::vector<SwordPart>& parts);
+std::string checkSword(const std::vector<MeshPart>& parts);
 
 }  // namespace gimbal

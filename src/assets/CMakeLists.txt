@@ -17,7 +17,7 @@ set(GIMBAL_TINYGLTF_DEFINITIONS
   TINYGLTF_NO_STB_IMAGE_WRITE)
 # The same configuration for code elsewhere that includes <tiny_gltf.h> and
 # links gimbal_assets, whose object files hold the one implementation
-# (tools/make_sword.cpp).
+# (tools/glb_writer.cpp).
 add_library(gimbal_tinygltf_config INTERFACE)
 target_compile_definitions(gimbal_tinygltf_config INTERFACE ${GIMBAL_TINYGLTF_DEFINITIONS})
 target_include_directories(gimbal_tinygltf_config SYSTEM INTERFACE ${GIMBAL_STB_INCLUDE_DIRS})
