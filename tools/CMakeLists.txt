@@ -3,6 +3,7 @@
 # is what they make today.
 #
 #   make-sword OUT.glb     the sword of assets/sword.glb (docs/sword.md)
+#   make-aircraft OUT.glb  the aircraft of assets/aircraft.glb (docs/aircraft.md)
 #
 # What they share: grid patches into meshes and the checks on them
 # (mesh_builder.h), and the program that writes the parts as binary glTF
@@ -20,3 +21,7 @@ gimbal_warnings(gimbal_model_tool)
 add_executable(make-sword make_sword.cpp sword_geometry.cpp)
 target_link_libraries(make-sword PRIVATE gimbal_model_tool)
 gimbal_warnings(make-sword)
+
+add_executable(make-aircraft make_aircraft.cpp aircraft_geometry.cpp)
+target_link_libraries(make-aircraft PRIVATE gimbal_model_tool)
+gimbal_warnings(make-aircraft)

@@ -30,7 +30,7 @@ double smoothstep(double edge0, double edge1, double x) {
 
 double lerp(double a, double b, double t) { return a + (b - a) * t; }
 
-void PartBuilder::addPatch(const Grid& grid) {
+void PartBuilder::addPatch(const Grid& grid, std::size_t mirrorColumn) {
     std::vector<std::array<Key, 3>> triangles;
     std::map<Key, glm::dvec3> normalSums;
     for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
@@ -40,7 +40,10 @@ void PartBuilder::addPatch(const Grid& grid) {
             const Key b = toKey(grid[i + 1][j]);
             const Key c = toKey(grid[i + 1][j + 1]);
             const Key d = toKey(grid[i][j + 1]);
-            for (const std::array<Key, 3>& t : {std::array<Key, 3>{a, b, c}, std::array<Key, 3>{a, c, d}}) {
+            const bool mirrored = j >= mirrorColumn;
+            const std::array<Key, 3> first = mirrored ? std::array<Key, 3>{a, b, d} : std::array<Key, 3>{a, b, c};
+            const std::array<Key, 3> second = mirrored ? std::array<Key, 3>{b, c, d} : std::array<Key, 3>{a, c, d};
+            for (const std::array<Key, 3>& t : {first, second}) {
                 if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
                 const glm::dvec3 p0 = fromKey(t[0]);
                 const glm::dvec3 areaNormal = glm::cross(fromKey(t[1]) - p0, fromKey(t[2]) - p0);

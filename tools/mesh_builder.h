@@ -50,7 +50,14 @@ class PartBuilder {
 public:
     explicit PartBuilder(std::string name) { part_.name = std::move(name); }
 
-    void addPatch(const Grid& grid);
+    // Columns from `mirrorColumn` on split their quads along the other
+    // diagonal, (row, col+1) to (row+1, col): a patch folded over a tight
+    // curve (a wing section's leading edge at that column) is then
+    // triangulated alike on both sides of the fold, and the normals summed
+    // on the fold do not lean to one side.
+    void addPatch(const Grid& grid, std::size_t mirrorColumn = kNoMirror);
+
+    static constexpr std::size_t kNoMirror = static_cast<std::size_t>(-1);
     MeshPart finish() && { return std::move(part_); }
 
 private:
