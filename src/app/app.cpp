@@ -318,7 +318,7 @@ void LectureWindow::recordDumpStep(const std::string& command) {
     DumpStep step;
     step.command = command;
     step.scene = lab_.scene();
-    step.model = lab_.modelPath();
+    step.model = lab_.scene().model;  // a file's path, "" for the sword, or a built-in model's name
     step.message = panel.message;
     step.messageKind = panel.message.empty() ? "none" : panel.messageKind == MessageKind::Error ? "error" : "note";
     step.errorBannerDrawn = lastDrawn_.errorBanner;

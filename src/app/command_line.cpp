@@ -37,7 +37,7 @@ const char* usageText() {
            "  SCENE.json            a scene to open (docs/scene-format.md)\n"
            "  --tour [STEP]         start the lecture tour at STEP (from 1; default 1); in the tour\n"
            "                        PageDown, Right and Space go on, PageUp and Left go back; T leaves it\n"
-           "  --model FILE          a .glb or .gltf to show instead of the sword\n"
+           "  --model FILE          a .glb or .gltf to show instead of the sword, or builtin:aircraft\n"
            "  --fullscreen          start fullscreen (F11 toggles)\n"
            "  --ui-scale S          text and panel size, 0.25 to 4, times the automatic scale\n"
            "  --theme NAME          dark (default, for a darkened hall) or light (for a daylight room)\n"

@@ -10,7 +10,7 @@
 #include "app/keys.h"
 #include "app/presets.h"
 #include "app/tour.h"
-#include "assets/builtin_sword.h"
+#include "assets/builtin_models.h"
 #include "assets/gltf_loader.h"
 #include "io/messages.h"
 #include "io/paths.h"
@@ -71,11 +71,12 @@ Result<bool> Lab::start(const std::string& scenePath, const std::string& modelPa
     homeCamera_ = scene_.camera;
     auto shown = modelToShow(modelPath, scenePath, scene_);
     if (!shown) return Result<bool>::failure(shown.error());
-    const std::string model = shown.value();
-    auto body = model.empty() ? loadBuiltinSword() : loadModel(model);
+    ModelSource source = shown.take();
+    auto body = loadSource(source);
     if (!body) return Result<bool>::failure(body.error());
-    emit(effect::ShowModel{body.take(), !model.empty()});
-    modelPath_ = absolute(model);
+    source.path = absolute(source.path);
+    own_ = source;
+    showBody(source, body.take());
     setTitle();
     refreshDerived(scene_);
     return Result<bool>::success(true);
@@ -124,7 +125,7 @@ void Lab::recordHistory() {
 
 std::vector<FileIdentity> Lab::inputFiles() const {
     std::vector<FileIdentity> inputs;
-    for (const std::string& path : {scenePath_, modelPath_}) {
+    for (const std::string& path : {scenePath_, shown_.path}) {
         if (auto identity = identityOf(path)) inputs.push_back(*identity);
     }
     return inputs;
@@ -338,34 +339,31 @@ void Lab::openScene(const std::string& path) {
         return;
     }
     const Scene& next = loaded.value().scene;
+    auto shown = modelToShow("", path, next);
+    if (!shown) {
+        error(shown.error());
+        return;
+    }
+    ModelSource source = shown.take();
+    // A file is read again (it may have changed); a built-in model only
+    // when another body is shown.
     std::optional<Model> model;
-    std::string modelPath;
-    if (!next.model.empty()) {
-        auto inScene = sceneModelPath(path, next);
-        if (!inScene) {
-            error(inScene.error());
-            return;
-        }
-        modelPath = inScene.value();
-        auto body = loadModel(modelPath);
+    if (source.isFile() || source != shown_) {
+        auto body = loadSource(source);
         if (!body) {
-            error(path + ": model: " + body.error());
+            error(source.isFile() ? path + ": model: " + body.error() : body.error());
             return;
         }
         model = body.take();
-    } else if (!modelPath_.empty()) {
-        // The scene asks for the built-in sword.
-        auto sword = loadBuiltinSword();
-        if (!sword) {
-            error(sword.error());
-            return;
-        }
-        model = sword.take();
     }
     scene_ = next;
     homeCamera_ = scene_.camera;
-    if (model) emit(effect::ShowModel{std::move(*model), !modelPath.empty()});
-    modelPath_ = absolute(modelPath);
+    source.path = absolute(source.path);
+    own_ = source;
+    if (model)
+        showBody(source, std::move(*model));
+    else
+        scene_.model = sceneModelName(shown_);
     scenePath_ = path;
     panel_.filePath = path;
     panel_.presetIndex = -1;
@@ -388,8 +386,8 @@ void Lab::openModel(const std::string& path) {
     std::string text = "Showing " + path + " (" + std::to_string(model.value().triangleCount()) + " triangles)";
     for (const std::string& warning : model.value().warnings) emit(effect::PrintLine{"warning: " + warning});
     if (!model.value().warnings.empty()) text += "; " + model.value().warnings.front();
-    emit(effect::ShowModel{model.take(), true});
-    modelPath_ = absolute(path);
+    own_ = ModelSource{absolute(path), BuiltinModel::Sword};
+    showBody(own_, model.take());
     note(text);
 }
 
@@ -399,12 +397,13 @@ void Lab::applyPreset(int index) {
         error(preset.ok() ? "there is no preset " + std::to_string(index + 1) : preset.error());
         return;
     }
-    // A preset sets the orientation, sequence and camera; the model the
-    // lecturer dropped stays, since presets are about rotations, not bodies,
-    // and so does the palette chosen for the audience.
+    // A preset sets the orientation, sequence and camera; the palette
+    // chosen for the audience stays, and so does the model the lecturer
+    // dropped, unless the preset names a built-in model of its own (showSetUpBody).
     const Palette palette = scene_.view.palette;
     scene_ = preset.value();
     scene_.view.palette = palette;
+    showSetUpBody();
     homeCamera_ = scene_.camera;
     panel_.presetIndex = index;
     leaveTour();  // PageDown / PageUp step through the presets again
@@ -417,15 +416,45 @@ void Lab::showTourStep(int index) {
         error(step.ok() ? "there is no tour step " + std::to_string(index + 1) : step.error());
         return;
     }
-    // As a preset: the model the lecturer dropped and the palette stay.
+    // As a preset: the palette stays, and the model the lecturer dropped
+    // unless the step names a built-in model.
     const Palette palette = scene_.view.palette;
     scene_ = step.value();
     scene_.view.palette = palette;
+    showSetUpBody();
     homeCamera_ = scene_.camera;
     panel_.presetIndex = -1;
     tourIndex_ = index;
     lastTourIndex_ = index;
     history_.clear();
+}
+
+Result<Model> Lab::loadSource(const ModelSource& source) {
+    return source.isFile() ? loadModel(source.path) : loadBuiltinModel(builtinModelFile(source.builtin));
+}
+
+void Lab::showBody(const ModelSource& source, Model model) {
+    emit(effect::ShowModel{std::move(model), source.isFile()});
+    shown_ = source;
+    scene_.model = sceneModelName(shown_);
+}
+
+void Lab::showSetUpBody() {
+    // Presets and tour steps are embedded, so they can only name a built-in
+    // model: that one is shown (the aerospace preset's aircraft). One that
+    // names none shows the lecturer's own body again: the one dropped,
+    // opened or given on the command line, else the sword.
+    const auto builtin = builtinModelNamed(scene_.model);
+    const ModelSource wanted = !scene_.model.empty() && builtin ? ModelSource{"", *builtin} : own_;
+    if (wanted != shown_) {
+        auto body = loadSource(wanted);
+        if (body) {
+            showBody(wanted, body.take());
+            return;
+        }
+        error(body.error());
+    }
+    scene_.model = sceneModelName(shown_);
 }
 
 void Lab::setPalette(Palette palette) {
@@ -441,19 +470,21 @@ void Lab::leaveTour() {
 
 void Lab::saveScene(const std::string& path) {
     Scene out = scene_;
-    out.model.clear();
+    out.model = sceneModelName(shown_);  // "" or a built-in model's name
     std::string without;
-    if (!modelPath_.empty()) {
+    if (shown_.isFile()) {
         // Relative to the saved file's folder, as the format reads it; a
         // scene may only name a model in its own folder or below
         // (io/paths.h), so one elsewhere is left out, and the note says so.
         std::error_code ec;
         const fs::path folder = fs::absolute(path, ec).parent_path();
-        const fs::path relative = fs::relative(modelPath_, folder, ec);
+        const fs::path relative = fs::relative(shown_.path, folder, ec);
+        out.model.clear();
         if (!ec && !relative.empty() && relativePathProblem(relative.string()).empty())
-            out.model = relative.string();
+            // A file named like a built-in model is named through its folder.
+            out.model = (builtinModelNamed(relative.string()) ? "./" : "") + relative.string();
         else
-            without = " (without the model: " + modelPath_ + " is not in the scene's folder)";
+            without = " (without the model: " + shown_.path + " is not in the scene's folder)";
     }
     auto written = writeSceneFile(out, path);
     if (!written) {

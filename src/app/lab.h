@@ -15,6 +15,7 @@
 #include "lab/commands.h"
 #include "scene/scene.h"
 #include "scene/scene_edit.h"
+#include "scene/scene_json.h"
 #include "ui/control_panel.h"
 
 #include <string>
@@ -82,7 +83,8 @@ public:
     bool captionShown() const { return showCaption_; }
     float userScale() const { return userScale_; }  // --ui-scale, then Ctrl+= and Ctrl+−
     void setUserScale(float scale) { userScale_ = scale; }
-    const std::string& modelPath() const { return modelPath_; }  // absolute; "" for the built-in sword
+    const std::string& modelPath() const { return shown_.path; }  // absolute; "" for a built-in model
+    const ModelSource& modelShown() const { return shown_; }
     const std::string& scenePath() const { return scenePath_; }
     // The files the lab read, which no screenshot or dump may replace.
     std::vector<FileIdentity> inputFiles() const;
@@ -102,6 +104,11 @@ private:
     void openModel(const std::string& path);
     void saveScene(const std::string& path);
     void applyPreset(int index);
+    Result<Model> loadSource(const ModelSource& source);
+    // Shows `model`, loaded from `source`, in both views.
+    void showBody(const ModelSource& source, Model model);
+    // The body of the preset or tour step just set up (scene_.model).
+    void showSetUpBody();
     void showTourStep(int index);
     void leaveTour();
     void setPalette(Palette palette);
@@ -110,7 +117,8 @@ private:
 
     Scene scene_;
     Camera homeCamera_;  // what C and Home go back to: the camera the scene came with
-    std::string modelPath_;
+    ModelSource shown_;  // what the views show; scene_.model names it (sceneModelName)
+    ModelSource own_;  // the lecturer's body: the command line's, an opened scene's or a dropped one
     std::string scenePath_;  // the scene file last opened or saved, for the title
     PanelState panel_;
     AngleHistory history_;

@@ -46,7 +46,7 @@ set(GIMBAL_ASSETS_SOURCES
   gltf_convert.cpp
   image_checks.cpp
   gltf_loader.cpp
-  builtin_sword.cpp
+  builtin_models.cpp
   procedural.cpp)
 
 add_library(gimbal_assets STATIC
@@ -59,5 +59,7 @@ target_link_libraries(gimbal_assets
   PRIVATE gimbal_io nlohmann_json::nlohmann_json)
 gimbal_warnings(gimbal_assets)
 
-# The built-in sword (docs/sword.md), so every program has a body to show.
-gimbal_embed_files(gimbal_assets FUNCTION builtinAsset FILES ${PROJECT_SOURCE_DIR}/assets/sword.glb)
+# The built-in models (docs/sword.md, docs/aircraft.md): every program has a
+# body to show, and a scene may name the aircraft.
+gimbal_embed_files(gimbal_assets FUNCTION builtinAsset FILES ${PROJECT_SOURCE_DIR}/assets/sword.glb
+                   ${PROJECT_SOURCE_DIR}/assets/aircraft.glb)

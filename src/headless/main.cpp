@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "assets/builtin_sword.h"
+#include "assets/builtin_models.h"
 #include "assets/gltf_loader.h"
 #include "headless/osmesa_context.h"
 #include "headless/video.h"
@@ -74,7 +74,8 @@ const char* kUsage =
     "  --size WxH     image size, 16x16 to 8192x8192 (default 1280x720)\n"
     "  --t T          position on the scene's path, in [0, 1]\n"
     "  --ui           include the control panel under the two views, as gimbal-lab shows it\n"
-    "  --model FILE   a .glb or .gltf to show instead of the sword\n"
+    "  --model FILE   a .glb or .gltf to show instead of the sword, or a built-in model:\n"
+    "                 builtin:sword, builtin:aircraft\n"
     "  --frames N     render N frames over t = 0..1 of the scene's path\n"
     "  --video OUT    the path's frames as a clip, OUT.mp4 or OUT.gif (needs ffmpeg on PATH;\n"
     "                 60 frames at 30 per second unless --frames N)\n"
@@ -216,18 +217,19 @@ Scene loadScene(const Options& options) {
     return loaded.value().scene;
 }
 
-// The model file to show: --model (anywhere: the user's own choice), else
-// the scene's model (inside the scene's folder only), else "" for the sword.
-std::string bodyPath(const Options& options, const Scene& scene) {
-    auto path = modelToShow(options.modelPath, options.scenePath, scene);
-    if (!path) fail(1, path.error());
-    return path.value();
+// The body to show: --model (a file anywhere, the user's own choice, or a
+// built-in model's name), else the scene's model (a built-in one, or a file
+// inside the scene's folder only), else the sword.
+ModelSource bodySource(const Options& options, const Scene& scene) {
+    auto source = modelToShow(options.modelPath, options.scenePath, scene);
+    if (!source) fail(1, source.error());
+    return source.take();
 }
 
-// `fit` is true for anything but the built-in sword.
-Model loadBody(const std::string& path, bool& fit) {
-    fit = !path.empty();
-    auto model = path.empty() ? loadBuiltinSword() : loadModel(path);
+// `fit` is true for a file: the built-in models are placed by their known axes.
+Model loadBody(const ModelSource& source, bool& fit) {
+    fit = source.isFile();
+    auto model = source.isFile() ? loadModel(source.path) : loadBuiltinModel(builtinModelFile(source.builtin));
     if (!model) fail(1, model.error());
     return model.value();
 }
@@ -437,10 +439,11 @@ int render(const Options& options) {
                                                                 : "--frames") +
                        ": the scene has no path (path.enabled is false)");
     }
-    const std::string modelPath = bodyPath(options, scene);
+    const ModelSource body = bodySource(options, scene);
+    scene.model = sceneModelName(body);  // what the frame's words call the body
     // Every output is checked before anything is drawn: a run that cannot
     // write its last frame writes none.
-    const std::vector<FileIdentity> inputs = inputsOf(options, modelPath);
+    const std::vector<FileIdentity> inputs = inputsOf(options, body.path);
     std::vector<std::string> outputs;
     if (!options.videoPath.empty()) {
         checkOutput(options.videoPath, inputs);
@@ -460,7 +463,7 @@ int render(const Options& options) {
     if (options.palette) scene.view.palette = *options.palette;
     refreshDerived(scene);  // once: the frames differ in t only
     bool fit = false;
-    const Model body = loadBody(modelPath, fit);
+    const Model model = loadBody(body, fit);
     checkMemoryLimit(options);
 
     auto context = OsMesaContext::create(options.width, options.height);
@@ -470,7 +473,7 @@ int render(const Options& options) {
     auto created = Renderer::create(OsMesaContext::loader(), rendererOptions);
     if (!created) fail(1, created.error());
     std::unique_ptr<Renderer> renderer = created.take();
-    renderer->setBody(body, fit);
+    renderer->setBody(model, fit);
     // Text scales with the image, as in the window (picture/picture.h).
     UiContext ui(uiScaleFor(options.width, options.height), options.theme);
     uploadFonts(*renderer, ui);

@@ -15,7 +15,9 @@
 #include <glm/vec2.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace gimbal {
 
@@ -45,6 +47,31 @@ inline constexpr NameTable<Palette, 2> kPaletteNames{{{
     {Palette::Standard, "standard"},
     {Palette::Safe, "safe"},
 }}};
+
+// The models every program carries, embedded at build time: assets/NAME.glb,
+// made by tools/make-NAME (docs/sword.md, docs/aircraft.md). Both lie in the
+// sword's frame, so the views place them alike (swordPlacement, frame.h). A
+// scene names one in `model` as "builtin:NAME"; a model file whose name
+// starts so is named "./builtin:…" instead.
+enum class BuiltinModel { Sword, Aircraft };
+inline constexpr NameTable<BuiltinModel, 2> kBuiltinModelNames{{{
+    {BuiltinModel::Sword, "builtin:sword"},
+    {BuiltinModel::Aircraft, "builtin:aircraft"},
+}}};
+inline constexpr std::string_view kBuiltinModelPrefix = "builtin:";
+
+// The built-in model a scene's `model` names: "" is the sword, "builtin:NAME"
+// the one of that name; nullopt for a file (or a "builtin:" name that is not
+// one, which a scene file never holds: the reader refuses it).
+inline std::optional<BuiltinModel> builtinModelNamed(std::string_view model) {
+    if (model.empty()) return BuiltinModel::Sword;
+    return kBuiltinModelNames.parse(model);
+}
+
+// The embedded file a built-in model is read from: "sword.glb", "aircraft.glb".
+inline std::string builtinModelFile(BuiltinModel model) {
+    return std::string(std::string_view(kBuiltinModelNames.nameOf(model)).substr(kBuiltinModelPrefix.size())) + ".glb";
+}
 
 struct Camera {
     double yawDeg = 35.0;  // about the world z-axis (z is up on screen)
@@ -131,8 +158,9 @@ struct Scene {
     PathState path;
     LessonState lesson;
 
-    // A glTF model to show in place of the sword; empty for the built-in sword.
-    // Relative paths are relative to the scene file's folder.
+    // What the views show: "" for the built-in sword, "builtin:NAME" for a
+    // built-in model (kBuiltinModelNames), else a glTF file, relative to the
+    // scene file's folder.
     std::string model;
 };
 

@@ -274,11 +274,25 @@ Result<std::string> readPreset(const Json& value, const std::string& path) {
     return failAs<std::string>(path, "unknown preset " + jsonQuoted(name.value()) + " (expected one of " + known + ")");
 }
 
-// A scene names its model relative to its own folder, and only there
-// (paths.h): a scene someone sends cannot make the program read any file.
+bool namesBuiltinModel(const std::string& model) {
+    return model.compare(0, kBuiltinModelPrefix.size(), kBuiltinModelPrefix) == 0;
+}
+
+std::string unknownBuiltinModel(const std::string& model) {
+    return "unknown built-in model " + jsonQuoted(model) + " (expected " + kBuiltinModelNames.oneOf() +
+           "; a file of that name is " + jsonQuoted("./" + model) + ")";
+}
+
+// A scene names a built-in model, or a file relative to its own folder and
+// only there (paths.h): a scene someone sends cannot make the program read
+// any file.
 Result<std::string> readModelPath(const Json& value, const std::string& path) {
     auto model = readText(value, path, kMaxSceneStringBytes);
     if (!model || model.value().empty()) return model;
+    if (namesBuiltinModel(model.value())) {
+        if (kBuiltinModelNames.parse(model.value())) return model;
+        return failAs<std::string>(path, unknownBuiltinModel(model.value()));
+    }
     const std::string problem = relativePathProblem(model.value());
     if (problem.empty()) return model;
     return failAs<std::string>(path, jsonQuoted(model.value()) + " " + problem);
@@ -619,7 +633,7 @@ Result<SceneLoad> readSceneFile(const std::string& path) {
 }
 
 Result<std::string> sceneModelPath(const std::string& scenePath, const Scene& scene) {
-    if (scene.model.empty()) return Result<std::string>::success("");
+    if (builtinModelNamed(scene.model)) return Result<std::string>::success("");
     auto resolved = resolveInsideFolder(std::filesystem::path(scenePath).parent_path().string(), scene.model);
     if (!resolved)
         return Result<std::string>::failure(
@@ -627,9 +641,22 @@ Result<std::string> sceneModelPath(const std::string& scenePath, const Scene& sc
     return resolved;
 }
 
-Result<std::string> modelToShow(const std::string& chosen, const std::string& scenePath, const Scene& scene) {
-    if (!chosen.empty()) return Result<std::string>::success(chosen);
-    return sceneModelPath(scenePath, scene);
+Result<ModelSource> modelToShow(const std::string& chosen, const std::string& scenePath, const Scene& scene) {
+    using R = Result<ModelSource>;
+    if (!chosen.empty() && namesBuiltinModel(chosen)) {
+        if (const auto builtin = kBuiltinModelNames.parse(chosen)) return R::success({"", *builtin});
+        return R::failure(located("", "--model", unknownBuiltinModel(chosen)));
+    }
+    if (!chosen.empty()) return R::success({chosen, BuiltinModel::Sword});
+    if (const auto builtin = builtinModelNamed(scene.model)) return R::success({"", *builtin});
+    auto path = sceneModelPath(scenePath, scene);
+    if (!path) return R::failure(path.error());
+    return R::success({path.take(), BuiltinModel::Sword});
+}
+
+std::string sceneModelName(const ModelSource& source) {
+    if (source.isFile()) return source.path;
+    return source.builtin == BuiltinModel::Sword ? "" : kBuiltinModelNames.nameOf(source.builtin);
 }
 
 std::string sceneToJson(const Scene& scene) {

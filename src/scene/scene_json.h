@@ -66,14 +66,32 @@ Result<SceneLoad> parseScene(std::string_view jsonText, const std::string& sourc
 Result<SceneLoad> readSceneFile(const std::string& path);
 
 // The file the scene's `model` names, inside the scene file's folder (with
-// every symbolic link followed: paths.h), "" when the scene names none; an
-// error "SCENE: model: ..." when it would lie outside.
+// every symbolic link followed: paths.h), "" when the scene names none or a
+// built-in model; an error "SCENE: model: ..." when it would lie outside.
 Result<std::string> sceneModelPath(const std::string& scenePath, const Scene& scene);
 
+// What a program shows as its body: a model file, or a built-in model.
+struct ModelSource {
+    std::string path;  // the file; "" for the built-in model
+    BuiltinModel builtin = BuiltinModel::Sword;  // when path is ""
+
+    bool isFile() const { return !path.empty(); }
+    bool operator==(const ModelSource& other) const {
+        return path == other.path && (isFile() || builtin == other.builtin);
+    }
+    bool operator!=(const ModelSource& other) const { return !(*this == other); }
+};
+
 // The model a program shows, as gimbal-lab and gimbal-render both choose it:
-// `chosen` (--model: anywhere, the user's own choice) when given, else the
-// scene's own (sceneModelPath), else "" for the built-in sword.
-Result<std::string> modelToShow(const std::string& chosen, const std::string& scenePath, const Scene& scene);
+// `chosen` (--model: a file anywhere, the user's own choice, or a built-in
+// model's name) when given, else the scene's own (a built-in model, or its
+// file by sceneModelPath), else the built-in sword. An unknown built-in name
+// is an error: "--model: unknown built-in model ...".
+Result<ModelSource> modelToShow(const std::string& chosen, const std::string& scenePath, const Scene& scene);
+
+// The source as a Scene's `model` holds it in memory: the file's path, ""
+// for the sword, "builtin:NAME" for another built-in model.
+std::string sceneModelName(const ModelSource& source);
 
 // The scene as pretty JSON (two-space indent, keys in the documented order,
 // doubles in the shortest form that reads back to the same bits), ending in a

@@ -9,7 +9,7 @@
 
 #include "app/presets.h"
 #include "app/tour.h"
-#include "assets/builtin_sword.h"
+#include "assets/builtin_models.h"
 #include "core/angles.h"
 #include "scene/frame.h"
 

@@ -174,6 +174,8 @@ def scenes():
     files["model_absolute.json"] = scene_with(model="/etc/shadow")
     files["outside_link.glb"] = Link("../secret.bin")
     files["model_through_link.json"] = scene_with(model="outside_link.glb")
+    # Only the models every program carries are named "builtin:".
+    files["model_unknown_builtin.json"] = scene_with(model="builtin:zeppelin")
     files["fifo.json"] = FIFO
     return files
 

@@ -169,6 +169,18 @@ TEST_F(GimbalRender, BadModelFailsWithoutOutput) {
     expectNoImages();
 }
 
+// --model takes a built-in model's name too; an unknown one is one line and
+// no picture.
+TEST_F(GimbalRender, ModelTakesABuiltinModelsName) {
+    EXPECT_EQ(run("--model builtin:aircraft -o " + quote(path("a.png")) + " --size 64x64").status, 0);
+    const ProcessResult r = run("--model builtin:zeppelin -o " + quote(path("x.png")) + " --size 64x64");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err,
+              "gimbal-render: --model: unknown built-in model \"builtin:zeppelin\" (expected one of "
+              "\"builtin:sword\", \"builtin:aircraft\"; a file of that name is \"./builtin:zeppelin\")\n");
+    EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
 TEST_F(GimbalRender, UnwritableOutputFailsCleanly) {
     const ProcessResult r = run("-o " + quote(path("no/such/folder/x.png")) + " --size 64x64");
     expectOneLineError(r, "x.png");

@@ -3,7 +3,7 @@
 // size's scale, as gimbal-render sets them up.
 #pragma once
 
-#include "assets/builtin_sword.h"
+#include "assets/builtin_models.h"
 #include "headless/osmesa_context.h"
 #include "picture/picture.h"
 

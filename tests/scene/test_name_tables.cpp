@@ -59,6 +59,10 @@ TEST(NameTables, EveryValueOfEveryEnumRoundTrips) {
         SCOPED_TRACE("EulerFrame");
         expectEveryValueRoundTrips(kEulerFrameNames, EulerFrame::Extrinsic);
     }
+    {
+        SCOPED_TRACE("BuiltinModel");
+        expectEveryValueRoundTrips(kBuiltinModelNames, BuiltinModel::Aircraft);
+    }
 }
 
 // The names are the file format's: a change here breaks every saved scene.
@@ -69,6 +73,8 @@ TEST(NameTables, NamesAreTheOnesFilesAndCommandLinesUse) {
     EXPECT_STREQ(kPathInterpolationNames.nameOf(PathInterpolation::MatrixLerp), "matrix_lerp");
     EXPECT_STREQ(kSliderAxesNames.nameOf(SliderAxes::World), "world");
     EXPECT_STREQ(kSliderAxesNames.nameOf(SliderAxes::Body), "body");
+    EXPECT_STREQ(kBuiltinModelNames.nameOf(BuiltinModel::Sword), "builtin:sword");
+    EXPECT_STREQ(kBuiltinModelNames.nameOf(BuiltinModel::Aircraft), "builtin:aircraft");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::None), "none");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Rotation2D), "rotation_2d");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Drift), "drift");

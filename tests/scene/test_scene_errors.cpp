@@ -152,6 +152,24 @@ TEST(SceneErrors, AModelOutsideTheScenesFolderIsRefused) {
     EXPECT_TRUE(parseScene(scene(R"("model": "models/sword.glb")"), "s.json").ok());
 }
 
+// "builtin:" names the models every program carries; any other name after it
+// is a mistake (a typo would otherwise look for a file and say "not found").
+TEST(SceneErrors, AnUnknownBuiltinModelIsRefused) {
+    EXPECT_EQ(errorOf(scene(R"("model": "builtin:zeppelin")")),
+              "s.json: model: unknown built-in model \"builtin:zeppelin\" (expected one of \"builtin:sword\", "
+              "\"builtin:aircraft\"; a file of that name is \"./builtin:zeppelin\")");
+    EXPECT_EQ(errorOf(scene(R"("model": "builtin:Aircraft")"))
+                  .rfind("s.json: model: unknown built-in model \"builtin:Aircraft\"", 0),
+              0u)
+        << "names are matched exactly";
+    EXPECT_EQ(errorOf(scene(R"("model": "builtin:")")).rfind("s.json: model: unknown built-in model", 0), 0u);
+    for (const char* name : {"builtin:sword", "builtin:aircraft", "./builtin:zeppelin"}) {
+        const auto load = parseScene(scene(std::string(R"("model": ")") + name + "\""), "s.json");
+        ASSERT_TRUE(load.ok()) << load.error();
+        EXPECT_EQ(load.value().scene.model, name);
+    }
+}
+
 TEST(SceneErrors, Quaternion) {
     EXPECT_EQ(errorOf(scene(R"("quaternion": [0, 0, 0, 0])")),
               "s.json: quaternion: [0, 0, 0, 0] has length 0 and is not a rotation");

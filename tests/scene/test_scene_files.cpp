@@ -248,16 +248,43 @@ TEST_F(SceneFiles, TheModelShownIsTheChosenOneElseTheScenesOwnElseTheSword) {
     scene.model = "models/duck.glb";
     const auto own = modelToShow("", scenePath, scene);
     ASSERT_TRUE(own.ok()) << own.error();
-    EXPECT_EQ(fs::path(own.value()), fs::canonical(folder_ / "models" / "duck.glb"));
+    EXPECT_EQ(fs::path(own.value().path), fs::canonical(folder_ / "models" / "duck.glb"));
     // --model wins, wherever it lies: the user's own choice.
-    EXPECT_EQ(modelToShow("/elsewhere/sword.glb", scenePath, scene).value(), "/elsewhere/sword.glb");
+    EXPECT_EQ(modelToShow("/elsewhere/sword.glb", scenePath, scene).value().path, "/elsewhere/sword.glb");
     // No model named: the built-in sword.
-    EXPECT_EQ(modelToShow("", scenePath, Scene{}).value(), "");
+    const auto none = modelToShow("", scenePath, Scene{});
+    EXPECT_FALSE(none.value().isFile());
+    EXPECT_EQ(none.value().builtin, BuiltinModel::Sword);
     // A scene's own model may not leave its folder, and the error says whose it is.
     scene.model = "../secret.glb";
     const auto outside = modelToShow("", scenePath, scene);
     ASSERT_FALSE(outside.ok());
     EXPECT_EQ(outside.error().rfind(scenePath + ": model: \"../secret.glb\" ", 0), 0u) << outside.error();
+}
+
+// "builtin:NAME" names a built-in model, in a scene and on the command line,
+// and never a file; a file of such a name is reached through "./".
+TEST_F(SceneFiles, ABuiltinModelsNameIsNotAFile) {
+    const std::string scenePath = (folder_ / "aircraft.json").string();
+    Scene scene;
+    scene.model = "builtin:aircraft";
+    EXPECT_EQ(modelToShow("", scenePath, scene).value(), (ModelSource{"", BuiltinModel::Aircraft}));
+    EXPECT_EQ(sceneModelPath(scenePath, scene).value(), "") << "no file to read";
+    EXPECT_EQ(modelToShow("builtin:sword", scenePath, scene).value(), (ModelSource{"", BuiltinModel::Sword}));
+    EXPECT_EQ(modelToShow("builtin:aircraft", scenePath, Scene{}).value(), (ModelSource{"", BuiltinModel::Aircraft}));
+    const auto unknown = modelToShow("builtin:zeppelin", scenePath, scene);
+    ASSERT_FALSE(unknown.ok());
+    EXPECT_EQ(unknown.error(),
+              "--model: unknown built-in model \"builtin:zeppelin\" (expected one of \"builtin:sword\", "
+              "\"builtin:aircraft\"; a file of that name is \"./builtin:zeppelin\")");
+    test::writeWholeFile(folder_ / "builtin:aircraft", "x");
+    scene.model = "./builtin:aircraft";
+    const auto file = modelToShow("", scenePath, scene);
+    ASSERT_TRUE(file.ok()) << file.error();
+    EXPECT_EQ(fs::path(file.value().path), fs::canonical(folder_ / "builtin:aircraft"));
+    EXPECT_EQ(builtinModelFile(BuiltinModel::Aircraft), "aircraft.glb");
+    EXPECT_EQ(sceneModelName({"", BuiltinModel::Aircraft}), "builtin:aircraft");
+    EXPECT_EQ(sceneModelName({"", BuiltinModel::Sword}), "") << "the sword is the scene format's default";
 }
 
 }  // namespace
