@@ -19,7 +19,9 @@ namespace gimbal {
 
 namespace {
 
-constexpr const char* kAngleNames[3] = {"α", "β", "γ"};
+constexpr const char* kGreekNames[3] = {"α", "β", "γ"};
+// By the axis turned about: x the nose, y the wings, z the fin.
+constexpr const char* kAerospaceNames[3] = {"roll", "pitch", "yaw"};
 
 // Rounds −0.0 and tiny values to 0 so readouts never show "-0.0".
 double clean(double value, double unit) { return std::abs(value) < 0.5 * unit ? 0.0 : value; }
@@ -218,31 +220,49 @@ void addRings(const EulerSeq& sequence, const LockAnalysis& lock, float warning,
     }
 }
 
-std::string lockSentence(const EulerSeq& seq, const LockAnalysis& lock, double distanceDeg, double a2Deg) {
+std::string lockSentence(const Scene& scene, const LockAnalysis& lock, double distanceDeg, double a2Deg) {
+    const EulerSeq& seq = scene.sequence;
     const std::string outer = axisName(lock.rings[0].axis);
     const std::string inner = axisName(lock.rings[2].axis);
     // The slider that drives the outer and the inner ring (reversed for extrinsic).
-    const char* outerName = seq.isIntrinsic() ? kAngleNames[0] : kAngleNames[2];
-    const char* innerName = seq.isIntrinsic() ? kAngleNames[2] : kAngleNames[0];
+    const std::string outerName = angleName(scene, seq.isIntrinsic() ? 0 : 2);
+    const std::string innerName = angleName(scene, seq.isIntrinsic() ? 2 : 0);
+    const std::string middleName = angleName(scene, 1);
+    const std::string body = bodyName(scene);
     if (lock.atLock) {
-        return std::string(kAngleNames[1]) + " = " + degrees(a2Deg) + ": the inner ring's axis (" + inner +
+        return middleName + " = " + degrees(a2Deg) + ": the inner ring's axis (" + inner +
                ") lies along the outer ring's (" + outer + ") and two rings share one plane; " + outerName + " and " +
-               innerName + " now turn the sword about the same axis.";
+               innerName + " now turn the " + body + " about the same axis.";
     }
     if (distanceDeg < 15.0) {
-        return std::string(kAngleNames[1]) + " is " + degrees(distanceDeg) + " from the lock: " + outerName + " and " +
-               innerName + " turn the sword about nearly the same axis.";
+        return middleName + " is " + degrees(distanceDeg) + " from the lock: " + outerName + " and " + innerName +
+               " turn the " + body + " about nearly the same axis.";
     }
     return {};
 }
 
 // What to try, for a scene with no caption of its own, while the lock is far.
-std::string lockHint(const EulerSeq& seq) {
+std::string lockHint(const Scene& scene) {
+    const EulerSeq& seq = scene.sequence;
     const char* at = seq.isProper() ? "0° or 180°" : "±90°";
-    const char* outerName = seq.isIntrinsic() ? kAngleNames[0] : kAngleNames[2];
-    const char* innerName = seq.isIntrinsic() ? kAngleNames[2] : kAngleNames[0];
-    return std::string("Bring ") + kAngleNames[1] + " to " + at + ": two rings fall into one plane, and " + outerName +
-           " and " + innerName + " turn the sword about the same axis. F1 lists the keys.";
+    const std::string outerName = angleName(scene, seq.isIntrinsic() ? 0 : 2);
+    const std::string innerName = angleName(scene, seq.isIntrinsic() ? 2 : 0);
+    return "Bring " + std::string(angleName(scene, 1)) + " to " + at + ": two rings fall into one plane, and " +
+           outerName + " and " + innerName + " turn the " + bodyName(scene) +
+           " about the same axis. F1 lists the keys.";
+}
+
+// The angles under the view's heading: one line of α, β, γ; the aerospace
+// names take a line each, aligned (on one line they would not fit a view at
+// 16:9 whatever their signs).
+void addAngleReadout(const Scene& scene, const glm::dvec3& anglesDeg, ViewDescription& view) {
+    if (!aerospaceNamed(scene.sequence, scene.angleNames)) {
+        view.readout.push_back(std::string(kGreekNames[0]) + " " + degrees(anglesDeg.x) + "   " + kGreekNames[1] + " " +
+                               degrees(anglesDeg.y) + "   " + kGreekNames[2] + " " + degrees(anglesDeg.z));
+        return;
+    }
+    for (int i = 0; i < 3; ++i)
+        view.readout.push_back(formatted("%-5s %6.1f°", angleName(scene, i), clean(anglesDeg[i], 0.1)));
 }
 
 void describeEulerView(const Scene& scene, const glm::dvec3& anglesDeg, ViewDescription& view) {
@@ -277,10 +297,9 @@ void describeEulerView(const Scene& scene, const glm::dvec3& anglesDeg, ViewDesc
 
     const std::string frameName = kEulerFrameNames.nameOf(scene.sequence.frame());
     view.heading = "Euler angles · " + scene.sequence.name() + " (" + frameName + ")";
-    view.readout.push_back(std::string(kAngleNames[0]) + " " + degrees(anglesDeg.x) + "   " + kAngleNames[1] + " " +
-                           degrees(anglesDeg.y) + "   " + kAngleNames[2] + " " + degrees(anglesDeg.z));
-    view.lockSentence = lockSentence(scene.sequence, lock, view.lockDistanceDeg, anglesDeg.y);
-    if (scene.view.showLockMeter) view.lockHint = lockHint(scene.sequence);
+    addAngleReadout(scene, anglesDeg, view);
+    view.lockSentence = lockSentence(scene, lock, view.lockDistanceDeg, anglesDeg.y);
+    if (scene.view.showLockMeter) view.lockHint = lockHint(scene);
 }
 
 // The right view's own world axes, thin lines from the pivot with their letters:
@@ -403,6 +422,22 @@ const char* ordinalName(int index) {
     constexpr const char* kOrdinals[3] = {"1st", "2nd", "3rd"};
     assert(index >= 0 && index < 3);
     return kOrdinals[index];
+}
+
+bool aerospaceNamed(const EulerSeq& sequence, AngleNames names) {
+    // Proper sequences turn about one axis twice: its name would be two angles'.
+    return names == AngleNames::Aerospace && !sequence.isProper();
+}
+
+const char* angleName(const EulerSeq& sequence, AngleNames names, int index) {
+    assert(index >= 0 && index < 3);
+    return aerospaceNamed(sequence, names) ? kAerospaceNames[axisIndex(sequence.axis(index))] : kGreekNames[index];
+}
+
+const char* angleName(const Scene& scene, int index) { return angleName(scene.sequence, scene.angleNames, index); }
+
+const char* bodyName(const Scene& scene) {
+    return builtinModelNamed(scene.model) == BuiltinModel::Aircraft ? "aircraft" : "sword";
 }
 
 glm::mat4 swordPlacement() {

@@ -174,6 +174,17 @@ glm::vec4 axisColor(Axis axis);
 glm::vec4 warningColor(Palette palette = Palette::Standard);
 // "1st", "2nd", "3rd": a ring's place in the sequence (index 0, 1, 2).
 const char* ordinalName(int index);
+// Angle `index` of the sequence (0, 1, 2: a1, a2, a3) as the sliders and
+// readouts name it: "α", "β", "γ"; with AngleNames::Aerospace and a
+// Tait–Bryan sequence, the name of the body axis it turns about: "roll" (x),
+// "pitch" (y) or "yaw" (z) (scene.h).
+const char* angleName(const EulerSeq& sequence, AngleNames names, int index);
+const char* angleName(const Scene& scene, int index);
+// True when angleName gives the axes' names, not α, β, γ.
+bool aerospaceNamed(const EulerSeq& sequence, AngleNames names);
+// What the words of the picture and the panel call the body: "aircraft" for
+// the built-in aircraft, else "sword".
+const char* bodyName(const Scene& scene);
 // The sequence's angle (0 for α, 1 for β, 2 for γ) that turns ring k (0
 // outer, 1 middle, 2 inner): the same index for intrinsic sequences, the
 // reverse for extrinsic ones (core/lock.h).

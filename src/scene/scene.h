@@ -108,6 +108,17 @@ struct PathState {
     std::shared_ptr<const PathMeasures> measures;
 };
 
+// What the sliders and readouts call the three angles a1, a2, a3: α, β, γ,
+// or for a Tait–Bryan sequence the aerospace names of the body axis each
+// turns about: roll about x (the nose), pitch about y (the wings), yaw about
+// z (the fin), so that ZYX reads yaw, pitch, roll (angleName, frame.h).
+// Proper sequences turn about one axis twice and keep α, β, γ.
+enum class AngleNames { Greek, Aerospace };
+inline constexpr NameTable<AngleNames, 2> kAngleNamesNames{{{
+    {AngleNames::Greek, "greek"},
+    {AngleNames::Aerospace, "aerospace"},
+}}};
+
 // Tour steps that show more than the two views (the lecture's first topics).
 enum class LessonKind {
     None,
@@ -150,6 +161,7 @@ struct Scene {
 
     EulerSeq sequence;  // default: intrinsic XYZ, the lecture's Rx·Ry·Rz
     glm::dvec3 eulerDeg{0.0};  // α, β, γ of the left view, in `sequence`
+    AngleNames angleNames = AngleNames::Greek;  // what the sliders and readouts call them
     Quat quatState{1, 0, 0, 0};  // orientation of the right view (unit)
     SliderAxes sliderAxes = SliderAxes::World;
 

@@ -529,6 +529,7 @@ const Fields<Scene>& sceneFields() {
     static const Fields<Scene> euler = {
         valueField("seq", &Scene::sequence, readSequence, [](const EulerSeq& seq) { return seq.name(); }),
         angles("deg", &Scene::eulerDeg),
+        choice("angle_names", &Scene::angleNames, kAngleNamesNames, ChoiceWording::EitherOr),
     };
     static const Fields<Scene> scene = {
         version("gimbal_lab_scene"),

@@ -21,7 +21,6 @@ namespace gimbal {
 
 namespace {
 
-constexpr const char* kAngleNames[3] = {"α", "β", "γ"};
 // Largest value a typed slider entry may take: the scene format's bound, so
 // whatever the panel accepts can be saved and read back.
 constexpr double kMaxTypedDeg = 1e6;
@@ -64,7 +63,8 @@ void sliders(const Scene& scene, float s, const CommandSink& act, PanelDrawn& dr
     if (scene.lesson.kind != LessonKind::None) {
         // A lesson's views never follow α, β, γ: one line in their place
         // says which of the rows above does.
-        const std::string line = "α, β, γ: " + drivenBy;
+        const std::string line = std::string(angleName(scene, 0)) + ", " + angleName(scene, 1) + ", " +
+                                 angleName(scene, 2) + ": " + drivenBy;
         if (roomForRow() && ImGui::CalcTextSize(line.c_str()).x <= ImGui::GetContentRegionAvail().x)
             ImGui::TextColored(ink().panelDim, "%s", line.c_str());
         return;
@@ -76,13 +76,26 @@ void sliders(const Scene& scene, float s, const CommandSink& act, PanelDrawn& dr
     drawn.angleSliders = true;
     drawn.angleSlidersTakeEdits = takeEdits;
     drawn.angleSlidersDeg = shown;
+    // The swatch after the names: in α's column, or half a letter's height
+    // past the widest aerospace name, from where the row starts.
+    const bool named = aerospaceNamed(scene.sequence, scene.angleNames);
+    float namesWidth = 0.0f;
+    for (int i = 0; i < kSliderCount; ++i)
+        namesWidth = std::max(namesWidth, ImGui::CalcTextSize(angleName(scene, i)).x);
+    const float swatchFromRow = namesWidth + 0.5f * ImGui::GetFontSize();
+    // To `x` past the row's start (named) or α's column, on this line.
+    const auto column = [&](float rowX, float x, float greekColumn) {
+        ImGui::SameLine(named ? 0.0f : greekColumn);
+        if (named) ImGui::SetCursorScreenPos(ImVec2(rowX + x, ImGui::GetCursorScreenPos().y));
+    };
     if (!takeEdits) ImGui::BeginDisabled();
     for (int i = 0; i < kSliderCount && roomForRow(); ++i) {
         ImGui::PushID(i);
         const Axis axis = scene.sequence.axis(i);
+        const float rowX = ImGui::GetCursorScreenPos().x;
         ImGui::AlignTextToFramePadding();
-        ImGui::TextUnformatted(kAngleNames[i]);
-        ImGui::SameLine(20.0f * s);
+        ImGui::TextUnformatted(angleName(scene, i));
+        column(rowX, swatchFromRow, 20.0f * s);
         // A swatch in the colour of the ring this slider turns
         // (scene/palette.h), then its axis letter in the text's own colour:
         // ring colours are marks, too faint for text on the panel.
@@ -95,7 +108,7 @@ void sliders(const Scene& scene, float s, const CommandSink& act, PanelDrawn& dr
         ImGui::Dummy(ImVec2(side, ImGui::GetFrameHeight()));
         ImGui::SameLine(0.0f, 0.25f * side);
         ImGui::Text("%c", axisLetter(axis));
-        ImGui::SameLine(50.0f * s);
+        column(rowX, swatchFromRow + 30.0f * s, 50.0f * s);
         ImGui::SetNextItemWidth(-FLT_MIN);
         const SliderRange range = sliderRange(scene.sequence, i);
         double value = shown[i];
@@ -327,24 +340,32 @@ bool readouts(const Scene& scene, const FrameDescription& frame, const UiFonts& 
         const glm::dvec3& rv = views[v]->rotationVector;
         ImGui::Text("(%.4f, %.4f, %.4f)", clean(rv.x), clean(rv.y), clean(rv.z));
     }
-    row(scene.sequence.name().c_str());
-    for (int v = 0; v < 2; ++v) {
-        if (!views[v]->isRotation) continue;
-        ImGui::TableSetColumnIndex(v + 1);
-        const EulerAngles& e = views[v]->euler;
-        std::snprintf(line, sizeof line, "(%.1f°, %.1f°, %.1f°)", clean(radToDeg(e.anglesRad.x)),
-                      clean(radToDeg(e.anglesRad.y)), clean(radToDeg(e.anglesRad.z)));
-        const bool jump = v == 1 && marks.jump;
-        if (jump) {
-            highlightNextLine(line);
-            highlighted = true;
-            ImGui::TextColored(ImVec4(1, 1, 1, 1), "%s", line);
-        } else {
-            ImGui::TextUnformatted(line);
-        }
-        if (e.gimbalLock) {
-            ImGui::SameLine();
-            ImGui::TextColored(ink().lockText, "lock");
+    // The angles read back: one row "XYZ (α°, β°, γ°)", or with names one
+    // row per angle, "yaw  30.0°".
+    const bool named = aerospaceNamed(scene.sequence, scene.angleNames);
+    for (int angle = 0; angle < (named ? 3 : 1); ++angle) {
+        row(named ? angleName(scene, angle) : scene.sequence.name().c_str());
+        for (int v = 0; v < 2; ++v) {
+            if (!views[v]->isRotation) continue;
+            ImGui::TableSetColumnIndex(v + 1);
+            const EulerAngles& e = views[v]->euler;
+            if (named)
+                std::snprintf(line, sizeof line, "%.1f°", clean(radToDeg(e.anglesRad[angle])));
+            else
+                std::snprintf(line, sizeof line, "(%.1f°, %.1f°, %.1f°)", clean(radToDeg(e.anglesRad.x)),
+                              clean(radToDeg(e.anglesRad.y)), clean(radToDeg(e.anglesRad.z)));
+            const bool jump = v == 1 && marks.jump;
+            if (jump) {
+                highlightNextLine(line);
+                highlighted = true;
+                ImGui::TextColored(ImVec4(1, 1, 1, 1), "%s", line);
+            } else {
+                ImGui::TextUnformatted(line);
+            }
+            if (e.gimbalLock && angle == 0) {
+                ImGui::SameLine();
+                ImGui::TextColored(ink().lockText, "lock");
+            }
         }
     }
     ImGui::PopFont();
@@ -360,13 +381,13 @@ bool readouts(const Scene& scene, const FrameDescription& frame, const UiFonts& 
 // The three extracted angles of the quaternion side, oldest on the left.
 void historyPlot(const Scene& scene, const AngleHistory& history, const UiFonts& fonts, float s) {
     char title[96];
-    std::snprintf(title, sizeof title, "Right sword in %s", scene.sequence.name().c_str());
+    std::snprintf(title, sizeof title, "Right %s in %s", bodyName(scene), scene.sequence.name().c_str());
     if (!roomForRow()) return;
     heading(fonts, title, ImVec4(0.93f, 0.94f, 0.96f, 1.0f));
     if (!roomForRow()) return;
     for (int i = 0; i < 3; ++i) {
         if (i > 0) ImGui::SameLine();
-        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kPlotColors[i]), "— %s", kAngleNames[i]);
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kPlotColors[i]), "— %s", angleName(scene, i));
     }
     ImGui::SameLine();
     ImGui::TextColored(ink().jumpText, "  | jump");
@@ -447,6 +468,13 @@ bool compactReadouts(const Scene& scene, const FrameDescription& frame, const Ui
     char line[160];
     const std::string angles = scene.sequence.name();
     for (int form = 0; form < 3 && lines >= 2; ++form, lines -= 2) {
+        // Named angles are named once, over the two lines of angles (named
+        // on each, those lines would not fit a narrow cell with "lock").
+        if (form == 1 && aerospaceNamed(scene.sequence, scene.angleNames) && lines >= 3) {
+            ImGui::TextColored(ink().panelDim, "%s: %s, %s, %s", angles.c_str(), angleName(scene, 0),
+                               angleName(scene, 1), angleName(scene, 2));
+            --lines;
+        }
         for (int v = 0; v < 2; ++v) {
             const RotationForms& f = *views[v];
             if (!f.isRotation) {
@@ -558,7 +586,9 @@ void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDr
                 const float readoutsWidth =
                     readoutLabelWidth(fonts) + 2.0f * readoutValueWidth(fonts) + 6.0f * ImGui::GetStyle().CellPadding.x;
                 const ImVec2 avail = ImGui::GetContentRegionAvail();
-                if (readoutsWidth <= avail.x && 9.0f * lineHeight <= avail.y)
+                // The rows' lines, and the jump's; named angles take two more.
+                const bool named = aerospaceNamed(scene.sequence, scene.angleNames);
+                if (readoutsWidth <= avail.x && (named ? 11.0f : 9.0f) * lineHeight <= avail.y)
                     drawn.jumpHighlight |= readouts(scene, frame, fonts, marks);
                 else
                     drawn.jumpHighlight |=

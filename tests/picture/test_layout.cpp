@@ -177,6 +177,11 @@ TEST(Layout, EveryReadoutLineIsShownAtTheDefaultScale) {
     widest.scene.eulerDeg = {-179.9, -89.9, -179.9};
     widest.scene.quatState = normalize(Quat(0.1, -0.5, -0.5, -0.7));
     scenes.push_back(widest);
+    // The aerospace names' lines, as wide, and the panel's wider name column.
+    widest.name = "all negative, named yaw, pitch, roll";
+    widest.scene.sequence = *EulerSeq::parse("ZYX");
+    widest.scene.angleNames = AngleNames::Aerospace;
+    scenes.push_back(widest);
     for (const Shown& shown : scenes) {
         Scene scene = shown.scene;
         const BuiltPicture built = buildPicture(ui, scene, withPanel(Size{1920, 1080}, shown.badge));

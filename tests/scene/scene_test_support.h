@@ -48,6 +48,7 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
     expectSameDouble("quatState.y", a.quatState.y, b.quatState.y);
     expectSameDouble("quatState.z", a.quatState.z, b.quatState.z);
     EXPECT_EQ(a.sliderAxes, b.sliderAxes);
+    EXPECT_EQ(a.angleNames, b.angleNames);
     expectSameDouble("camera.yawDeg", a.camera.yawDeg, b.camera.yawDeg);
     expectSameDouble("camera.pitchDeg", a.camera.pitchDeg, b.camera.pitchDeg);
     expectSameDouble("camera.distance", a.camera.distance, b.camera.distance);
@@ -87,6 +88,7 @@ inline Scene nonDefaultScene() {
     s.eulerDeg = {1.0 / 3.0, -0.0, 179.99999999999997};
     s.quatState = Quat(0.18257418583505536, 0.36514837167011072, -0.54772255750516607, 0.73029674334022143);
     s.sliderAxes = SliderAxes::Body;
+    s.angleNames = AngleNames::Aerospace;
     s.camera.yawDeg = -123.456789012345;
     s.camera.pitchDeg = -88.99999999999999;
     s.camera.distance = 0.1;

@@ -237,6 +237,51 @@ TEST(FrameEulerView, AtTheXyzLockTheFrameSaysSoAndNamesAlphaAndGamma) {
     EXPECT_NE(sentence.find("β = 90.0°"), std::string::npos) << sentence;
 }
 
+// The aerospace names follow the body axis each angle turns about: roll x,
+// pitch y, yaw z; a proper sequence, whose first and third axes are one,
+// keeps α, β, γ, and so does every sequence by default.
+TEST(FrameAngleNames, AerospaceNamesFollowTheAxesTurnedAbout) {
+    const auto names = [](const char* seq, AngleNames kind) {
+        const EulerSeq sequence = *EulerSeq::parse(seq);
+        return std::string(angleName(sequence, kind, 0)) + " " + angleName(sequence, kind, 1) + " " +
+               angleName(sequence, kind, 2);
+    };
+    EXPECT_EQ(names("ZYX", AngleNames::Aerospace), "yaw pitch roll");
+    EXPECT_EQ(names("xyz", AngleNames::Aerospace), "roll pitch yaw");
+    EXPECT_EQ(names("XYZ", AngleNames::Aerospace), "roll pitch yaw");
+    EXPECT_EQ(names("YXZ", AngleNames::Aerospace), "pitch roll yaw");
+    EXPECT_EQ(names("ZXZ", AngleNames::Aerospace), "α β γ");
+    EXPECT_EQ(names("ZYX", AngleNames::Greek), "α β γ");
+    EXPECT_TRUE(aerospaceNamed(*EulerSeq::parse("zyx"), AngleNames::Aerospace));
+    EXPECT_FALSE(aerospaceNamed(*EulerSeq::parse("zyz"), AngleNames::Aerospace));
+}
+
+// The Euler view's readout: one line of α, β, γ, or one aligned line per
+// named angle; the lock's sentence and hint use the same names.
+TEST(FrameAngleNames, TheEulerViewsReadoutAndSentencesUseTheNames) {
+    Scene scene;
+    scene.sequence = *EulerSeq::parse("ZYX");
+    scene.eulerDeg = {-179.9, -89.9, 30.0};
+    EXPECT_EQ(describeFrame(scene, options(1280, 720)).euler.readout,
+              (std::vector<std::string>{"α -179.9°   β -89.9°   γ 30.0°"}));
+    scene.angleNames = AngleNames::Aerospace;
+    const FrameDescription named = describeFrame(scene, options(1280, 720));
+    EXPECT_EQ(named.euler.readout, (std::vector<std::string>{"yaw   -179.9°", "pitch  -89.9°", "roll    30.0°"}));
+    EXPECT_EQ(named.euler.lockSentence,
+              "pitch is 0.1° from the lock: yaw and roll turn the sword about nearly the same axis.");
+    scene.eulerDeg = {0.0, 0.0, 0.0};
+    EXPECT_EQ(describeFrame(scene, options(1280, 720)).euler.lockHint,
+              "Bring pitch to ±90°: two rings fall into one plane, and yaw and roll turn the sword about the same "
+              "axis. F1 lists the keys.");
+    scene.model = "builtin:aircraft";
+    EXPECT_EQ(describeFrame(scene, options(1280, 720)).euler.lockHint,
+              "Bring pitch to ±90°: two rings fall into one plane, and yaw and roll turn the aircraft about the same "
+              "axis. F1 lists the keys.");
+    EXPECT_STREQ(bodyName(scene), "aircraft");
+    scene.model = "models/plane.glb";
+    EXPECT_STREQ(bodyName(scene), "sword") << "a model file is not the built-in aircraft";
+}
+
 TEST(FrameEulerView, AtTheLockTheOuterAndMiddleRingsTakeTheWarningColour) {
     const FrameDescription frame = describeFrame(sceneAt("XYZ", 20.0, 90.0, 30.0), FrameOptions{});
     EXPECT_TRUE(sameColor(onlyColorOf(frame.euler, MeshKind::RingOuter), kWarning));

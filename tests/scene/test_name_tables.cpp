@@ -60,6 +60,10 @@ TEST(NameTables, EveryValueOfEveryEnumRoundTrips) {
         expectEveryValueRoundTrips(kEulerFrameNames, EulerFrame::Extrinsic);
     }
     {
+        SCOPED_TRACE("AngleNames");
+        expectEveryValueRoundTrips(kAngleNamesNames, AngleNames::Aerospace);
+    }
+    {
         SCOPED_TRACE("BuiltinModel");
         expectEveryValueRoundTrips(kBuiltinModelNames, BuiltinModel::Aircraft);
     }
@@ -73,6 +77,8 @@ TEST(NameTables, NamesAreTheOnesFilesAndCommandLinesUse) {
     EXPECT_STREQ(kPathInterpolationNames.nameOf(PathInterpolation::MatrixLerp), "matrix_lerp");
     EXPECT_STREQ(kSliderAxesNames.nameOf(SliderAxes::World), "world");
     EXPECT_STREQ(kSliderAxesNames.nameOf(SliderAxes::Body), "body");
+    EXPECT_STREQ(kAngleNamesNames.nameOf(AngleNames::Greek), "greek");
+    EXPECT_STREQ(kAngleNamesNames.nameOf(AngleNames::Aerospace), "aerospace");
     EXPECT_STREQ(kBuiltinModelNames.nameOf(BuiltinModel::Sword), "builtin:sword");
     EXPECT_STREQ(kBuiltinModelNames.nameOf(BuiltinModel::Aircraft), "builtin:aircraft");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::None), "none");

@@ -38,6 +38,7 @@ TEST(SceneRoundTrip, NonDefaultSceneReallyDiffersFromDefaultEverywhere) {
     EXPECT_NE(a.eulerDeg, d.eulerDeg);
     EXPECT_NE(a.quatState, d.quatState);
     EXPECT_NE(a.sliderAxes, d.sliderAxes);
+    EXPECT_NE(a.angleNames, d.angleNames);
     EXPECT_NE(a.camera.yawDeg, d.camera.yawDeg);
     EXPECT_NE(a.camera.pitchDeg, d.camera.pitchDeg);
     EXPECT_NE(a.camera.distance, d.camera.distance);
@@ -154,11 +155,32 @@ TEST(SceneRoundTrip, WrittenFormIsPrettyAndCompactForArrays) {
     s.eulerDeg = {30.0, 20.0, 40.0};
     const std::string text = sceneToJson(s);
     EXPECT_EQ(text.rfind("{\n  \"gimbal_lab_scene\": 1,\n  \"title\": \"\",\n", 0), 0u) << text;
-    EXPECT_NE(text.find("\n  \"euler\": {\n    \"seq\": \"XYZ\",\n    \"deg\": [30.0, 20.0, 40.0]\n  },\n"),
-              std::string::npos)
+    EXPECT_NE(
+        text.find("\n  \"euler\": {\n    \"seq\": \"XYZ\",\n    \"deg\": [30.0, 20.0, 40.0],\n    \"angle_names\": "
+                  "\"greek\"\n  },\n"),
+        std::string::npos)
         << text;
     EXPECT_NE(text.find("\n  \"quaternion\": [1.0, 0.0, 0.0, 0.0],\n"), std::string::npos) << text;
     EXPECT_EQ(text.back(), '\n');
+}
+
+// The angles' names are a choice of the file (euler.angle_names), read and
+// written through their name table; a scene without the key keeps α, β, γ.
+TEST(SceneRoundTrip, TheAnglesNamesAreReadAndWritten) {
+    const auto load = parseScene(
+        R"({"gimbal_lab_scene": 1, "euler": {"seq": "ZYX", "deg": [0, -90, 0], "angle_names": "aerospace"}})",
+        "s.json");
+    ASSERT_TRUE(load.ok()) << load.error();
+    EXPECT_EQ(load.value().scene.angleNames, AngleNames::Aerospace);
+    const std::string text = sceneToJson(load.value().scene);
+    EXPECT_NE(text.find("\"angle_names\": \"aerospace\""), std::string::npos) << text;
+    EXPECT_EQ(reparsed(load.value().scene).angleNames, AngleNames::Aerospace);
+    EXPECT_EQ(parseScene(R"({"gimbal_lab_scene": 1})", "s.json").value().scene.angleNames, AngleNames::Greek);
+    const auto bad =
+        parseScene(R"({"gimbal_lab_scene": 1, "euler": {"angle_names": "nautical"}})", "scenes/plane.json");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error(),
+              "scenes/plane.json: euler.angle_names: unknown value \"nautical\" (expected \"greek\" or \"aerospace\")");
 }
 
 TEST(SceneRoundTrip, NearlyUnitQuaternionIsNormalisedOnLoad) {
