@@ -27,7 +27,8 @@ gimbal_warnings(gimbal_app_lib)
 set(GIMBAL_PRESET_SCENES
   identity lock_xyz sword_example lock_zxz xyz_extrinsic_lock yxz_near_lock
   lock_sides_differ general zyx_general zyz_general path_euler_vs_slerp path_matrix_lerp
-  path_through_lock path_nlerp_speed path_matrix_lerp_shear optimiser_lock optimiser_harmless)
+  path_through_lock path_nlerp_speed path_matrix_lerp_shear optimiser_lock optimiser_harmless
+  aerospace_pitch_lock)
 list(TRANSFORM GIMBAL_PRESET_SCENES PREPEND ${PROJECT_SOURCE_DIR}/assets/scenes/)
 list(TRANSFORM GIMBAL_PRESET_SCENES APPEND .json)
 gimbal_embed_files(gimbal_app_lib FUNCTION presetScene FILES ${GIMBAL_PRESET_SCENES})

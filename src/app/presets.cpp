@@ -10,11 +10,24 @@ namespace {
 
 // Lecture order. The same names are embedded by src/app/CMakeLists.txt.
 constexpr const char* kPresetFiles[] = {
-    "identity.json",           "lock_xyz.json",         "sword_example.json",          "lock_zxz.json",
-    "xyz_extrinsic_lock.json", "yxz_near_lock.json",    "lock_sides_differ.json",      "general.json",
-    "zyx_general.json",        "zyz_general.json",      "path_euler_vs_slerp.json",    "path_matrix_lerp.json",
-    "path_through_lock.json",  "path_nlerp_speed.json", "path_matrix_lerp_shear.json", "optimiser_lock.json",
+    "identity.json",
+    "lock_xyz.json",
+    "sword_example.json",
+    "lock_zxz.json",
+    "xyz_extrinsic_lock.json",
+    "yxz_near_lock.json",
+    "lock_sides_differ.json",
+    "general.json",
+    "zyx_general.json",
+    "zyz_general.json",
+    "path_euler_vs_slerp.json",
+    "path_matrix_lerp.json",
+    "path_through_lock.json",
+    "path_nlerp_speed.json",
+    "path_matrix_lerp_shear.json",
+    "optimiser_lock.json",
     "optimiser_harmless.json",
+    "aerospace_pitch_lock.json",
 };
 
 Result<Scene> parsePreset(const std::string& fileName) {

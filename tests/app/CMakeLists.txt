@@ -4,8 +4,9 @@
 # thing gives the same Scene; effects for the shell), scene_edit (slider
 # movements on both sides, the lock shown from the numbers, camera, angle
 # history), the command line, scripted input, the key table, presets and the
-# orientation dump, the panel's line styles (ui/line_style.h), and the sword
-# as every step and preset shows it (side-on, large, clear of the rings).
+# orientation dump, the panel's line styles (ui/line_style.h), the sword
+# as every step and preset shows it (side-on, large, clear of the rings), and
+# the aircraft's attitude under yaw, pitch and roll.
 #
 # gimbal_app_window_tests: the built gimbal-lab under Xvfb, started by the
 # test itself through xvfb-run: its screenshot against tests/golden/app_*.png
@@ -16,7 +17,7 @@
 # Without xvfb-run the tests that need it are reported skipped, not passed.
 # Update the golden with scripts/update-goldens (a test run never writes one).
 add_executable(gimbal_app_tests test_scene_edit.cpp test_app_parts.cpp test_lab.cpp test_line_style.cpp
-                                test_sword_views.cpp test_input_queue.cpp)
+                                test_sword_views.cpp test_aircraft_views.cpp test_input_queue.cpp)
 target_link_libraries(gimbal_app_tests PRIVATE gimbal_app_lib gimbal_ui nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(gimbal_app_tests PRIVATE GIMBAL_SWORD_GLB="${PROJECT_SOURCE_DIR}/assets/sword.glb"
                                                    GIMBAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

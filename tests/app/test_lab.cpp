@@ -7,6 +7,7 @@
 #include "app/presets.h"
 #include "app/script.h"
 #include "app/tour.h"
+#include "assets/builtin_models.h"
 #include "core/angles.h"
 #include "core/axis_angle.h"
 #include "io/messages.h"
@@ -199,6 +200,66 @@ TEST_F(LabCore, OpeningAModelAsksTheShellToShowItAndABrokenSceneChangesNothing) 
     EXPECT_EQ(lab.panel().message.rfind(broken + ":", 0), 0u) << lab.panel().message;
     EXPECT_TRUE(effectsOf<effect::ShowModel>(lab).empty());
     std::filesystem::remove(broken);
+}
+
+// A preset or tour step that names a built-in model shows it; the next one
+// that names none shows the lecturer's own body again (the sword, or the
+// model dropped), and a scene saved meanwhile names the aircraft.
+TEST_F(LabCore, APresetThatNamesTheAircraftShowsItUntilTheNextPreset) {
+    Lab& lab = labs_[0];
+    const int aircraft = static_cast<int>(*findPreset("aerospace_pitch_lock"));
+    const int lock = static_cast<int>(*findPreset("lock_xyz"));
+    const auto shownAfter = [&](const Command& command) {
+        lab.execute(command);
+        return effectsOf<effect::ShowModel>(lab);
+    };
+    const std::size_t aircraftTriangles = loadBuiltinModel("aircraft.glb").value().triangleCount();
+    const std::size_t swordTriangles = loadBuiltinSword().value().triangleCount();
+    ASSERT_NE(aircraftTriangles, swordTriangles);
+
+    auto shown = shownAfter(cmd::Preset{aircraft});
+    ASSERT_EQ(shown.size(), 1u);
+    EXPECT_EQ(shown[0].model.triangleCount(), aircraftTriangles);
+    EXPECT_FALSE(shown[0].fit) << "a built-in model is placed by its known axes";
+    EXPECT_EQ(lab.scene().model, "builtin:aircraft");
+    EXPECT_EQ(lab.modelShown(), (ModelSource{"", BuiltinModel::Aircraft}));
+    EXPECT_EQ(lab.scene().angleNames, AngleNames::Aerospace);
+    EXPECT_TRUE(shownAfter(cmd::Preset{aircraft}).empty()) << "already shown";
+
+    shown = shownAfter(cmd::Preset{lock});
+    ASSERT_EQ(shown.size(), 1u);
+    EXPECT_EQ(shown[0].model.triangleCount(), swordTriangles);
+    EXPECT_EQ(lab.scene().model, "");
+    EXPECT_EQ(lab.scene().angleNames, AngleNames::Greek);
+
+    // A dropped model stays over a preset without one, gives way to the
+    // aircraft and comes back after it, and after a tour step.
+    ASSERT_EQ(shownAfter(cmd::Drop{{GIMBAL_SWORD_GLB}}).size(), 1u);
+    EXPECT_TRUE(shownAfter(cmd::Preset{lock}).empty());
+    EXPECT_EQ(shownAfter(cmd::Preset{aircraft}).at(0).model.triangleCount(), aircraftTriangles);
+    const std::string file = std::filesystem::absolute(GIMBAL_SWORD_GLB).string();
+    shown = shownAfter(cmd::TourStep{0});
+    ASSERT_EQ(shown.size(), 1u);
+    EXPECT_TRUE(shown[0].fit);
+    EXPECT_EQ(lab.modelPath(), file);
+
+    // Saved while the aircraft shows, the scene names it; opened again, it
+    // shows it without reading anything but the scene.
+    lab.execute(cmd::Preset{aircraft});
+    lab.takeEffects();
+    const std::string saved = testing::TempDir() + "lab_aircraft.json";
+    lab.execute(cmd::Save{saved});
+    const auto written = readSceneFile(saved);
+    ASSERT_TRUE(written.ok()) << written.error();
+    EXPECT_EQ(written.value().scene.model, "builtin:aircraft");
+    EXPECT_EQ(written.value().scene.angleNames, AngleNames::Aerospace);
+    EXPECT_TRUE(shownAfter(cmd::Open{saved}).empty());
+    EXPECT_EQ(lab.modelShown(), (ModelSource{"", BuiltinModel::Aircraft}));
+    // ...and a preset without a model keeps it: an opened scene's body is
+    // the lecturer's own, as a dropped model is.
+    EXPECT_TRUE(shownAfter(cmd::Preset{lock}).empty());
+    EXPECT_EQ(lab.scene().model, "builtin:aircraft");
+    std::filesystem::remove(saved);
 }
 
 TEST_F(LabCore, ANoteFadesAfterFourSecondsOfWallTimeHoweverFewFramesPassed) {
