@@ -104,20 +104,10 @@ MeshPart buildNose() {
 }
 
 MeshPart buildCanopy() {
-    Grid grid;
-    for (int i = 0; i <= kCanopyRows; ++i) {
-        const double theta = kPi * i / kCanopyRows;  // 0 at the front pole
-        const double x = kCanopyCentreX + kCanopyHalfLength * std::cos(theta);
-        std::vector<glm::dvec3> row;
-        for (int k = 0; k <= kCanopyColumns; ++k) {
-            const double phi = 2.0 * kPi * k / kCanopyColumns;
-            row.emplace_back(x, kCanopyHalfWidth * std::sin(theta) * std::cos(phi),
-                             kCanopyCentreZ + kCanopyHalfHeight * std::sin(theta) * std::sin(phi));
-        }
-        grid.push_back(row);
-    }
     PartBuilder builder("canopy");
-    builder.addPatch(grid);
+    builder.addPatch(ellipsoidGrid({kCanopyCentreX, 0.0, kCanopyCentreZ},
+                                   {kCanopyHalfLength, kCanopyHalfWidth, kCanopyHalfHeight}, kCanopyRows,
+                                   kCanopyColumns));
     return std::move(builder).finish();
 }
 

@@ -23,6 +23,23 @@ glm::dvec3 fromKey(const Key& k) { return glm::dvec3(double(k[0]), double(k[1]),
 
 }  // namespace
 
+Grid ellipsoidGrid(const glm::dvec3& centre, const glm::dvec3& halfAxes, int rows, int columns) {
+    Grid grid;
+    for (int i = 0; i <= rows; ++i) {
+        const double theta = kPi * i / rows;
+        const double x = centre.x + halfAxes.x * std::cos(theta);
+        const double y = halfAxes.y * std::sin(theta);
+        const double z = halfAxes.z * std::sin(theta);
+        std::vector<glm::dvec3> row;
+        for (int k = 0; k <= columns; ++k) {
+            const double phi = 2.0 * kPi * k / columns;
+            row.emplace_back(x, centre.y + y * std::cos(phi), centre.z + z * std::sin(phi));
+        }
+        grid.push_back(row);
+    }
+    return grid;
+}
+
 double smoothstep(double edge0, double edge1, double x) {
     const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
     return t * t * (3.0 - 2.0 * t);

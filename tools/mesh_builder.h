@@ -43,6 +43,11 @@ struct MeshPart {
 
 using Grid = std::vector<std::vector<glm::dvec3>>;  // grid[row][column]
 
+// An ellipsoid whose axes are parallel to x, y and z: rows from its +X pole
+// (θ = 0) to its −X pole, columns round from +Y toward +Z, so that
+// d(row) × d(column) points outward (the poles weld).
+Grid ellipsoidGrid(const glm::dvec3& centre, const glm::dvec3& halfAxes, int rows, int columns);
+
 double smoothstep(double edge0, double edge1, double x);
 double lerp(double a, double b, double t);
 

@@ -210,20 +210,10 @@ MeshPart buildGrip() {
 // ---- pommel -----------------------------------------------------------------
 
 MeshPart buildPommel() {
-    Grid grid;
-    for (int i = 0; i <= kPommelRows; ++i) {
-        const double theta = kPi * i / kPommelRows;  // 0 at the grip side, π at the end
-        const double x = kPommelCentreX + kPommelHalfLength * std::cos(theta);
-        const double r = kPommelRadius * std::sin(theta);
-        std::vector<glm::dvec3> row;
-        for (int k = 0; k <= kPommelColumns; ++k) {
-            const double phi = 2.0 * kPi * k / kPommelColumns;
-            row.emplace_back(x, r * std::cos(phi), r * std::sin(phi));
-        }
-        grid.push_back(row);
-    }
+    // From the grip's side to the far end.
     PartBuilder builder("pommel");
-    builder.addPatch(grid);
+    builder.addPatch(ellipsoidGrid({kPommelCentreX, 0.0, 0.0}, {kPommelHalfLength, kPommelRadius, kPommelRadius},
+                                   kPommelRows, kPommelColumns));
     return std::move(builder).finish();
 }
 
