@@ -15,7 +15,9 @@
 #include <glm/vec2.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace gimbal {
 
@@ -45,6 +47,31 @@ inline constexpr NameTable<Palette, 2> kPaletteNames{{{
     {Palette::Standard, "standard"},
     {Palette::Safe, "safe"},
 }}};
+
+// The models every program carries, embedded at build time: assets/NAME.glb,
+// made by tools/make-NAME (docs/sword.md, docs/aircraft.md). Both lie in the
+// sword's frame, so the views place them alike (swordPlacement, frame.h). A
+// scene names one in `model` as "builtin:NAME"; a model file whose name
+// starts so is named "./builtin:…" instead.
+enum class BuiltinModel { Sword, Aircraft };
+inline constexpr NameTable<BuiltinModel, 2> kBuiltinModelNames{{{
+    {BuiltinModel::Sword, "builtin:sword"},
+    {BuiltinModel::Aircraft, "builtin:aircraft"},
+}}};
+inline constexpr std::string_view kBuiltinModelPrefix = "builtin:";
+
+// The built-in model a scene's `model` names: "" is the sword, "builtin:NAME"
+// the one of that name; nullopt for a file (or a "builtin:" name that is not
+// one, which a scene file never holds: the reader refuses it).
+inline std::optional<BuiltinModel> builtinModelNamed(std::string_view model) {
+    if (model.empty()) return BuiltinModel::Sword;
+    return kBuiltinModelNames.parse(model);
+}
+
+// The embedded file a built-in model is read from: "sword.glb", "aircraft.glb".
+inline std::string builtinModelFile(BuiltinModel model) {
+    return std::string(std::string_view(kBuiltinModelNames.nameOf(model)).substr(kBuiltinModelPrefix.size())) + ".glb";
+}
 
 struct Camera {
     double yawDeg = 35.0;  // about the world z-axis (z is up on screen)
@@ -80,6 +107,17 @@ struct PathState {
     // changes (refreshDerived, scene/scene_edit.h) and shared by copies.
     std::shared_ptr<const PathMeasures> measures;
 };
+
+// What the sliders and readouts call the three angles a1, a2, a3: α, β, γ,
+// or for a Tait–Bryan sequence the aerospace names of the body axis each
+// turns about: roll about x (the nose), pitch about y (the wings), yaw about
+// z (the fin), so that ZYX reads yaw, pitch, roll (angleName, frame.h).
+// Proper sequences turn about one axis twice and keep α, β, γ.
+enum class AngleNames { Greek, Aerospace };
+inline constexpr NameTable<AngleNames, 2> kAngleNamesNames{{{
+    {AngleNames::Greek, "greek"},
+    {AngleNames::Aerospace, "aerospace"},
+}}};
 
 // Tour steps that show more than the two views (the lecture's first topics).
 enum class LessonKind {
@@ -123,6 +161,7 @@ struct Scene {
 
     EulerSeq sequence;  // default: intrinsic XYZ, the lecture's Rx·Ry·Rz
     glm::dvec3 eulerDeg{0.0};  // α, β, γ of the left view, in `sequence`
+    AngleNames angleNames = AngleNames::Greek;  // what the sliders and readouts call them
     Quat quatState{1, 0, 0, 0};  // orientation of the right view (unit)
     SliderAxes sliderAxes = SliderAxes::World;
 
@@ -131,8 +170,9 @@ struct Scene {
     PathState path;
     LessonState lesson;
 
-    // A glTF model to show in place of the sword; empty for the built-in sword.
-    // Relative paths are relative to the scene file's folder.
+    // What the views show: "" for the built-in sword, "builtin:NAME" for a
+    // built-in model (kBuiltinModelNames), else a glTF file, relative to the
+    // scene file's folder.
     std::string model;
 };
 
