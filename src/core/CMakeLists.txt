@@ -8,7 +8,8 @@ add_library(gimbal_core STATIC
   lock.cpp
   matrix.cpp
   optimiser.cpp
-  quaternion.cpp)
+  quaternion.cpp
+  stereographic.cpp)
 target_include_directories(gimbal_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gimbal_core PUBLIC glm::glm)
 gimbal_warnings(gimbal_core)
