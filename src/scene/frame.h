@@ -65,8 +65,9 @@ struct DrawItem {
 
 // How the two paths' trails and their curves in the panel are drawn, in
 // every palette, so the two never depend on colour alone: the Euler path
-// solid, the right view's dashed.
-enum class LineStyle { Solid, Dashed };
+// solid, the right view's dashed. The quaternion sphere's ball draws four
+// paths, with two more styles (dotted, dash-dot) in its 2D picture only.
+enum class LineStyle { Solid, Dashed, Dotted, DashDot };
 inline constexpr LineStyle kEulerTrailStyle = LineStyle::Solid;
 inline constexpr LineStyle kRightTrailStyle = LineStyle::Dashed;
 // A dashed trail: this many pieces drawn, then as many left out.

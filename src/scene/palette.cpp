@@ -18,6 +18,8 @@ constexpr PaletteColors kStandard{
     {0.74f, 0.64f, 1.0f, 1.0f},
     {0.36f, 0.84f, 1.0f, 1.0f},
     {1.0f, 0.72f, 0.30f, 1.0f},
+    {0.62f, 0.90f, 0.38f, 1.0f},
+    {1.0f, 0.50f, 0.78f, 1.0f},
 };
 
 // Okabe–Ito's vermillion, sky blue and yellow differ in lightness as well
@@ -27,7 +29,9 @@ constexpr PaletteColors kStandard{
 // and the yellow (240, 228, 66) a little lighter here: 26 apart. The rings
 // bleach towards white, which no ring colour is near, as they approach one
 // plane. Okabe–Ito's reddish purple marks the lost direction, its bluish
-// green the rotation axis, and the trails are its sky blue and orange.
+// green the rotation axis, and the trails are its sky blue and orange; the
+// quaternion sphere's NLERP takes its yellow, its LERP the reddish purple
+// (the lost direction's arrow is in the other view).
 constexpr PaletteColors kSafe{
     {{srgb8(200, 70, 20), srgb8(86, 180, 233), srgb8(245, 232, 80)}},
     {0.96f, 0.96f, 0.96f, 1.0f},
@@ -35,6 +39,8 @@ constexpr PaletteColors kSafe{
     srgb8(0, 158, 115),
     srgb8(86, 180, 233),
     srgb8(230, 159, 0),
+    srgb8(240, 228, 66),
+    srgb8(204, 121, 167),
 };
 
 }  // namespace

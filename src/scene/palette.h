@@ -29,6 +29,10 @@ struct PaletteColors {
     glm::vec4 rotationAxis;  // the right view's axis arrow (not the hilt's brass)
     glm::vec4 eulerTrail;  // the left path's trail and curves (drawn solid)
     glm::vec4 rightTrail;  // the right path's trail and curves (drawn dashed)
+    // The quaternion sphere's other two paths; its Euler-LERP and SLERP
+    // take the two trails' colours.
+    glm::vec4 nlerpPath;  // NLERP (drawn dotted)
+    glm::vec4 lerpPath;  // quaternion LERP (drawn dash-dot)
 };
 
 const PaletteColors& paletteColors(Palette palette);
