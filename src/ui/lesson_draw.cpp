@@ -48,6 +48,12 @@ void arrow(ImDrawList* list, ImVec2 from, ImVec2 to, ImU32 color, float thicknes
                             ImVec2(base.x + uy * head * 0.45f, base.y - ux * head * 0.45f), color);
 }
 
+ImVec2 besidePoint(ImVec2 point, ImVec2 extent, int dx, int dy, float offset) {
+    const float x = dx > 0 ? point.x + offset : dx < 0 ? point.x - offset - extent.x : point.x - 0.5f * extent.x;
+    const float y = dy > 0 ? point.y + offset : dy < 0 ? point.y - offset - extent.y : point.y - 0.5f * extent.y;
+    return {x, y};
+}
+
 double niceStep(double extent, int lines) {
     const double raw = extent / lines;
     const double decade = std::pow(10.0, std::floor(std::log10(raw)));

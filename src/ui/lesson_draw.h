@@ -53,6 +53,13 @@ void mark(Canvas& canvas, ImVec2 min, ImVec2 max, const std::string& what, bool 
 ImVec2 textSize(ImFont* font, float size, const std::string& s, float wrap = 0.0f);
 // A line from `from` with a filled head at `to`.
 void arrow(ImDrawList* list, ImVec2 from, ImVec2 to, ImU32 color, float thickness, float head);
+// The directions a label tries around its point, in the overlay's order:
+// beside, above, below, then the corners (x right, y down on the screen).
+inline constexpr int kLabelDirections[8][2] = {{1, 0}, {-1, 0}, {0, -1}, {0, 1}, {1, -1}, {-1, -1}, {1, 1}, {-1, 1}};
+// The top-left corner of a box of `extent` beside `point` in the direction
+// (dx, dy), each −1, 0 or 1, `offset` pixels from it (centred on the point
+// across a 0).
+ImVec2 besidePoint(ImVec2 point, ImVec2 extent, int dx, int dy, float offset);
 // A step of 1, 2 or 5 × 10ᵏ with about `lines` grid lines over `extent`.
 double niceStep(double extent, int lines);
 // A control's name, and the widget that follows it at labelWidth, as wide as the cell.

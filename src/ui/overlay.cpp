@@ -253,23 +253,15 @@ void drawLabels(ViewPlace& place, const UiFonts& fonts, const Sizes& z) {
     const ViewDescription& view = *place.view;
     const Box inner{ImVec2(place.area.min.x + gap(z.s), place.area.min.y + gap(z.s)),
                     ImVec2(place.area.max.x - gap(z.s), place.area.max.y - gap(z.s))};
-    constexpr std::array<std::array<int, 2>, 8> kDirections{
-        {{1, 0}, {-1, 0}, {0, -1}, {0, 1}, {1, -1}, {-1, -1}, {1, 1}, {-1, 1}}};
     for (const Label& label : view.labels) {
         ImVec2 point;
         if (!project(view, label.positionWorld, point)) continue;
         const ImVec2 extent = textSize(fonts.body, z.body, label.text);
         bool placed = false;
         for (float reach : {1.0f, 3.0f, 6.0f}) {
-            for (const auto& d : kDirections) {
-                const float offset = reach * gap(z.s);
-                const float x = d[0] > 0   ? point.x + offset
-                                : d[0] < 0 ? point.x - offset - extent.x
-                                           : point.x - 0.5f * extent.x;
-                const float y = d[1] > 0   ? point.y + offset
-                                : d[1] < 0 ? point.y - offset - extent.y
-                                           : point.y - 0.5f * extent.y;
-                const Box box{ImVec2(x, y), ImVec2(x + extent.x, y + extent.y)};
+            for (const auto& d : draw::kLabelDirections) {
+                const ImVec2 at = draw::besidePoint(point, extent, d[0], d[1], reach * gap(z.s));
+                const Box box{at, ImVec2(at.x + extent.x, at.y + extent.y)};
                 if (!inside(box, inner) || !place.taken.free(box, gap(z.s))) continue;
                 draw::text(place.canvas, fonts.body, z.body, box.min, markInk(label.color), label.text);
                 place.taken.add(box);
