@@ -140,7 +140,9 @@ void Lab::execute(const Command& command) {
         Overloaded{
             [&](const cmd::SetSlider& c) {
                 if (anglesIdle("α, β, γ do not act here")) return;
+                const Quat before = scene_.quatState;
                 moveSlider(scene_, c.slider, std::clamp(c.deg, -kMaxSliderDeg, kMaxSliderDeg));
+                recordSphereTrail(scene_, before);
             },
             [&](const cmd::NudgeSlider& c) {
                 if (anglesIdle("α, β, γ do not act here")) return;
@@ -151,7 +153,9 @@ void Lab::execute(const Command& command) {
                 // beyond the ends stays free to move.
                 if (!c.beyondRange && current >= range.minDeg && current <= range.maxDeg)
                     next = std::clamp(next, range.minDeg, range.maxDeg);
+                const Quat before = scene_.quatState;
                 moveSlider(scene_, c.slider, std::clamp(next, -kMaxSliderDeg, kMaxSliderDeg));
+                recordSphereTrail(scene_, before);
             },
             [&](const cmd::SetSequence& c) {
                 if (c.sequence != scene_.sequence) leaveSetUp();
@@ -173,12 +177,14 @@ void Lab::execute(const Command& command) {
                 if (anglesIdle("q ← Euler changes nothing here")) return;
                 syncQuatToEuler(scene_);
                 history_.clear();
+                scene_.lesson.sphereTrail.clear();
             },
             [&](const cmd::ResetOrientation&) {
                 if (anglesIdle("Reset both changes nothing here")) return;
                 leaveSetUp();
                 resetOrientation(scene_);
                 history_.clear();
+                scene_.lesson.sphereTrail.clear();
             },
             [&](const cmd::SetLesson& c) {
                 // The kind is the tour step's: a command sets its parameters only.

@@ -499,7 +499,7 @@ FrameDescription describeFrame(const Scene& scene, const FrameOptions& options) 
     }
     const bool composed = !scene.path.enabled && !lessonQuatRotation(scene);
     describeQuatView(scene, quatViewRotation(scene), composed ? &scene.quatState : nullptr, frame.quat);
-    if (scene.path.enabled && scene.view.showTrail && scene.lesson.kind == LessonKind::None) addTrails(scene, frame);
+    if (scene.path.enabled && scene.view.showTrail && !lessonOwnsViews(scene)) addTrails(scene, frame);
     applyLesson(scene, frame);
     frame.euler.forms = rotationForms(scene.sequence, frame.euler.bodyRotation);
     frame.quat.forms = rotationForms(scene.sequence, frame.quat.bodyRotation);

@@ -94,6 +94,7 @@ const LessonModule& driftLessonModule() {
     static constexpr LessonModule module{
         LessonKind::Drift,
         [](const Scene& scene, LessonDescription& out) { out.drift = driftLesson(scene.lesson); },
+        nullptr,
         [](const Scene& scene) {
             return unitQuatMatrix(runDrift(driftStep(scene.lesson), driftOptions(scene.lesson, false)).quat);
         },

@@ -14,7 +14,8 @@ namespace gimbal {
 namespace {
 
 // Every kind of lesson, registered here and nowhere else.
-const LessonModule* const kLessons[] = {&rotation2dLessonModule(), &driftLessonModule(), &optimiserLessonModule()};
+const LessonModule* const kLessons[] = {&rotation2dLessonModule(), &driftLessonModule(), &optimiserLessonModule(),
+                                        &sphereLessonModule()};
 
 }  // namespace
 
@@ -31,15 +32,19 @@ LessonDescription describeLesson(const Scene& scene) {
     return out;
 }
 
-std::optional<glm::dmat3> lessonQuatRotation(const Scene& scene) {
+bool lessonOwnsViews(const Scene& scene) {
     const LessonModule* module = lessonModule(scene.lesson.kind);
-    if (module == nullptr) return std::nullopt;
-    return module->quatRotation(scene);
+    return module != nullptr && (module->ownsViews == nullptr || module->ownsViews(scene));
+}
+
+std::optional<glm::dmat3> lessonQuatRotation(const Scene& scene) {
+    if (!lessonOwnsViews(scene)) return std::nullopt;
+    return lessonModule(scene.lesson.kind)->quatRotation(scene);
 }
 
 std::optional<LessonPose> lessonEulerPose(const Scene& scene) {
     const LessonModule* module = lessonModule(scene.lesson.kind);
-    if (module == nullptr || module->eulerPose == nullptr) return std::nullopt;
+    if (!lessonOwnsViews(scene) || module->eulerPose == nullptr) return std::nullopt;
     return module->eulerPose(scene);
 }
 

@@ -13,6 +13,13 @@
 //   The left view's sword is drawn with the drifted float matrix as it is
 //   (sheared and scaled, visibly so when the round-off is exaggerated), the
 //   right one with the normalised quaternion.
+// - The quaternion on S³ (LessonKind::QuaternionSphere): the right view's q
+//   (or a turn by θ about one axis) projected stereographically into a ball
+//   (core/stereographic.h), with −q, where q has been, and the four paths
+//   between the path's keyframes. The right view's 3D picture gives way to
+//   the ball (src/ui draws it); the left view stays the gimbal. Where the
+//   ball shows the right view's q, α, β, γ and the path drive the views as
+//   in any step; a turn is driven by the lesson's θ.
 //
 // Conventions as in docs/conventions.md: column vectors, v' = R·v, angles in
 // degrees in the Scene. Depends on the core and the scene only.
@@ -27,7 +34,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace gimbal {
@@ -56,6 +65,58 @@ struct DriftLesson {
     glm::dmat3 quatMatrix{1.0};  // the normalised float quaternion's rotation (right sword)
 };
 
+// The ball's curves, each drawn in its own line style and colour.
+enum class SphereCurveKind {
+    EulerLerp,  // the path's Euler-LERP: the left view's q along t
+    QuatLerp,  // quaternion LERP: the chord inside S³, a straight segment
+    Nlerp,  // NLERP: SLERP's arc, at uneven speed
+    Slerp,  // SLERP: the shorter arc of one great circle
+    Trail,  // where the right view's q has been, or the turn from 0 to θ
+    Circle,  // the turn's whole great circle, θ from 0° to 720°
+};
+
+// A curve in the ball's coordinates (the projection's x, y, z, which the
+// picture draws along the world's x, y, z): runs of points, cut where the
+// curve runs out past kSphereFarRadius (through the pole, at infinity).
+struct SphereCurve {
+    SphereCurveKind kind = SphereCurveKind::Trail;
+    std::vector<std::vector<glm::dvec3>> runs;
+};
+
+// A point of the ball that is marked: each kind its own shape.
+enum class SphereMarkKind {
+    Keyframe,  // A, B (and −B, where the shorter arc ends)
+    AtT,  // a path's point at the path's t, in the path's colour
+    Lock,  // where Euler-LERP crosses the lock of its middle angle
+    Unit,  // 1, the identity, and the turn's θ of 0°, 180°, 360°, 540°
+};
+struct SphereMark {
+    glm::dvec3 at{0.0};
+    SphereMarkKind kind = SphereMarkKind::Unit;
+    std::string label;  // empty: the mark only
+    SphereCurveKind curve = SphereCurveKind::Trail;  // AtT: whose colour it takes
+};
+
+// Past this distance from the centre a curve is cut: the picture shows far
+// less, and two samples on either side of the pole would otherwise be
+// joined across the ball.
+inline constexpr double kSphereFarRadius = 20.0;
+// At most this many of the right view's orientations are kept in the trail.
+inline constexpr std::size_t kSphereTrailCapacity = 720;
+
+struct SphereLesson {
+    SpherePole pole = SpherePole::MinusOne;
+    SphereSource source = SphereSource::RightView;
+    std::array<const char*, 3> axisNames{"i", "j", "k"};  // the ball's x, y, z: the projected components
+    bool hasQ = false;  // false for matrix LERP, which has no quaternion
+    Quat q{1, 0, 0, 0};  // with its sign; not unit for quaternion LERP
+    std::optional<glm::dvec3> at;  // q's point; none at the pole
+    std::optional<glm::dvec3> antipodeAt;  // −q's
+    double thetaDeg = 0.0;  // q's angle: 2·atan2(|v|, w) in [0°, 360°], or the turn's θ
+    std::vector<SphereCurve> curves;
+    std::vector<SphereMark> marks;
+};
+
 struct LessonDescription {
     LessonKind kind = LessonKind::None;
     // Where the lesson's own picture goes, in pixels from the top-left
@@ -65,6 +126,7 @@ struct LessonDescription {
     Rotation2DLesson rotation2d;
     DriftLesson drift;
     OptimiserLesson optimiser;  // scene/optimiser_frame.h; area: the error plot
+    SphereLesson sphere;  // area: the right view
 };
 
 // The left gimbal's pose when a lesson sets it (the optimiser shows its own
@@ -76,14 +138,17 @@ struct LessonPose {
 
 // One kind of lesson, as the scene layer knows it: what it works out from the
 // Scene, with no layout, GL or ImGui. Each kind is one file
-// (lesson_rotation2d.cpp, lesson_drift.cpp, optimiser_frame.cpp) and is
-// registered once, in lesson_frame.cpp; its picture and controls are its
-// file in src/ui (ui/lesson_view.h).
+// (lesson_rotation2d.cpp, lesson_drift.cpp, optimiser_frame.cpp,
+// lesson_sphere.cpp) and is registered once, in lesson_frame.cpp; its
+// picture and controls are its file in src/ui (ui/lesson_view.h).
 struct LessonModule {
     LessonKind kind = LessonKind::None;
     // The lesson's numbers, into its own member of `out`.
     void (*describe)(const Scene& scene, LessonDescription& out) = nullptr;
-    // The rotation the right view shows during the lesson.
+    // Whether the lesson draws both views from its own numbers, so that α,
+    // β, γ, the path and the quaternion side do not act; nullptr: always.
+    bool (*ownsViews)(const Scene& scene) = nullptr;
+    // The rotation the right view shows while the lesson owns the views.
     glm::dmat3 (*quatRotation)(const Scene& scene) = nullptr;
     // The left gimbal's pose, for a lesson that sets it; nullptr otherwise.
     LessonPose (*eulerPose)(const Scene& scene) = nullptr;
@@ -94,6 +159,7 @@ struct LessonModule {
 const LessonModule& rotation2dLessonModule();
 const LessonModule& driftLessonModule();
 const LessonModule& optimiserLessonModule();
+const LessonModule& sphereLessonModule();
 
 // The module of `kind`; nullptr for LessonKind::None.
 const LessonModule* lessonModule(LessonKind kind);
@@ -101,11 +167,18 @@ const LessonModule* lessonModule(LessonKind kind);
 // The lesson's numbers, without the layout.
 LessonDescription describeLesson(const Scene& scene);
 
-// The rotation the right view shows during a lesson (Rz(θ) for Rotation2D,
-// the normalised float quaternion for Drift); none outside a lesson.
+// Whether the scene's lesson draws both views from its own numbers (its rows
+// of the panel drive them): every lesson but the quaternion sphere showing
+// the right view's q. False outside a lesson.
+bool lessonOwnsViews(const Scene& scene);
+
+// The rotation the right view shows during a lesson that owns the views
+// (Rz(θ) for Rotation2D, the normalised float quaternion for Drift); none
+// otherwise.
 std::optional<glm::dmat3> lessonQuatRotation(const Scene& scene);
 
-// The left gimbal's pose during a lesson that sets it; none otherwise.
+// The left gimbal's pose during a lesson that owns the views and sets it;
+// none otherwise.
 std::optional<LessonPose> lessonEulerPose(const Scene& scene);
 
 // Fills frame.lesson and adapts the left view to the lesson (called last by

@@ -47,6 +47,7 @@ const LessonModule& rotation2dLessonModule() {
     static constexpr LessonModule module{
         LessonKind::Rotation2D,
         [](const Scene& scene, LessonDescription& out) { out.rotation2d = rotation2dLesson(scene.lesson); },
+        nullptr,
         [](const Scene& scene) { return rotZ(degToRad(scene.lesson.angleDeg)); },
         nullptr,
         [](const Scene&, FrameDescription& frame) { adaptRotation2D(frame.lesson.rotation2d, frame); },

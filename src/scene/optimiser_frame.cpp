@@ -130,6 +130,7 @@ const LessonModule& optimiserLessonModule() {
     static constexpr LessonModule module{
         LessonKind::Optimiser,
         [](const Scene& scene, LessonDescription& out) { out.optimiser = describeOptimiserLesson(scene.lesson); },
+        nullptr,
         [](const Scene& scene) { return optimiserQuatRotation(scene.lesson); },
         [](const Scene& scene) {
             return LessonPose{optimiserProblem(scene.lesson).seq, optimiserEulerDeg(scene.lesson)};

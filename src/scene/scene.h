@@ -11,11 +11,13 @@
 #include "core/euler.h"
 #include "core/name_table.h"
 #include "core/quaternion.h"
+#include "core/stereographic.h"
 
 #include <glm/vec2.hpp>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace gimbal {
 
@@ -87,17 +89,31 @@ enum class LessonKind {
     Rotation2D,  // rotation in R²: a 2D view of a vector, turned by θ, and its 2×2 matrix
     Drift,  // matrix drift: float matrices composed, ‖RᵀR − I‖ against the step
     Optimiser,  // gradient descent over Euler angles against steps on the rotation itself
+    QuaternionSphere,  // the unit quaternion q on S³, projected into a ball: q, −q, its trail, the paths
 };
-inline constexpr NameTable<LessonKind, 4> kLessonKindNames{{{
+inline constexpr NameTable<LessonKind, 5> kLessonKindNames{{{
     {LessonKind::None, "none"},
     {LessonKind::Rotation2D, "rotation_2d"},
     {LessonKind::Drift, "drift"},
     {LessonKind::Optimiser, "optimiser"},
+    {LessonKind::QuaternionSphere, "quaternion_sphere"},
 }}};
+
+// Which q the quaternion-sphere lesson shows on its ball: the right view's
+// (its slider movements compose it, or the path moves it), or a turn by the
+// lesson's θ about one axis, which the lesson's own slider drives.
+enum class SphereSource { RightView, Turn };
+inline constexpr NameTable<SphereSource, 2> kSphereSourceNames{{{
+    {SphereSource::RightView, "right_view"},
+    {SphereSource::Turn, "turn"},
+}}};
+
+// A world axis as a scene file names it.
+inline constexpr NameTable<Axis, 3> kAxisNames{{{{Axis::X, "x"}, {Axis::Y, "y"}, {Axis::Z, "z"}}}};
 
 struct LessonState {
     LessonKind kind = LessonKind::None;
-    double angleDeg = 30.0;  // Rotation2D: θ
+    double angleDeg = 30.0;  // Rotation2D: θ; QuaternionSphere turning: θ of the turn
     glm::dvec2 vector{1.0, 0.0};  // Rotation2D: the vector that is turned
     int driftSteps = 2000;  // Drift: how many products are composed
     double driftStepDeg = 1.0;  // Drift: the angle of the one small rotation, about (1, 2, 3)
@@ -113,6 +129,15 @@ struct LessonState {
     // Derived, never written to a file: both optimisers' runs for this preset
     // and method, worked out when one of them changes (refreshDerived).
     std::shared_ptr<const OptimiserRuns> optimiserRuns;
+    // QuaternionSphere: the pole S³ is projected from (core/stereographic.h),
+    // which q the ball shows, and the axis of the turn.
+    SpherePole spherePole = SpherePole::MinusOne;
+    SphereSource sphereSource = SphereSource::RightView;
+    Axis sphereAxis = Axis::Z;
+    // QuaternionSphere: where the right view's q has been as its slider
+    // movements composed it, oldest first, with its sign (recordSphereTrail,
+    // scene/scene_edit.h). Kept by the lab, never written to a file.
+    std::vector<Quat> sphereTrail;
 };
 
 struct Scene {

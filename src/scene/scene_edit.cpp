@@ -136,6 +136,21 @@ bool refreshDerived(Scene& scene) {
     return worked;
 }
 
+void recordSphereTrail(Scene& scene, const Quat& before) {
+    LessonState& lesson = scene.lesson;
+    if (lesson.kind != LessonKind::QuaternionSphere || lesson.sphereSource != SphereSource::RightView ||
+        scene.path.enabled || scene.quatState == before)
+        return;
+    std::vector<Quat>& trail = lesson.sphereTrail;
+    if (trail.empty() || trail.back() != before) {
+        trail.clear();
+        trail.push_back(before);
+    }
+    trail.push_back(scene.quatState);
+    if (trail.size() > kSphereTrailCapacity)
+        trail.erase(trail.begin(), trail.begin() + static_cast<std::ptrdiff_t>(trail.size() - kSphereTrailCapacity));
+}
+
 bool recordQuatSide(AngleHistory& history, const Scene& scene) {
     const auto rotation = asRotation(quatViewRotation(scene), 1e-6);
     if (!rotation.ok()) return false;

@@ -131,6 +131,14 @@ private:
 // Returns true when something was worked out.
 bool refreshDerived(Scene& scene);
 
+// The quaternion-sphere lesson's trail (LessonState::sphereTrail): after a
+// slider movement turned the quaternion side from `before`, its q (with its
+// sign) is added, and `before` first when the trail does not end there
+// (a new trail). Only while the ball shows the right view's composed q (no
+// turn, no path followed); at most kSphereTrailCapacity kept, the oldest
+// dropped.
+void recordSphereTrail(Scene& scene, const Quat& before);
+
 // Records the quaternion side's orientation as the picture shows it
 // (quatViewRotation, scene/frame.h); nothing while that side is not a
 // rotation (matrix LERP along a path). Returns true on a jump.

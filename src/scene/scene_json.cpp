@@ -511,6 +511,9 @@ const Fields<Scene>& sceneFields() {
         valueField("optimiser_preset", &LessonState::optimiserPreset, readPreset, kAsIs),
         method("optimiser_method", &LessonState::optimiserGaussNewton),
         wholeNumber("optimiser_iteration", &LessonState::optimiserIteration, kIterationRule),
+        choice("sphere_pole", &LessonState::spherePole, kSpherePoleNames),
+        choice("sphere_q", &LessonState::sphereSource, kSphereSourceNames, ChoiceWording::EitherOr),
+        choice("sphere_axis", &LessonState::sphereAxis, kAxisNames),
     };
     static const Fields<Scene> euler = {
         valueField("seq", &Scene::sequence, readSequence, [](const EulerSeq& seq) { return seq.name(); }),

@@ -61,7 +61,7 @@ using draw::roomForRow;
 
 void sliders(const Scene& scene, float s, const CommandSink& act, PanelDrawn& drawn) {
     const std::string drivenBy = anglesDrivenBy(scene);
-    if (scene.lesson.kind != LessonKind::None) {
+    if (lessonOwnsViews(scene)) {
         // A lesson's views never follow α, β, γ: one line in their place
         // says which of the rows above does.
         const std::string line = "α, β, γ: " + drivenBy;
@@ -706,6 +706,9 @@ std::string anglesDrivenBy(const Scene& scene) {
         case LessonKind::Rotation2D: return "θ drives this step: its slider, or the plane";
         case LessonKind::Drift: return "the products, step and round-off drive it";
         case LessonKind::Optimiser: return "the iteration drives this step";
+        case LessonKind::QuaternionSphere:
+            if (lessonOwnsViews(scene)) return "θ drives this step: its slider";
+            break;
         case LessonKind::None: break;
     }
     if (scene.path.enabled) return "the path drives them: its tab, or follow off";

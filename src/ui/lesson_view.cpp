@@ -7,7 +7,8 @@ namespace gimbal {
 namespace {
 
 // Every kind of lesson's picture and controls, registered here and nowhere else.
-const LessonView* const kLessonViews[] = {&rotation2dLessonView(), &driftLessonView(), &optimiserLessonView()};
+const LessonView* const kLessonViews[] = {&rotation2dLessonView(), &driftLessonView(), &optimiserLessonView(),
+                                          &sphereLessonView()};
 
 const LessonView* lessonView(LessonKind kind) {
     for (const LessonView* view : kLessonViews)

@@ -5,9 +5,10 @@
 //   R²: the plane with its grid and axes, the vector v and its image R(θ)·v,
 //   the arc of θ and the 2×2 matrix with its numbers. Matrix drift: ‖RᵀR − I‖
 //   of the plain and the re-orthonormalised float matrix and |‖q‖ − 1| of the
-//   normalised float quaternion against the step, on a log scale.
+//   normalised float quaternion against the step, on a log scale. The
+//   quaternion on S³: the ball, with q, −q, the trail and the paths.
 // - drawLessonControls: the lesson's rows of the control panel (θ; the
-//   number of products, the step and the round-off exaggeration).
+//   number of products, the step and the round-off exaggeration; a turn's θ).
 // - lessonPointerInput: in the window, dragging on the R² plane turns θ.
 // The numbers come from scene/lesson_frame.h. No GL here.
 #pragma once
@@ -39,7 +40,7 @@ struct LessonSpace {
 // One kind of lesson, as the panel and the overlay show it: its picture over
 // the views, its rows of the control panel and (optionally) what the pointer
 // does on its picture. Each kind is one file (lesson_rotation2d_view.cpp,
-// lesson_drift_view.cpp, optimiser_view.cpp), registered once in
+// lesson_drift_view.cpp, optimiser_view.cpp, lesson_sphere_view.cpp), registered once in
 // lesson_view.cpp, beside its numbers in src/scene (scene/lesson_frame.h).
 struct LessonView {
     LessonKind kind = LessonKind::None;
@@ -54,6 +55,7 @@ struct LessonView {
 const LessonView& rotation2dLessonView();
 const LessonView& driftLessonView();
 const LessonView& optimiserLessonView();
+const LessonView& sphereLessonView();
 
 void drawLessonOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale, const LessonSpace& space);
 

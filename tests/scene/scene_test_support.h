@@ -75,6 +75,9 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.lesson.optimiserPreset, b.lesson.optimiserPreset);
     EXPECT_EQ(a.lesson.optimiserGaussNewton, b.lesson.optimiserGaussNewton);
     EXPECT_EQ(a.lesson.optimiserIteration, b.lesson.optimiserIteration);
+    EXPECT_EQ(a.lesson.spherePole, b.lesson.spherePole);
+    EXPECT_EQ(a.lesson.sphereSource, b.lesson.sphereSource);
+    EXPECT_EQ(a.lesson.sphereAxis, b.lesson.sphereAxis);
     EXPECT_EQ(a.model, b.model);
 }
 
@@ -115,6 +118,9 @@ inline Scene nonDefaultScene() {
     s.lesson.optimiserPreset = "harmless";
     s.lesson.optimiserGaussNewton = true;
     s.lesson.optimiserIteration = 10000;
+    s.lesson.spherePole = SpherePole::MinusJ;
+    s.lesson.sphereSource = SphereSource::Turn;
+    s.lesson.sphereAxis = Axis::X;
     s.model = "models/my sword (v2).glb";
     return s;
 }

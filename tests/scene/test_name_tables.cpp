@@ -45,7 +45,7 @@ TEST(NameTables, EveryValueOfEveryEnumRoundTrips) {
     }
     {
         SCOPED_TRACE("LessonKind");
-        expectEveryValueRoundTrips(kLessonKindNames, LessonKind::Optimiser);
+        expectEveryValueRoundTrips(kLessonKindNames, LessonKind::QuaternionSphere);
     }
     {
         SCOPED_TRACE("Palette");
@@ -58,6 +58,18 @@ TEST(NameTables, EveryValueOfEveryEnumRoundTrips) {
     {
         SCOPED_TRACE("EulerFrame");
         expectEveryValueRoundTrips(kEulerFrameNames, EulerFrame::Extrinsic);
+    }
+    {
+        SCOPED_TRACE("SpherePole");
+        expectEveryValueRoundTrips(kSpherePoleNames, SpherePole::MinusK);
+    }
+    {
+        SCOPED_TRACE("SphereSource");
+        expectEveryValueRoundTrips(kSphereSourceNames, SphereSource::Turn);
+    }
+    {
+        SCOPED_TRACE("Axis");
+        expectEveryValueRoundTrips(kAxisNames, Axis::Z);
     }
 }
 
@@ -73,6 +85,12 @@ TEST(NameTables, NamesAreTheOnesFilesAndCommandLinesUse) {
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Rotation2D), "rotation_2d");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Drift), "drift");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Optimiser), "optimiser");
+    EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::QuaternionSphere), "quaternion_sphere");
+    EXPECT_STREQ(kSpherePoleNames.nameOf(SpherePole::MinusOne), "-1");
+    EXPECT_STREQ(kSpherePoleNames.nameOf(SpherePole::MinusI), "-i");
+    EXPECT_STREQ(kSphereSourceNames.nameOf(SphereSource::RightView), "right_view");
+    EXPECT_STREQ(kSphereSourceNames.nameOf(SphereSource::Turn), "turn");
+    EXPECT_STREQ(kAxisNames.nameOf(Axis::Z), "z");
     EXPECT_STREQ(kPaletteNames.nameOf(Palette::Standard), "standard");
     EXPECT_STREQ(kPaletteNames.nameOf(Palette::Safe), "safe");
     EXPECT_STREQ(kOptimiserMethodNames.nameOf(OptimiserMethod::GradientDescent), "gd");
@@ -97,7 +115,8 @@ TEST(NameTables, UnknownNamesAreRefused) {
 
 TEST(NameTables, ListsForMessages) {
     EXPECT_EQ(kPathInterpolationNames.quotedList(), "\"slerp\", \"nlerp\", \"lerp\", \"matrix_lerp\"");
-    EXPECT_EQ(kLessonKindNames.oneOf(), "one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\"");
+    EXPECT_EQ(kLessonKindNames.oneOf(),
+              "one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", \"quaternion_sphere\"");
     EXPECT_EQ(kPathInterpolationNames.orList(), "slerp, nlerp, lerp or matrix_lerp");
     EXPECT_EQ(kSliderAxesNames.orList(), "world or body");
     EXPECT_EQ(kSliderAxesNames.orList(true), "\"world\" or \"body\"");

@@ -216,9 +216,11 @@ TEST(SceneErrors, Lesson) {
     EXPECT_EQ(errorOf(scene(R"("lesson": [])")), "s.json: lesson: expected an object, got an array of 0 elements");
     EXPECT_EQ(
         errorOf(scene(R"("lesson": {"kind": "quiz"})")),
-        "s.json: lesson.kind: unknown value \"quiz\" (expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\")");
+        "s.json: lesson.kind: unknown value \"quiz\" (expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", "
+        "\"quaternion_sphere\")");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"kind": 2})")),
-              "s.json: lesson.kind: expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", got 2");
+              "s.json: lesson.kind: expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", "
+              "\"quaternion_sphere\", got 2");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [0, 0]})")),
               "s.json: lesson.vector: expected a non-zero vector, got [0, 0]");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [1, 2, 3]})")),
@@ -237,6 +239,16 @@ TEST(SceneErrors, Lesson) {
               "s.json: lesson.optimiser_iteration: expected a whole number in [0, 10000], got 1.5");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"optimiser_iteration": 10001})")),
               "s.json: lesson.optimiser_iteration: 10001 is out of range: expected a whole number in [0, 10000]");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"sphere_pole": "1"})")),
+              "s.json: lesson.sphere_pole: unknown value \"1\" (expected one of \"-1\", \"-i\", \"-j\", \"-k\")");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"sphere_pole": -1})")),
+              "s.json: lesson.sphere_pole: expected one of \"-1\", \"-i\", \"-j\", \"-k\", got -1");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"sphere_q": "left_view"})")),
+              "s.json: lesson.sphere_q: unknown value \"left_view\" (expected \"right_view\" or \"turn\")");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"sphere_axis": "w"})")),
+              "s.json: lesson.sphere_axis: unknown value \"w\" (expected one of \"x\", \"y\", \"z\")");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"sphere_axis": "Z"})")),
+              "s.json: lesson.sphere_axis: unknown value \"Z\" (expected one of \"x\", \"y\", \"z\")");
 }
 
 TEST(SceneErrors, StringsAndEnums) {

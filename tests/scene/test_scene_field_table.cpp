@@ -41,7 +41,7 @@ TEST(SceneFieldTable, EveryWrittenKeyIsReadByItsOwnEntry) {
     const OrderedJson written = OrderedJson::parse(sceneToJson(test::nonDefaultScene()));
     std::vector<std::vector<std::string>> keyPaths;
     collectKeyPaths(written, {}, keyPaths);
-    ASSERT_EQ(keyPaths.size(), 11u + 2u + 4u + 7u + 8u + 9u) << "top level, euler, camera, view, path, lesson";
+    ASSERT_EQ(keyPaths.size(), 11u + 2u + 4u + 7u + 8u + 12u) << "top level, euler, camera, view, path, lesson";
     for (const auto& keys : keyPaths) {
         std::string dotted;
         for (const std::string& key : keys) dotted += (dotted.empty() ? "" : ".") + key;
@@ -78,8 +78,14 @@ TEST(SceneFieldTable, ChoicesAreReadAndWrittenThroughTheNameTables) {
     scene.path.interpolation = PathInterpolation::QuatLerp;
     scene.lesson.kind = LessonKind::Rotation2D;
     scene.lesson.optimiserGaussNewton = true;
+    scene.lesson.spherePole = SpherePole::MinusK;
+    scene.lesson.sphereSource = SphereSource::Turn;
+    scene.lesson.sphereAxis = Axis::Y;
     scene.view.palette = Palette::Safe;
     const OrderedJson written = OrderedJson::parse(sceneToJson(scene));
+    EXPECT_EQ(written["lesson"]["sphere_pole"], "-k");
+    EXPECT_EQ(written["lesson"]["sphere_q"], "turn");
+    EXPECT_EQ(written["lesson"]["sphere_axis"], "y");
     EXPECT_EQ(written["slider_axes"], "body");
     EXPECT_EQ(written["view"]["palette"], "safe");
     EXPECT_EQ(written["path"]["interpolation"], "lerp");
@@ -91,6 +97,9 @@ TEST(SceneFieldTable, ChoicesAreReadAndWrittenThroughTheNameTables) {
     EXPECT_EQ(load.value().scene.path.interpolation, PathInterpolation::QuatLerp);
     EXPECT_EQ(load.value().scene.lesson.kind, LessonKind::Rotation2D);
     EXPECT_TRUE(load.value().scene.lesson.optimiserGaussNewton);
+    EXPECT_EQ(load.value().scene.lesson.spherePole, SpherePole::MinusK);
+    EXPECT_EQ(load.value().scene.lesson.sphereSource, SphereSource::Turn);
+    EXPECT_EQ(load.value().scene.lesson.sphereAxis, Axis::Y);
     EXPECT_EQ(load.value().scene.view.palette, Palette::Safe);
 }
 
