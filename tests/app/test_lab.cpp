@@ -9,6 +9,7 @@
 #include "app/tour.h"
 #include "core/angles.h"
 #include "core/axis_angle.h"
+#include "core/basic_rotations.h"
 #include "io/messages.h"
 #include "scene/frame.h"
 #include "scene/optimiser_frame.h"
@@ -219,16 +220,18 @@ TEST_F(LabCore, ANoteFadesAfterFourSecondsOfWallTimeHoweverFewFramesPassed) {
     EXPECT_TRUE(lab.panel().message.empty());
 }
 
-// Tour steps 1, 3 and 11 (the lessons) and a followed path (steps 4 and 10)
-// show views that do not follow α, β, γ: a key or a script line that would
-// move them, or sync or reset the quaternion side behind them, changes
-// nothing (the caption stays too), and a note says what drives the step.
+// Tour steps 1, 3, 11 and 13 (the lessons that own their views) and a
+// followed path (steps 4, 10 and 12) show views that do not follow α, β, γ:
+// a key or a script line that would move them, or sync or reset the
+// quaternion side behind them, changes nothing (the caption stays too), and
+// a note says what drives the step.
 TEST_F(LabCore, WhereTheAnglesDoNotActTheirKeysChangeNothingAndSaySo) {
     Lab& lab = labs_[0];
     const struct {
         int step;
         const char* drivenBy;
-    } steps[] = {{0, "θ drives"}, {2, "round-off"}, {10, "iteration"}, {3, "path drives"}, {9, "path drives"}};
+    } steps[] = {{0, "θ drives"},    {2, "round-off"},    {10, "iteration"}, {3, "path drives"},
+                 {9, "path drives"}, {11, "path drives"}, {12, "θ drives"}};
     for (const auto& step : steps) {
         lab.execute(cmd::TourStep{step.step});
         lab.takeEffects();
@@ -249,6 +252,78 @@ TEST_F(LabCore, WhereTheAnglesDoNotActTheirKeysChangeNothingAndSaySo) {
     const double alpha = lab.scene().eulerDeg.x;
     lab.execute(key(GLFW_KEY_Q, 0, true));
     EXPECT_EQ(lab.scene().eulerDeg.x, alpha + kNudgeDeg);
+}
+
+double largestDifference(const glm::dmat3& a, const glm::dmat3& b) {
+    double largest = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) largest = std::max(largest, std::abs(a[c][r] - b[c][r]));
+    return largest;
+}
+
+// Step 12's ball shows the right view's q: with the path followed it is the
+// path's; followed no more, the sliders move the quaternion side, and each
+// movement adds where q went to the ball's trail, with its sign (a full turn
+// of γ ends at −q). q ← Euler and Reset both start the trail afresh.
+TEST_F(LabCore, TheQuaternionSphereStepTrailsTheRightViewsQAsTheSlidersMoveIt) {
+    Lab& lab = labs_[0];
+    lab.execute(cmd::TourStep{11});
+    ASSERT_EQ(lab.scene().lesson.kind, LessonKind::QuaternionSphere);
+    ASSERT_TRUE(lab.scene().path.enabled);
+    lab.execute(key(GLFW_KEY_E, 0, true));
+    EXPECT_TRUE(lab.scene().lesson.sphereTrail.empty()) << "the path drives the views";
+    lab.execute(scriptLine("path follow off"));
+    const Quat start = lab.scene().quatState;
+    for (int n = 0; n < 72; ++n) lab.execute(scriptLine("move gamma 5"));
+    const std::vector<Quat>& trail = lab.scene().lesson.sphereTrail;
+    ASSERT_EQ(trail.size(), 73u) << "where q started, then each movement";
+    EXPECT_EQ(trail.front(), start);
+    EXPECT_EQ(trail.back(), lab.scene().quatState);
+    EXPECT_NEAR(glm::dot(trail.back(), start), -1.0, 1e-9) << "360° of γ take q to −q";
+    const FrameDescription frame = describeFrame(lab.scene(), FrameOptions{});
+    ASSERT_TRUE(frame.lesson.sphere.hasQ);
+    EXPECT_EQ(frame.lesson.sphere.q, lab.scene().quatState);
+    const bool trailDrawn = std::any_of(frame.lesson.sphere.curves.begin(), frame.lesson.sphere.curves.end(),
+                                        [](const SphereCurve& c) { return c.kind == SphereCurveKind::Trail; });
+    EXPECT_TRUE(trailDrawn);
+    lab.execute(scriptLine("sync"));
+    EXPECT_TRUE(lab.scene().lesson.sphereTrail.empty());
+    lab.execute(scriptLine("move alpha 10"));
+    EXPECT_EQ(lab.scene().lesson.sphereTrail.size(), 2u);
+    lab.execute(scriptLine("reset"));
+    EXPECT_TRUE(lab.scene().lesson.sphereTrail.empty());
+    // The trail is the lab's, never the file's.
+    lab.execute(scriptLine("move alpha 10"));
+    EXPECT_EQ(sceneToJson(lab.scene()).find("trail\": ["), std::string::npos);
+}
+
+// Step 13 turns both swords by its own θ: 360° is the same rotation as 0°
+// with q = −1, 720° is q = 1 again.
+TEST_F(LabCore, TheDoubleCoverStepTurnsBothSwordsByItsThetaAndNegatesQAtAFullTurn) {
+    Lab& lab = labs_[0];
+    lab.execute(cmd::TourStep{12});
+    ASSERT_EQ(lab.scene().lesson.kind, LessonKind::QuaternionSphere);
+    ASSERT_EQ(lab.scene().lesson.sphereSource, SphereSource::Turn);
+    const auto at = [&](double thetaDeg) {
+        LessonState lesson = lab.scene().lesson;
+        lesson.angleDeg = thetaDeg;
+        lab.execute(cmd::SetLesson{lesson});
+        return describeFrame(lab.scene(), FrameOptions{});
+    };
+    const FrameDescription home = at(0.0);
+    const FrameDescription once = at(360.0);
+    const FrameDescription twice = at(720.0);
+    for (const FrameDescription* frame : {&once, &twice}) {
+        EXPECT_LT(largestDifference(frame->quat.bodyRotation, home.quat.bodyRotation), 1e-12);
+        EXPECT_LT(largestDifference(frame->euler.bodyRotation, home.euler.bodyRotation), 1e-12);
+    }
+    EXPECT_NEAR(home.lesson.sphere.q.w, 1.0, 1e-15);
+    EXPECT_NEAR(once.lesson.sphere.q.w, -1.0, 1e-15);
+    EXPECT_NEAR(twice.lesson.sphere.q.w, 1.0, 1e-15);
+    const FrameDescription quarter = at(90.0);
+    EXPECT_LT(largestDifference(quarter.euler.bodyRotation, quarter.quat.bodyRotation), 1e-12)
+        << "both swords turn by θ";
+    EXPECT_LT(largestDifference(quarter.quat.bodyRotation, rotZ(degToRad(90.0))), 1e-12) << "about z";
 }
 
 // Step 3 with float's own round-off: the panel's q readout and the view's
@@ -423,7 +498,11 @@ TEST_F(LabCore, APlayingPathMovesByThePlaySecondsOnly) {
 TEST_F(LabCore, WhatIsDerivedIsWorkedOutWhenItsInputsChangeNotWhileDrawing) {
     Lab& lab = labs_[0];
     // The optimiser lesson: its runs come with the tour step.
-    lab.execute(cmd::TourStep{static_cast<int>(tourSteps().size()) - 1});
+    int step = 0;
+    while (step < static_cast<int>(tourSteps().size()) &&
+           loadTourStep(step).value().lesson.kind != LessonKind::Optimiser)
+        ++step;
+    lab.execute(cmd::TourStep{step});
     ASSERT_EQ(lab.scene().lesson.kind, LessonKind::Optimiser);
     const OptimiserRuns* runs = lab.scene().lesson.optimiserRuns.get();
     ASSERT_NE(runs, nullptr);
