@@ -28,3 +28,10 @@ target_link_libraries(gimbal_contrast_tests PRIVATE gimbal_picture gimbal_app_li
                                                     GTest::gtest_main)
 gimbal_warnings(gimbal_contrast_tests)
 gimbal_gtests(gimbal_contrast_tests PREFIX "contrast." PROPERTIES LABELS render)
+if(GIMBAL_SANITIZE)
+  # Contrast is a property of the pixels, the same in both builds; the
+  # sanitized run draws the dark theme's pictures and leaves the light
+  # theme's (the same code with other colours) to the normal run.
+  set_tests_properties(contrast.gimbal_contrast_tests PROPERTIES ENVIRONMENT_MODIFICATION
+    "GTEST_FILTER=set:-*/light")
+endif()
