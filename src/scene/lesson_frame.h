@@ -65,6 +65,32 @@ struct DriftLesson {
     glm::dmat3 quatMatrix{1.0};  // the normalised float quaternion's rotation (right sword)
 };
 
+// The sword story at the lock (LessonKind::LockTurn): from a locked pose
+// the lecture asks for a small turn about the one direction the gimbal has
+// lost. The right view turns smoothly by `turnDeg` about it; the left gimbal
+// shows the Euler angles of the same orientation, which jump (two rings by
+// about 90°) as soon as the turn starts: the pose is reachable, the path is
+// not. Samples of the angles over the turn, for the plot.
+struct LockTurnSample {
+    double turnDeg = 0.0;
+    glm::dvec3 anglesDeg{0.0};
+};
+struct LockTurnLesson {
+    EulerSeq sequence;
+    glm::dvec3 startDeg{0.0};  // the locked pose the turn starts from
+    glm::dvec3 axis{0.0, 0.0, 1.0};  // the lost direction, world axes, unit
+    double turnDeg = 0.0;  // how far the right view has turned about it
+    glm::dvec3 anglesDeg{0.0};  // the left gimbal's angles for that orientation
+    // The largest change of any angle between the start and the first
+    // kLockTurnFirstDeg of the turn: the jump a gimbal would have to make.
+    glm::dvec3 jumpDeg{0.0};
+    double turnRangeDeg = 0.0;  // the plot's turn axis runs from 0 to this (signed)
+    std::vector<LockTurnSample> samples;
+};
+// How far into the turn the jump is measured: a turn this small asks the
+// gimbal for a change of tens of degrees.
+inline constexpr double kLockTurnFirstDeg = 0.1;
+
 // The ball's curves, each drawn in its own line style and colour.
 enum class SphereCurveKind {
     EulerLerp,  // the path's Euler-LERP: the left view's q along t
@@ -127,6 +153,7 @@ struct LessonDescription {
     DriftLesson drift;
     OptimiserLesson optimiser;  // scene/optimiser_frame.h; area: the error plot
     SphereLesson sphere;  // area: the right view
+    LockTurnLesson lockTurn;  // area: the plot below the right view (empty with the panel)
 };
 
 // The left gimbal's pose when a lesson sets it (the optimiser shows its own
@@ -160,6 +187,10 @@ const LessonModule& rotation2dLessonModule();
 const LessonModule& driftLessonModule();
 const LessonModule& optimiserLessonModule();
 const LessonModule& sphereLessonModule();
+const LessonModule& lockTurnLessonModule();
+
+// The lock-turn lesson's numbers (also for its tests).
+LockTurnLesson lockTurnLesson(const Scene& scene);
 
 // The module of `kind`; nullptr for LessonKind::None.
 const LessonModule* lessonModule(LessonKind kind);

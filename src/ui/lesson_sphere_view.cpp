@@ -46,7 +46,7 @@ constexpr double kAxisLength = 1.1;
 constexpr double kClipRadius = 1.17;
 // Dashes of the curves and of the legend's samples, pixels at UI scale 1.
 constexpr float kDash = 7.0f;
-constexpr float kLegendLineWidth = 3.0f * kDash;
+constexpr float kSphereLegendLineWidth = 3.0f * kDash;
 
 struct Box {
     ImVec2 min;
@@ -158,7 +158,7 @@ std::vector<Entry> legendEntries(const SphereLesson& sphere, Palette palette) {
 
 float sampleWidth(const Entry& entry, float s, float size) {
     switch (entry.sample) {
-        case Entry::Sample::Line: return kLegendLineWidth * s + 0.3f * size;
+        case Entry::Sample::Line: return kSphereLegendLineWidth * s + 0.3f * size;
         case Entry::Sample::None: break;
     }
     return 0.0f;
@@ -378,7 +378,7 @@ void drawLegend(Canvas canvas, const std::vector<Entry>& entries, const UiFonts&
         const float middle = origin.y + 0.55f * size;
         switch (entry.sample) {
             case Entry::Sample::Line:
-                addLegendLine(list, ImVec2(origin.x, middle), kLegendLineWidth * s, lineInk(entry.style.color),
+                addLegendLine(list, ImVec2(origin.x, middle), kSphereLegendLineWidth * s, lineInk(entry.style.color),
                               entry.style.thickness * s, entry.style.style, kDash * s);
                 break;
             case Entry::Sample::None: break;

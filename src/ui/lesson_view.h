@@ -62,6 +62,7 @@ const LessonView& rotation2dLessonView();
 const LessonView& driftLessonView();
 const LessonView& optimiserLessonView();
 const LessonView& sphereLessonView();
+const LessonView& lockTurnLessonView();
 
 void drawLessonOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale, const LessonSpace& space);
 

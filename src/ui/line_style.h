@@ -25,6 +25,10 @@ std::vector<std::array<ImVec2, 2>> styledPieces(const std::vector<ImVec2>& point
 void addStyledPolyline(ImDrawList* list, const std::vector<ImVec2>& points, ImU32 color, float thickness,
                        LineStyle style, float dashLength);
 
+// The plots' dashes and their legends' line samples, in pixels at UI scale 1.
+inline constexpr float kDashLength = 6.0f;
+inline constexpr float kLegendLineWidth = 5.0f * kDashLength;  // ends on a whole dash
+
 // A legend's sample of a line: `width` pixels from `from`, to the right.
 void addLegendLine(ImDrawList* list, ImVec2 from, float width, ImU32 color, float thickness, LineStyle style,
                    float dashLength);

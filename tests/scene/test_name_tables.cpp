@@ -45,7 +45,7 @@ TEST(NameTables, EveryValueOfEveryEnumRoundTrips) {
     }
     {
         SCOPED_TRACE("LessonKind");
-        expectEveryValueRoundTrips(kLessonKindNames, LessonKind::QuaternionSphere);
+        expectEveryValueRoundTrips(kLessonKindNames, LessonKind::LockTurn);
     }
     {
         SCOPED_TRACE("Palette");
@@ -128,7 +128,7 @@ TEST(NameTables, UnknownNamesAreRefused) {
 TEST(NameTables, ListsForMessages) {
     EXPECT_EQ(kPathInterpolationNames.quotedList(), "\"slerp\", \"nlerp\", \"lerp\", \"matrix_lerp\"");
     EXPECT_EQ(kLessonKindNames.oneOf(),
-              "one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", \"quaternion_sphere\"");
+              "one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", \"quaternion_sphere\", \"lock_turn\"");
     EXPECT_EQ(kPathInterpolationNames.orList(), "slerp, nlerp, lerp or matrix_lerp");
     EXPECT_EQ(kSliderAxesNames.orList(), "world or body");
     EXPECT_EQ(kSliderAxesNames.orList(true), "\"world\" or \"body\"");

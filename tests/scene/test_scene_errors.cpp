@@ -235,10 +235,10 @@ TEST(SceneErrors, Lesson) {
     EXPECT_EQ(
         errorOf(scene(R"("lesson": {"kind": "quiz"})")),
         "s.json: lesson.kind: unknown value \"quiz\" (expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", "
-        "\"quaternion_sphere\")");
+        "\"quaternion_sphere\", \"lock_turn\")");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"kind": 2})")),
               "s.json: lesson.kind: expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", "
-              "\"quaternion_sphere\", got 2");
+              "\"quaternion_sphere\", \"lock_turn\", got 2");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [0, 0]})")),
               "s.json: lesson.vector: expected a non-zero vector, got [0, 0]");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [1, 2, 3]})")),
