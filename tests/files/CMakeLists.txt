@@ -18,6 +18,11 @@ if(GIMBAL_SANITIZE)
   # and its operator new reports running out itself: the memory case runs in
   # the normal build only.
   list(REMOVE_ITEM GIMBAL_FILES_CASES memory_limit)
+  # Two of the three signal cases and the standard-output case check what a
+  # signal or a closed pipe leaves in the folder, the same in both builds:
+  # the sanitized run keeps signals_frames, the one that interrupts a render
+  # mid-file, and leaves the others (a third of its files time) to the normal run.
+  list(REMOVE_ITEM GIMBAL_FILES_CASES signals_video signals_window standard_output)
 endif()
 find_program(GIMBAL_FILES_XVFB_RUN xvfb-run)
 if(GIMBAL_FILES_XVFB_RUN)

@@ -65,18 +65,22 @@ foreach(mode IN LISTS video_modes)
 endforeach()
 
 # The same picture at every llvmpipe thread count, and a one-digit change of
-# a caption caught in a real render.
+# a caption caught in a real render. The thread counts are Mesa's to keep,
+# not our memory's: that test runs in the normal build only.
+if(NOT GIMBAL_SANITIZE)
 add_test(NAME golden.thread_counts
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:gimbal-render> -DCHECK=$<TARGET_FILE:golden_check>
     -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/path_matrix_lerp.json -DSIZE=${GIMBAL_GOLDEN_SIZE} -DEXTRA_ARGS=--ui
     -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden/path_matrix_lerp_ui.png -DOUT=${out}/thread_counts
     -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_threads_test.cmake)
+set_tests_properties(golden.thread_counts PROPERTIES LABELS render)
+endif()
 add_test(NAME golden.caption_change_fails
   COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:gimbal-render> -DCHECK=$<TARGET_FILE:golden_check>
     -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/general.json -DSIZE=${GIMBAL_GOLDEN_SIZE} -DEXTRA_ARGS=
     -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden/general.png -DOUT=${out}/caption_change
     -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_caption_test.cmake)
-set_tests_properties(golden.thread_counts golden.caption_change_fails PROPERTIES LABELS render)
+set_tests_properties(golden.caption_change_fails PROPERTIES LABELS render)
 
 # A missing golden is its own failure (see missing_golden_test.cmake).
 add_test(NAME golden.missing_golden_is_a_failure
