@@ -9,6 +9,7 @@ add_library(gimbal_core STATIC
   matrix.cpp
   optimiser.cpp
   quaternion.cpp
+  sandwich.cpp
   stereographic.cpp)
 target_include_directories(gimbal_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gimbal_core PUBLIC glm::glm)

@@ -13,6 +13,7 @@ add_executable(gimbal_core_tests
   test_long_runs.cpp
   test_optimiser.cpp
   test_quaternion.cpp
+  test_sandwich.cpp
   test_stereographic.cpp)
 target_link_libraries(gimbal_core_tests PRIVATE gimbal_core GTest::gtest_main)
 # For glm/gtx/euler_angles.hpp, which the lock tests compare against.
