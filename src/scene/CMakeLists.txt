@@ -6,6 +6,7 @@ add_library(gimbal_scene STATIC
   lesson_drift.cpp
   lesson_frame.cpp
   lesson_rotation2d.cpp
+  lesson_sandwich.cpp
   lesson_sphere.cpp
   optimiser_frame.cpp
   palette.cpp

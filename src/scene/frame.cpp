@@ -28,20 +28,6 @@ double clean(double value, double unit) { return std::abs(value) < 0.5 * unit ? 
 
 std::string degrees(double angleDeg) { return formatted("%.1f°", clean(angleDeg, 0.1)); }
 
-// A rotation whose third column is the unit vector n: it turns a mesh built
-// around +z (a torus, a pin, an arrow) to lie around n.
-glm::mat3 frameAlong(const glm::vec3& n) {
-    const glm::vec3 helper = std::abs(n.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
-    const glm::vec3 x = glm::normalize(glm::cross(helper, n));
-    return glm::mat3(x, glm::cross(n, x), n);
-}
-
-glm::mat4 placed(const glm::mat3& rotation, const glm::vec3& offset, const glm::vec3& scale) {
-    glm::mat4 m(rotation);
-    m[3] = glm::vec4(offset, 1.0f);
-    return glm::scale(m, scale);
-}
-
 glm::vec4 mix(const glm::vec4& a, const glm::vec4& b, float w) { return a + (b - a) * w; }
 
 constexpr float kTrailRadius = 0.012f;
@@ -56,16 +42,27 @@ constexpr float kArcRadius = 0.014f;
 // moves: no arc, the θ label goes to the axis's end.
 constexpr float kMinArcRadius = 0.05f;
 
-// A thin rod of `mesh` (Line or Trail) from a to b, which must differ.
+std::string axisName(Axis axis) { return std::string(1, axisLetter(axis)); }
+
+}  // namespace
+
+glm::mat3 frameAlong(const glm::vec3& n) {
+    const glm::vec3 helper = std::abs(n.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+    const glm::vec3 x = glm::normalize(glm::cross(helper, n));
+    return glm::mat3(x, glm::cross(n, x), n);
+}
+
+glm::mat4 placed(const glm::mat3& rotation, const glm::vec3& offset, const glm::vec3& scale) {
+    glm::mat4 m(rotation);
+    m[3] = glm::vec4(offset, 1.0f);
+    return glm::scale(m, scale);
+}
+
 DrawItem rod(MeshKind mesh, const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec4& color) {
     const glm::vec3 step = b - a;
     const float length = glm::length(step);
     return {mesh, placed(frameAlong(step / length), a, glm::vec3(radius, radius, length)), color};
 }
-
-std::string axisName(Axis axis) { return std::string(1, axisLetter(axis)); }
-
-}  // namespace
 
 // Splits the image into the two views and, optionally, the panel strip.
 // The views sit side by side unless the area above the panel is taller than

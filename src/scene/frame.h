@@ -63,6 +63,15 @@ struct DrawItem {
         // alpha < 1: see-through, drawn after the opaque items
 };
 
+// Placing a mesh built around +z (a ring, a pin, an arrow, a line), for
+// frame.cpp and the lessons that draw in the views:
+// a rotation whose third column is the unit vector n;
+glm::mat3 frameAlong(const glm::vec3& n);
+// `rotation`, then `scale` along the mesh's own axes, moved to `offset`;
+glm::mat4 placed(const glm::mat3& rotation, const glm::vec3& offset, const glm::vec3& scale);
+// a thin rod of `mesh` (Line or Trail) from a to b, which must differ.
+DrawItem rod(MeshKind mesh, const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec4& color);
+
 // How the two paths' trails and their curves in the panel are drawn, in
 // every palette, so the two never depend on colour alone: the Euler path
 // solid, the right view's dashed. The quaternion sphere's ball draws four

@@ -20,6 +20,12 @@
 //   the ball (src/ui draws it); the left view stays the gimbal. Where the
 //   ball shows the right view's q, α, β, γ and the path drive the views as
 //   in any step; a turn is driven by the lesson's θ.
+// - The sandwich (LessonKind::Sandwich): p = kSandwichP on the sword at rest,
+//   q = s·(cos θ/2, sin θ/2·u) about u = kSandwichAxis, and each product of
+//   q·p·q⁻¹ and q·p·q* (core/sandwich.h). The left view shows p, the vector
+//   part of q·p (turned by θ/2, with the rest of p's length in its w part)
+//   and q·p·q⁻¹ (turned by θ) with both arcs; the right view the sword drawn
+//   by q·p·q*, s² times as long, beside q·p·q⁻¹, which keeps its length.
 //
 // Conventions as in docs/conventions.md: column vectors, v' = R·v, angles in
 // degrees in the Scene. Depends on the core and the scene only.
@@ -27,6 +33,7 @@
 
 #include "core/drift.h"
 #include "core/euler.h"
+#include "core/sandwich.h"
 #include "scene/optimiser_frame.h"
 #include "scene/scene.h"
 
@@ -117,6 +124,19 @@ struct SphereLesson {
     std::vector<SphereMark> marks;
 };
 
+// The sandwich's axis u, the lecture's y, and its vector p: the sword's tip
+// at rest, tilted up from x̂ so that p has a part along u (0.6) that q·p
+// moves into its w part, and a part ⟂ u (0.8) that q·p turns by θ/2.
+inline constexpr glm::dvec3 kSandwichAxis{0.0, 1.0, 0.0};
+inline constexpr glm::dvec3 kSandwichP{0.8, 0.6, 0.0};
+
+struct SandwichLesson {
+    double angleDeg = 0.0;  // θ
+    double scale = 1.0;  // s = ‖q‖
+    SandwichSteps steps;  // for p = kSandwichP
+    glm::dmat3 rest{1.0};  // the sword at rest: x̂ (its tip) onto p
+};
+
 struct LessonDescription {
     LessonKind kind = LessonKind::None;
     // Where the lesson's own picture goes, in pixels from the top-left
@@ -127,6 +147,7 @@ struct LessonDescription {
     DriftLesson drift;
     OptimiserLesson optimiser;  // scene/optimiser_frame.h; area: the error plot
     SphereLesson sphere;  // area: the right view
+    SandwichLesson sandwich;  // area: none (it draws in both views)
 };
 
 // The left gimbal's pose when a lesson sets it (the optimiser shows its own
@@ -139,7 +160,7 @@ struct LessonPose {
 // One kind of lesson, as the scene layer knows it: what it works out from the
 // Scene, with no layout, GL or ImGui. Each kind is one file
 // (lesson_rotation2d.cpp, lesson_drift.cpp, optimiser_frame.cpp,
-// lesson_sphere.cpp) and is registered once, in lesson_frame.cpp; its
+// lesson_sphere.cpp, lesson_sandwich.cpp) and is registered once, in lesson_frame.cpp; its
 // picture and controls are its file in src/ui (ui/lesson_view.h).
 struct LessonModule {
     LessonKind kind = LessonKind::None;
@@ -160,6 +181,7 @@ const LessonModule& rotation2dLessonModule();
 const LessonModule& driftLessonModule();
 const LessonModule& optimiserLessonModule();
 const LessonModule& sphereLessonModule();
+const LessonModule& sandwichLessonModule();
 
 // The module of `kind`; nullptr for LessonKind::None.
 const LessonModule* lessonModule(LessonKind kind);

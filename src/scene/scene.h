@@ -128,13 +128,15 @@ enum class LessonKind {
     Drift,  // matrix drift: float matrices composed, ‖RᵀR − I‖ against the step
     Optimiser,  // gradient descent over Euler angles against steps on the rotation itself
     QuaternionSphere,  // the unit quaternion q on S³, projected into a ball: q, −q, its trail, the paths
+    Sandwich,  // the sandwich q·p·q⁻¹ one product at a time, for a q scaled by s
 };
-inline constexpr NameTable<LessonKind, 5> kLessonKindNames{{{
+inline constexpr NameTable<LessonKind, 6> kLessonKindNames{{{
     {LessonKind::None, "none"},
     {LessonKind::Rotation2D, "rotation_2d"},
     {LessonKind::Drift, "drift"},
     {LessonKind::Optimiser, "optimiser"},
     {LessonKind::QuaternionSphere, "quaternion_sphere"},
+    {LessonKind::Sandwich, "sandwich"},
 }}};
 
 // Which q the quaternion-sphere lesson shows on its ball: the right view's
@@ -151,7 +153,7 @@ inline constexpr NameTable<Axis, 3> kAxisNames{{{{Axis::X, "x"}, {Axis::Y, "y"},
 
 struct LessonState {
     LessonKind kind = LessonKind::None;
-    double angleDeg = 30.0;  // Rotation2D: θ; QuaternionSphere turning: θ of the turn
+    double angleDeg = 30.0;  // Rotation2D: θ; QuaternionSphere turning: θ of the turn; Sandwich: q's θ
     glm::dvec2 vector{1.0, 0.0};  // Rotation2D: the vector that is turned
     int driftSteps = 2000;  // Drift: how many products are composed
     double driftStepDeg = 1.0;  // Drift: the angle of the one small rotation, about (1, 2, 3)
@@ -176,6 +178,8 @@ struct LessonState {
     // movements composed it, oldest first, with its sign (recordSphereTrail,
     // scene/scene_edit.h). Kept by the lab, never written to a file.
     std::vector<Quat> sphereTrail;
+    // Sandwich: the scale s of q = s·(cos θ/2, sin θ/2·u); 1 is a unit quaternion.
+    double sandwichScale = 1.0;
 };
 
 struct Scene {

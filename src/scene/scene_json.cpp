@@ -157,6 +157,8 @@ constexpr NumberRule kVectorRule{-1e3, 1e3, "a number in [-1000, 1000]"};
 constexpr NumberRule kDriftStepsRule{1.0, 1e6, "a whole number in [1, 1000000]"};
 constexpr NumberRule kDriftStepRule{0.001, 180.0, "a number in [0.001, 180]"};
 constexpr NumberRule kRoundoffRule{0.0, 1e6, "a number in [0, 1e6]"};
+// A zero q has no inverse; beyond 4 the sword drawn by q·p·q* (s² times as long) leaves the view.
+constexpr NumberRule kSandwichScaleRule{0.1, 4.0, "a number in [0.1, 4]"};
 constexpr NumberRule kIterationRule{0.0, kOptimiserMaxIterations, "a whole number in [0, 10000]"};
 
 // How a choice lists its names when the value is wrong.
@@ -528,6 +530,7 @@ const Fields<Scene>& sceneFields() {
         choice("sphere_pole", &LessonState::spherePole, kSpherePoleNames),
         choice("sphere_q", &LessonState::sphereSource, kSphereSourceNames, ChoiceWording::EitherOr),
         choice("sphere_axis", &LessonState::sphereAxis, kAxisNames),
+        number("sandwich_scale", &LessonState::sandwichScale, kSandwichScaleRule),
     };
     static const Fields<Scene> euler = {
         valueField("seq", &Scene::sequence, readSequence, [](const EulerSeq& seq) { return seq.name(); }),

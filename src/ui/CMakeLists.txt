@@ -4,6 +4,7 @@ add_library(gimbal_ui STATIC
   lesson_draw.cpp
   lesson_drift_view.cpp
   lesson_rotation2d_view.cpp
+  lesson_sandwich_view.cpp
   lesson_sphere_view.cpp
   lesson_view.cpp
   line_style.cpp

@@ -8,7 +8,8 @@
 //   normalised float quaternion against the step, on a log scale. The
 //   quaternion on S³: the ball, with q, −q, the trail and the paths.
 // - drawLessonControls: the lesson's rows of the control panel (θ; the
-//   number of products, the step and the round-off exaggeration; a turn's θ).
+//   number of products, the step and the round-off exaggeration; a turn's θ;
+//   the sandwich's θ and scale s).
 // - lessonPointerInput: in the window, dragging on the R² plane turns θ.
 // The numbers come from scene/lesson_frame.h. No GL here.
 #pragma once
@@ -40,7 +41,8 @@ struct LessonSpace {
 // One kind of lesson, as the panel and the overlay show it: its picture over
 // the views, its rows of the control panel and (optionally) what the pointer
 // does on its picture. Each kind is one file (lesson_rotation2d_view.cpp,
-// lesson_drift_view.cpp, optimiser_view.cpp, lesson_sphere_view.cpp), registered once in
+// lesson_drift_view.cpp, optimiser_view.cpp, lesson_sphere_view.cpp,
+// lesson_sandwich_view.cpp), registered once in
 // lesson_view.cpp, beside its numbers in src/scene (scene/lesson_frame.h).
 struct LessonView {
     LessonKind kind = LessonKind::None;
@@ -62,6 +64,7 @@ const LessonView& rotation2dLessonView();
 const LessonView& driftLessonView();
 const LessonView& optimiserLessonView();
 const LessonView& sphereLessonView();
+const LessonView& sandwichLessonView();
 
 void drawLessonOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale, const LessonSpace& space);
 

@@ -79,6 +79,7 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.lesson.spherePole, b.lesson.spherePole);
     EXPECT_EQ(a.lesson.sphereSource, b.lesson.sphereSource);
     EXPECT_EQ(a.lesson.sphereAxis, b.lesson.sphereAxis);
+    expectSameDouble("lesson.sandwichScale", a.lesson.sandwichScale, b.lesson.sandwichScale);
     EXPECT_EQ(a.model, b.model);
 }
 
@@ -123,6 +124,7 @@ inline Scene nonDefaultScene() {
     s.lesson.spherePole = SpherePole::MinusJ;
     s.lesson.sphereSource = SphereSource::Turn;
     s.lesson.sphereAxis = Axis::X;
+    s.lesson.sandwichScale = 0.33333333333333331;
     s.model = "models/my sword (v2).glb";
     return s;
 }

@@ -235,10 +235,10 @@ TEST(SceneErrors, Lesson) {
     EXPECT_EQ(
         errorOf(scene(R"("lesson": {"kind": "quiz"})")),
         "s.json: lesson.kind: unknown value \"quiz\" (expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", "
-        "\"quaternion_sphere\")");
+        "\"quaternion_sphere\", \"sandwich\")");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"kind": 2})")),
               "s.json: lesson.kind: expected one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", "
-              "\"quaternion_sphere\", got 2");
+              "\"quaternion_sphere\", \"sandwich\", got 2");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [0, 0]})")),
               "s.json: lesson.vector: expected a non-zero vector, got [0, 0]");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"vector": [1, 2, 3]})")),
@@ -249,6 +249,10 @@ TEST(SceneErrors, Lesson) {
               "s.json: lesson.drift_steps: 0 is out of range: expected a whole number in [1, 1000000]");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"drift_roundoff_scale": -1})")),
               "s.json: lesson.drift_roundoff_scale: -1 is out of range: expected a number in [0, 1e6]");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"sandwich_scale": 0})")),
+              "s.json: lesson.sandwich_scale: 0 is out of range: expected a number in [0.1, 4]");
+    EXPECT_EQ(errorOf(scene(R"("lesson": {"sandwich_scale": "big"})")),
+              "s.json: lesson.sandwich_scale: expected a number in [0.1, 4], got a string");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"optimiser_preset": "cliff"})")),
               "s.json: lesson.optimiser_preset: unknown preset \"cliff\" (expected one of \"lock\", \"harmless\")");
     EXPECT_EQ(errorOf(scene(R"("lesson": {"optimiser_method": "adam"})")),
