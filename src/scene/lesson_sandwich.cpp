@@ -45,18 +45,21 @@ std::string pureText(const char* name, const Quat& q) {
     return formatted("%s (0, %.2f, %.2f, %.2f)", name, clean(q.x), clean(q.y), clean(q.z));
 }
 
+// The sword at rest: its tip, x̂, turned about z onto p (which has no z part).
+glm::dmat3 restRotation() { return rotZ(std::atan2(kSandwichP.y, kSandwichP.x)); }
+
 SandwichLesson sandwichLesson(const LessonState& lesson) {
     SandwichLesson out;
     out.angleDeg = lesson.angleDeg;
     out.scale = lesson.sandwichScale;
     out.steps = sandwichSteps(kSandwichAxis, degToRad(lesson.angleDeg), lesson.sandwichScale, kSandwichP);
-    out.rest = rotZ(std::atan2(kSandwichP.y, kSandwichP.x));
+    out.rest = restRotation();
     return out;
 }
 
-// The rotation q·p·q⁻¹ performs: R_q of q / ‖q‖.
+// The sword turned by q·p·q⁻¹ from its rest: R_q of q / ‖q‖, after the rest.
 glm::dmat3 unitRotation(const LessonState& lesson) {
-    return quatToMatrix(quatFromAxisAngle(kSandwichAxis, degToRad(lesson.angleDeg)));
+    return quatToMatrix(quatFromAxisAngle(kSandwichAxis, degToRad(lesson.angleDeg))) * restRotation();
 }
 
 void addArrow(const glm::dvec3& to, const glm::vec4& color, const std::string& label, ViewDescription& view) {
@@ -92,7 +95,7 @@ void addArc(const glm::dvec3& from, double angleRad, const glm::vec4& color, con
     }
     const glm::vec3 middle = at(0.5 * angleRad);
     const glm::vec3 out = radius >= kMinArcRadius ? glm::normalize(middle - centre) : glm::vec3(axis);
-    view.labels.push_back({middle + out * 0.16f, label, color});
+    view.labels.push_back({middle + out * 0.3f, label, color});
 }
 
 void addAxis(ViewDescription& view) {
@@ -116,7 +119,7 @@ void clearView(ViewDescription& view) {
 void describeProducts(const SandwichLesson& lesson, ViewDescription& view) {
     const SandwichSteps& steps = lesson.steps;
     clearView(view);
-    view.bodyRotation = quatToMatrix(steps.q * (1.0 / steps.norm));
+    view.bodyRotation = lesson.rest;
     view.items.push_back({MeshKind::Body, glm::mat4(glm::mat3(lesson.rest)), glm::vec4(1.0f, 1.0f, 1.0f, kRestAlpha)});
     addAxis(view);
     const double theta = degToRad(lesson.angleDeg);
@@ -142,9 +145,9 @@ void describeConjugated(const SandwichLesson& lesson, ViewDescription& view) {
     const SandwichSteps& steps = lesson.steps;
     clearView(view);
     const double n2 = steps.norm * steps.norm;
-    view.bodyRotation = n2 * quatToMatrix(steps.q * (1.0 / steps.norm));
-    view.items.push_back({MeshKind::Body, glm::mat4(glm::mat3(view.bodyRotation * lesson.rest)),
-                          glm::vec4(1.0f, 1.0f, 1.0f, kDrawnAlpha)});
+    view.bodyRotation = n2 * quatToMatrix(steps.q * (1.0 / steps.norm)) * lesson.rest;
+    view.items.push_back(
+        {MeshKind::Body, glm::mat4(glm::mat3(view.bodyRotation)), glm::vec4(1.0f, 1.0f, 1.0f, kDrawnAlpha)});
     // The unit sphere: where q·p·q⁻¹ keeps the tip of a unit p.
     view.items.push_back({MeshKind::Globe, glm::mat4(1.0f), glm::vec4(0.70f, 0.76f, 0.88f, 0.10f)});
     addAxis(view);

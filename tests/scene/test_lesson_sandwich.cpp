@@ -88,7 +88,10 @@ TEST(Sandwich, ScalingQScalesQpqConjugateBySSquaredAndNotQpqInverse) {
         const glm::vec3 tip = glm::mat3(drawn->transform) * glm::vec3(1, 0, 0);
         EXPECT_NEAR(glm::length(tip), s * s, 1e-5) << "the right sword is drawn by q·p·q*, s = " << s;
         EXPECT_LT(glm::length(glm::dvec3(tip) - vectorPart(lesson.steps.conjugated)), 1e-5);
-        EXPECT_LT(glm::length(frame.euler.bodyRotation * kSandwichP - rotY(degToRad(130.0)) * kSandwichP), 1e-14);
+        EXPECT_LT(glm::length(frame.euler.bodyRotation * glm::dvec3(1, 0, 0) - kSandwichP), 1e-15)
+            << "the left sword stays at rest, along p";
+        EXPECT_LT(glm::length(frame.quat.bodyRotation * glm::dvec3(1, 0, 0) - vectorPart(lesson.steps.conjugated)),
+                  1e-14);
     }
     const FrameDescription frame = describeFrame(sandwichScene(90.0, 1.5), FrameOptions{});
     EXPECT_EQ(frame.quat.readout[0], "q⁻¹ (0.47, 0.00, -0.47, 0.00)") << "(w, −v) / ‖q‖² with ‖q‖ = 1.5";
