@@ -1,5 +1,6 @@
 #include "ui/lesson_draw.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -71,6 +72,13 @@ void controlLabel(const char* name, float labelWidth) {
     ImGui::TextUnformatted(name);
     ImGui::SameLine(labelWidth);
     ImGui::SetNextItemWidth(-FLT_MIN);
+}
+
+bool angleSlider(const char* name, const char* id, double& angleDeg, double loDeg, double hiDeg, float labelWidth) {
+    controlLabel(name, labelWidth);
+    if (!ImGui::SliderScalar(id, ImGuiDataType_Double, &angleDeg, &loDeg, &hiDeg, "%.1f°")) return false;
+    angleDeg = std::clamp(angleDeg, -1e6, 1e6);
+    return true;
 }
 
 std::optional<bool> twoChoices(const char* first, const char* second, bool firstChosen, bool afterLastItem) {

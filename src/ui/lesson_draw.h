@@ -66,6 +66,10 @@ ImVec2 besidePoint(ImVec2 point, ImVec2 extent, int dx, int dy, float offset);
 double niceStep(double extent, int lines);
 // A control's name, and the widget that follows it at labelWidth, as wide as the cell.
 void controlLabel(const char* name, float labelWidth);
+// A lesson's angle on its row: the name, then a slider from loDeg to hiDeg
+// in tenths of a degree (a value typed in is kept within ±1e6°, the scene
+// file's range). Returns whether it changed.
+bool angleSlider(const char* name, const char* id, double& angleDeg, double loDeg, double hiDeg, float labelWidth);
 // Two radio buttons on the rest of the row (after the last item, or where
 // the cursor stands when `afterLastItem` is false); where they do not fit,
 // one button that names the choice made and flips it. Returns, on a click,

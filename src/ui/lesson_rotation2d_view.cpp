@@ -241,13 +241,7 @@ void drawRotation2D(const FrameDescription& frame, const UiFonts& fonts, float s
 
 void thetaControls(const Scene& scene, float, float labelWidth, const CommandSink& act) {
     LessonState lesson = scene.lesson;
-    const double lo = -180.0;
-    const double hi = 180.0;
-    draw::controlLabel("θ", labelWidth);
-    if (ImGui::SliderScalar("##theta", ImGuiDataType_Double, &lesson.angleDeg, &lo, &hi, "%.1f°")) {
-        lesson.angleDeg = std::clamp(lesson.angleDeg, -1e6, 1e6);
-        act(cmd::SetLesson{lesson});
-    }
+    if (draw::angleSlider("θ", "##theta", lesson.angleDeg, -180.0, 180.0, labelWidth)) act(cmd::SetLesson{lesson});
 }
 
 glm::ivec4 planePointer(const Scene& scene, const FrameLayout& layout, const UiFonts& fonts, float uiScale,

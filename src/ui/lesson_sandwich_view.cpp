@@ -20,15 +20,8 @@ constexpr double kScaleHi = 1.5;
 
 void sandwichControls(const Scene& scene, float, float labelWidth, const CommandSink& act) {
     LessonState lesson = scene.lesson;
-    if (draw::roomForRow()) {
-        const double lo = 0.0;
-        const double hi = 360.0;
-        draw::controlLabel("θ", labelWidth);
-        if (ImGui::SliderScalar("##sandwich theta", ImGuiDataType_Double, &lesson.angleDeg, &lo, &hi, "%.1f°")) {
-            lesson.angleDeg = std::clamp(lesson.angleDeg, -1e6, 1e6);
-            act(cmd::SetLesson{lesson});
-        }
-    }
+    if (draw::roomForRow() && draw::angleSlider("θ", "##sandwich theta", lesson.angleDeg, 0.0, 360.0, labelWidth))
+        act(cmd::SetLesson{lesson});
     if (draw::roomForRow()) {
         draw::controlLabel("s", labelWidth);
         if (ImGui::SliderScalar("##sandwich scale", ImGuiDataType_Double, &lesson.sandwichScale, &kScaleLo, &kScaleHi,

@@ -540,13 +540,7 @@ void drawSphere(const FrameDescription& frame, const UiFonts& fonts, float s, co
 void sphereControls(const Scene& scene, float, float labelWidth, const CommandSink& act) {
     if (scene.lesson.sphereSource != SphereSource::Turn || !draw::roomForRow()) return;
     LessonState lesson = scene.lesson;
-    const double lo = 0.0;
-    const double hi = 720.0;
-    draw::controlLabel("θ", labelWidth);
-    if (ImGui::SliderScalar("##turn", ImGuiDataType_Double, &lesson.angleDeg, &lo, &hi, "%.1f°")) {
-        lesson.angleDeg = std::clamp(lesson.angleDeg, -1e6, 1e6);
-        act(cmd::SetLesson{lesson});
-    }
+    if (draw::angleSlider("θ", "##turn", lesson.angleDeg, 0.0, 720.0, labelWidth)) act(cmd::SetLesson{lesson});
 }
 
 }  // namespace ball
