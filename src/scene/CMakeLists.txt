@@ -7,6 +7,7 @@ add_library(gimbal_scene STATIC
   lesson_frame.cpp
   lesson_lock_turn.cpp
   lesson_rotation2d.cpp
+  lesson_sandwich.cpp
   lesson_sphere.cpp
   optimiser_frame.cpp
   palette.cpp

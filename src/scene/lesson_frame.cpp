@@ -14,8 +14,8 @@ namespace gimbal {
 namespace {
 
 // Every kind of lesson, registered here and nowhere else.
-const LessonModule* const kLessons[] = {&rotation2dLessonModule(), &driftLessonModule(), &optimiserLessonModule(),
-                                        &sphereLessonModule(), &lockTurnLessonModule()};
+const LessonModule* const kLessons[] = {&rotation2dLessonModule(), &driftLessonModule(),    &optimiserLessonModule(),
+                                        &sphereLessonModule(),     &lockTurnLessonModule(), &sandwichLessonModule()};
 
 }  // namespace
 

@@ -87,17 +87,16 @@ namespace {
 void adaptLockTurn(const Scene& scene, const LockTurnLesson& lesson, FrameDescription& frame) {
     ViewDescription& left = frame.euler;
     left.heading = "Euler angles of the same turn";
-    left.readout = {formatted("α %.1f°   β %.1f°   γ %.1f°", lesson.anglesDeg.x, lesson.anglesDeg.y,
-                              lesson.anglesDeg.z),
-                    formatted("first %.1f°: α %+.0f°, β %+.1f°, γ %+.0f°", kLockTurnFirstDeg, lesson.jumpDeg.x,
-                              lesson.jumpDeg.y, lesson.jumpDeg.z)};
+    left.readout = {
+        formatted("α %.1f°   β %.1f°   γ %.1f°", lesson.anglesDeg.x, lesson.anglesDeg.y, lesson.anglesDeg.z),
+        formatted("first %.1f°: α %+.0f°, β %+.1f°, γ %+.0f°", kLockTurnFirstDeg, lesson.jumpDeg.x, lesson.jumpDeg.y,
+                  lesson.jumpDeg.z)};
     ViewDescription& right = frame.quat;
     frame.lesson.area = splitViewForPlot(scene, frame, kLockTurnViewShare, right);
     if (frame.lesson.area.w > 0) right.showAxesGizmo = false;  // its corner is under the plot
     right.heading = "Quaternion: the turn itself";
-    right.readout.insert(right.readout.begin(),
-                         formatted("turn %.1f° about (%.2f, %.2f, %.2f)", lesson.turnDeg, lesson.axis.x, lesson.axis.y,
-                                   lesson.axis.z));
+    right.readout.insert(right.readout.begin(), formatted("turn %.1f° about (%.2f, %.2f, %.2f)", lesson.turnDeg,
+                                                          lesson.axis.x, lesson.axis.y, lesson.axis.z));
 }
 
 }  // namespace

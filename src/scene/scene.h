@@ -129,14 +129,16 @@ enum class LessonKind {
     Optimiser,  // gradient descent over Euler angles against steps on the rotation itself
     QuaternionSphere,  // the unit quaternion q on S³, projected into a ball: q, −q, its trail, the paths
     LockTurn,  // the sword story at the lock: a small turn about the lost direction, the angles' jump
+    Sandwich,  // the sandwich q·p·q⁻¹ one product at a time, for a q scaled by s
 };
-inline constexpr NameTable<LessonKind, 6> kLessonKindNames{{{
+inline constexpr NameTable<LessonKind, 7> kLessonKindNames{{{
     {LessonKind::None, "none"},
     {LessonKind::Rotation2D, "rotation_2d"},
     {LessonKind::Drift, "drift"},
     {LessonKind::Optimiser, "optimiser"},
     {LessonKind::QuaternionSphere, "quaternion_sphere"},
     {LessonKind::LockTurn, "lock_turn"},
+    {LessonKind::Sandwich, "sandwich"},
 }}};
 
 // Which q the quaternion-sphere lesson shows on its ball: the right view's
@@ -153,7 +155,8 @@ inline constexpr NameTable<Axis, 3> kAxisNames{{{{Axis::X, "x"}, {Axis::Y, "y"},
 
 struct LessonState {
     LessonKind kind = LessonKind::None;
-    double angleDeg = 30.0;  // Rotation2D: θ; QuaternionSphere turning: θ of the turn; LockTurn: the turn so far
+    double angleDeg =
+        30.0;  // Rotation2D: θ; QuaternionSphere turning: θ of the turn; LockTurn: the turn so far; Sandwich: q's θ
     glm::dvec2 vector{1.0, 0.0};  // Rotation2D: the vector that is turned
     int driftSteps = 2000;  // Drift: how many products are composed
     double driftStepDeg = 1.0;  // Drift: the angle of the one small rotation, about (1, 2, 3)
@@ -178,6 +181,8 @@ struct LessonState {
     // movements composed it, oldest first, with its sign (recordSphereTrail,
     // scene/scene_edit.h). Kept by the lab, never written to a file.
     std::vector<Quat> sphereTrail;
+    // Sandwich: the scale s of q = s·(cos θ/2, sin θ/2·u); 1 is a unit quaternion.
+    double sandwichScale = 1.0;
 };
 
 struct Scene {

@@ -48,8 +48,8 @@ void lockTurnPlot(const LockTurnLesson& lesson, Palette palette, const UiFonts& 
     }
     for (int i = 0; i < 3; ++i) {
         const float width = kLegendLineWidth * s + 0.3f * size + draw::textSize(fonts.body, size, names[i]).x;
-        addLegendLine(list, ImVec2(at.x, at.y + 0.55f * size), kLegendLineWidth * s, imColor(colors.rings[i]),
-                      2.0f * s, styles[i], kDashLength * s);
+        addLegendLine(list, ImVec2(at.x, at.y + 0.55f * size), kLegendLineWidth * s, imColor(colors.rings[i]), 2.0f * s,
+                      styles[i], kDashLength * s);
         draw::text(canvas, fonts.body, size, ImVec2(at.x + kLegendLineWidth * s + 0.3f * size, at.y), ink().text,
                    names[i]);
         at.x += width + 1.2f * size;
