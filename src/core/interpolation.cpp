@@ -30,10 +30,13 @@ double arcAngle(const Quat& q0, const Quat& q1) {
     return kPi - 2.0 * std::asin(0.5 * sum);
 }
 
-Quat quatLerp(const Quat& q0, const Quat& q1, double t) { return (1.0 - t) * q0 + t * q1; }
+Quat quatLerp(const Quat& q0, const Quat& q1, double t, Arc arc) {
+    const Quat target = arc == Arc::Shorter ? shorterArcTarget(q0, q1) : q1;
+    return (1.0 - t) * q0 + t * target;
+}
 
 Quat nlerp(const Quat& q0, const Quat& q1, double t, Arc arc) {
-    const Quat q = quatLerp(q0, targetOf(q0, q1, arc), t);
+    const Quat q = quatLerp(q0, targetOf(q0, q1, arc), t, Arc::AsGiven);
     return q / norm(q);
 }
 
@@ -55,5 +58,7 @@ Quat slerp(const Quat& q0, const Quat& q1, double t, Arc arc) {
     }
     return w0 * q0 + w1 * target;
 }
+
+double turnedAngle(const Quat& q0, const Quat& q) { return 2.0 * arcAngle(q0, q / norm(q)); }
 
 }  // namespace gimbal

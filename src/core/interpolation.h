@@ -38,9 +38,18 @@ Quat shorterArcTarget(const Quat& q0, const Quat& q1);
 // also for nearly equal and for nearly opposite inputs (acos(dot) is not).
 double arcAngle(const Quat& q0, const Quat& q1);
 
-Quat quatLerp(const Quat& q0, const Quat& q1, double t);
+// The lecture's formula as it stands with Arc::AsGiven; with Arc::Shorter
+// towards shorterArcTarget(q0, q1). Either way not normalised: for unit
+// keyframes an angle Ω apart (arcAngle), ‖q_t‖² = 1 − 2t(1 − t)(1 − cos Ω).
+Quat quatLerp(const Quat& q0, const Quat& q1, double t, Arc arc = Arc::AsGiven);
 // With Arc::AsGiven, q1 must not be opposite q0 (kOppositeKeyframeChord).
 Quat nlerp(const Quat& q0, const Quat& q1, double t, Arc arc = Arc::Shorter);
 Quat slerp(const Quat& q0, const Quat& q1, double t, Arc arc = Arc::Shorter);
+
+// How far a path from unit q0 has turned when it stands at q (any non-zero
+// length; its direction counts): 2·arcAngle(q0, q/‖q‖), in [0, 2π]. Past π
+// the path has gone more than half a turn, as the long way round does; the
+// rotation between the two is 2π minus that.
+double turnedAngle(const Quat& q0, const Quat& q);
 
 }  // namespace gimbal

@@ -52,6 +52,16 @@ glm::dvec3 rotateSandwich(const Quat& q, const glm::dvec3& v) {
     return {r.x, r.y, r.z};
 }
 
+glm::dvec3 rotateSandwichConjugate(const Quat& q, const glm::dvec3& v) {
+    const Quat r = hamilton(hamilton(q, Quat(0.0, v.x, v.y, v.z)), conjugate(q));
+    return {r.x, r.y, r.z};
+}
+
+glm::dmat3 conjugateSandwichMatrix(const Quat& q) {
+    const double n = norm(q);
+    return (n * n) * quatToMatrix(q / n);
+}
+
 glm::dvec3 rotateByMatrix(const Quat& q, const glm::dvec3& v) { return quatToMatrix(q) * v; }
 
 glm::dmat3 quatToMatrix(const Quat& q) {

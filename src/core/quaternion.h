@@ -38,6 +38,12 @@ Result<Quat> normalized(const Quat& q);
 Quat sandwichProduct(const Quat& q, const glm::dvec3& v);
 // Rotation of v by the sandwich: the vector part of sandwichProduct(q, v).
 glm::dvec3 rotateSandwich(const Quat& q, const glm::dvec3& v);
+// The sandwich with the conjugate, q·(0, v)·q*, by Hamilton products: the
+// same as with q⁻¹ for a unit q, but for any other q it is ‖q‖² times
+// that, so a non-unit q (quaternion LERP's) scales what it turns by ‖q‖².
+glm::dvec3 rotateSandwichConjugate(const Quat& q, const glm::dvec3& v);
+// The matrix of v ↦ q·(0, v)·q*: ‖q‖²·R_(q/‖q‖). Precondition: q ≠ 0.
+glm::dmat3 conjugateSandwichMatrix(const Quat& q);
 // Rotation of v by the lecture's matrix R_q.
 glm::dvec3 rotateByMatrix(const Quat& q, const glm::dvec3& v);
 

@@ -1,5 +1,6 @@
 // Interpolation between two keyframes: SLERP, NLERP, the lecture's raw
 // quaternion LERP, Euler-LERP and matrix LERP (DESIGN.md, "Interpolations").
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -356,4 +357,62 @@ TEST(MatrixLerp, IsEntryWise) {
     // Between two rotations the halfway matrix is not a rotation.
     const glm::dmat3 half = gimbal::matrixLerp(glm::dmat3(1.0), gimbal::rotZ(2.0), 0.5);
     EXPECT_GT(gimbal::orthogonalityError(half), 0.1);
+}
+
+// The quaternion-LERP step's numbers (tour step 16): ‖q_t‖ against the
+// chord's geometry, the angle each interpolation has turned, and the sign
+// choice's long way round.
+TEST(QuatLerpStep, MidpointLengthIsCosHalfTheArc) {
+    for (const auto& [q0, q1] : keyframePairs()) {
+        for (const gimbal::Arc arc : {gimbal::Arc::Shorter, gimbal::Arc::AsGiven}) {
+            const Quat target = arc == gimbal::Arc::Shorter && gimbal_test::dot4(q0, q1) < 0.0 ? -q1 : q1;
+            // Ω from the dot product directly, not from arcAngle.
+            const double omega = std::acos(std::clamp(gimbal_test::dot4(q0, target), -1.0, 1.0));
+            const Quat mid = gimbal::quatLerp(q0, q1, 0.5, arc);
+            EXPECT_NEAR(gimbal_test::length4(mid), std::cos(omega / 2.0), 1e-14) << str(q0) << " → " << str(q1);
+            // The chord's square anywhere along t: 1 − 2t(1 − t)(1 − cos Ω).
+            for (double t : {0.1, 0.3, 0.8}) {
+                const double expected = std::sqrt(1.0 - 2.0 * t * (1.0 - t) * (1.0 - std::cos(omega)));
+                EXPECT_NEAR(gimbal_test::length4(gimbal::quatLerp(q0, q1, t, arc)), expected, 1e-14);
+            }
+        }
+    }
+}
+
+TEST(QuatLerpStep, LongWayIsAFullTurnLessTheShortAngle) {
+    const Quat q0 = gimbal::quatAbout(gimbal::Axis::Z, degToRad(170));
+    const Quat q1 = gimbal::quatAbout(gimbal::Axis::Z, degToRad(-169));
+    EXPECT_NEAR(radToDeg(gimbal::turnedAngle(q0, gimbal::quatLerp(q0, q1, 1.0))), 339.0, 1e-11);
+    EXPECT_NEAR(radToDeg(gimbal::turnedAngle(q0, gimbal::quatLerp(q0, q1, 1.0, gimbal::Arc::Shorter))), 21.0, 1e-11);
+    for (const auto& [a, b] : keyframePairs()) {
+        const double shortAngle = rotationDistance(a, b);
+        const double asGiven = gimbal::turnedAngle(a, gimbal::quatLerp(a, b, 1.0));
+        const double shorter = gimbal::turnedAngle(a, gimbal::quatLerp(a, b, 1.0, gimbal::Arc::Shorter));
+        EXPECT_NEAR(shorter, shortAngle, 1e-12) << str(a) << " → " << str(b);
+        EXPECT_NEAR(asGiven, gimbal_test::dot4(a, b) < 0.0 ? 2.0 * kPi - shortAngle : shortAngle, 1e-12);
+    }
+}
+
+// SLERP turns at constant speed: its angle is t times the whole. LERP and
+// NLERP point the same way (one is the other's multiple), so they have
+// turned the same angle, which for a wide arc runs ahead of t in the middle.
+TEST(QuatLerpStep, SlerpTurnsLinearlyAndLerpTurnsAsNlerp) {
+    const Quat q0 = gimbal::quatAbout(gimbal::Axis::Z, degToRad(170));
+    const Quat q1 = gimbal::quatAbout(gimbal::Axis::Z, degToRad(-169));
+    for (const gimbal::Arc arc : {gimbal::Arc::Shorter, gimbal::Arc::AsGiven}) {
+        const double whole = arc == gimbal::Arc::Shorter ? degToRad(21) : degToRad(339);
+        for (int k = 0; k <= 20; ++k) {
+            const double t = k / 20.0;
+            EXPECT_NEAR(gimbal::turnedAngle(q0, gimbal::slerp(q0, q1, t, arc)), t * whole, 1e-12) << "t = " << t;
+            EXPECT_NEAR(gimbal::turnedAngle(q0, gimbal::quatLerp(q0, q1, t, arc)),
+                        gimbal::turnedAngle(q0, gimbal::nlerp(q0, q1, t, arc)), 1e-12);
+        }
+    }
+    // The long way's NLERP at t = 0.25: the direction of 0.75·q0 + 0.25·q1,
+    // worked out about z by hand: half-angles 85° and −84.5°.
+    const double w = 0.75 * std::cos(degToRad(85)) + 0.25 * std::cos(degToRad(-84.5));
+    const double z = 0.75 * std::sin(degToRad(85)) + 0.25 * std::sin(degToRad(-84.5));
+    const double halfTurned = std::atan2(z, w) - degToRad(85);
+    EXPECT_NEAR(gimbal::turnedAngle(q0, gimbal::quatLerp(q0, q1, 0.25)), std::abs(2.0 * halfTurned), 1e-12);
+    EXPECT_LT(std::abs(2.0 * halfTurned), 0.25 * degToRad(339)) << "NLERP lags SLERP near the ends of a wide arc";
 }

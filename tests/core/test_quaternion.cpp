@@ -250,3 +250,29 @@ TEST(AngleBetween, MatchesIndependentDistanceAndStaysAccurateWhenClose) {
     }
     EXPECT_EQ(gimbal::angleBetween(q, q), 0.0);
 }
+
+// q·p·q* against q·p·q⁻¹ for a quaternion that is not unit (quaternion LERP's
+// q_t): the conjugate scales p by ‖q‖², the inverse does not; both turn it the
+// same way, and conjugateSandwichMatrix is the first as a matrix.
+TEST(Quaternion, ConjugateSandwichScalesByTheNormSquared) {
+    std::mt19937_64 rng(1516);
+    for (int n = 0; n < 200; ++n) {
+        const double length = gimbal_test::uniform(rng, 0.05, 2.0);
+        const Quat q = length * gimbal_test::randomUnitQuat(rng);
+        const glm::dvec3 p = gimbal_test::uniform(rng, 0.1, 3.0) * gimbal_test::randomUnitVector(rng);
+        // Hamilton products written out here, not through the helpers.
+        const Quat pq(0.0, p.x, p.y, p.z);
+        const Quat withConjugate = (q * pq) * Quat(q.w, -q.x, -q.y, -q.z);
+        const glm::dvec3 scaled = gimbal::rotateSandwichConjugate(q, p);
+        const glm::dvec3 turned = gimbal::rotateSandwich(q, p);
+        EXPECT_NEAR(glm::length(scaled), length * length * glm::length(p), 1e-12 * glm::length(p));
+        EXPECT_NEAR(glm::length(turned), glm::length(p), 1e-12 * glm::length(p));
+        EXPECT_NEAR(withConjugate.w, 0.0, 1e-12);
+        const glm::dvec3 byMatrix = gimbal::conjugateSandwichMatrix(q) * p;
+        for (int i = 0; i < 3; ++i) {
+            EXPECT_NEAR(scaled[i], withConjugate[i], 1e-12) << "component " << i;
+            EXPECT_NEAR(byMatrix[i], scaled[i], 1e-12) << "component " << i;
+            EXPECT_NEAR(scaled[i], length * length * turned[i], 1e-12) << "the same direction";
+        }
+    }
+}
