@@ -16,6 +16,10 @@
 
 namespace gimbal {
 
+// The plots' dashes and their legends' line samples, in pixels at UI scale 1.
+inline constexpr float kDashLength = 6.0f;
+inline constexpr float kLegendLineWidth = 5.0f * kDashLength;  // ends on a whole dash
+
 // The pieces of `points` that are drawn: every segment when solid; when
 // dashed, runs of dashLength pixels on and as many off, from the first
 // point; dotted, a quarter of dashLength on and three quarters off;

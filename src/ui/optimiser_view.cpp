@@ -22,9 +22,6 @@ namespace {
 
 // Errors below the runs' tolerance are drawn on the floor of the scale.
 constexpr double kFloorRad = 1e-9;
-// The curves' dashes and the legend's line samples, in pixels at UI scale 1.
-constexpr float kDashLength = 6.0f;
-constexpr float kLegendLineWidth = 5.0f * kDashLength;  // ends on a whole dash
 
 // The plot in a box: its title and legend, both curves and the iteration
 // shown; nothing when the box is too small to read.

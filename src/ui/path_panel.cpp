@@ -26,9 +26,6 @@ constexpr double kTMin = 0.0;
 constexpr double kTMax = 1.0;
 constexpr double kKeyMinDeg = -180.0;
 constexpr double kKeyMaxDeg = 180.0;
-// The plot's dashes and legend samples, in pixels at UI scale 1.
-constexpr float kDashLength = 6.0f;
-constexpr float kLegendLineWidth = 5.0f * kDashLength;  // ends on a whole dash
 
 // Three angles of one keyframe and the button that captures it.
 void keyframeRow(const Scene& scene, Keyframe which, float labelWidth, const CommandSink& act) {
