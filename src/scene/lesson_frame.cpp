@@ -15,7 +15,7 @@ namespace {
 
 // Every kind of lesson, registered here and nowhere else.
 const LessonModule* const kLessons[] = {&rotation2dLessonModule(), &driftLessonModule(), &optimiserLessonModule(),
-                                        &sphereLessonModule()};
+                                        &sphereLessonModule(), &quatLerpLessonModule()};
 
 }  // namespace
 

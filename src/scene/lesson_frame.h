@@ -20,6 +20,13 @@
 //   the ball (src/ui draws it); the left view stays the gimbal. Where the
 //   ball shows the right view's q, α, β, γ and the path drive the views as
 //   in any step; a turn is driven by the lesson's θ.
+// - Quaternion LERP (LessonKind::QuatLerp): q_t = (1 − t)·q0 + t·q1 between
+//   the path's keyframes, not normalised. The right view's sword is drawn by
+//   q_t·p·q_t*, shrunk by ‖q_t‖², over a ghost of q_t·p·q_t⁻¹ (NLERP's
+//   rotation, full size); the left view gives way to the three formulas and
+//   the plot of ‖q_t‖ and the angle LERP, NLERP and SLERP have turned
+//   against t (its rotation, for the panel's numbers, is SLERP's at t). With
+//   the shorter arc off, keyframes with dot(q0, q1) < 0 go the long way round.
 //
 // Conventions as in docs/conventions.md: column vectors, v' = R·v, angles in
 // degrees in the Scene. Depends on the core and the scene only.
@@ -117,6 +124,31 @@ struct SphereLesson {
     std::vector<SphereMark> marks;
 };
 
+// One t of the quaternion-LERP plot.
+struct QuatLerpSample {
+    double t = 0.0;
+    double norm = 1.0;  // ‖q_t‖ of LERP
+    double lerpTurnedDeg = 0.0;  // LERP's (and NLERP's: the same direction) angle turned from q0
+    double slerpTurnedDeg = 0.0;  // SLERP's: t times the whole
+};
+// Samples of the plot, t from 0 to 1.
+inline constexpr int kQuatLerpPlotSamples = 101;
+
+struct QuatLerpLesson {
+    double t = 0.0;
+    bool shorterArc = false;
+    Quat q0{1, 0, 0, 0};  // keyframe A's unit quaternion
+    Quat q1{1, 0, 0, 0};  // keyframe B's as typed (from its Euler angles)
+    Quat target{1, 0, 0, 0};  // where the paths end: q1, or −q1 with the shorter arc
+    double dot = 1.0;  // dot(q0, q1) as typed
+    Quat lerp{1, 0, 0, 0};  // q_t, not normalised
+    double norm = 1.0;  // ‖q_t‖
+    double wholeDeg = 0.0;  // the angle the path turns from A to B: 2Ω
+    double lerpTurnedDeg = 0.0;  // at t
+    double slerpTurnedDeg = 0.0;
+    std::vector<QuatLerpSample> samples;  // kQuatLerpPlotSamples
+};
+
 struct LessonDescription {
     LessonKind kind = LessonKind::None;
     // Where the lesson's own picture goes, in pixels from the top-left
@@ -127,6 +159,7 @@ struct LessonDescription {
     DriftLesson drift;
     OptimiserLesson optimiser;  // scene/optimiser_frame.h; area: the error plot
     SphereLesson sphere;  // area: the right view
+    QuatLerpLesson quatLerp;  // area: the plot (the lower part of the left view)
 };
 
 // The left gimbal's pose when a lesson sets it (the optimiser shows its own
@@ -139,7 +172,7 @@ struct LessonPose {
 // One kind of lesson, as the scene layer knows it: what it works out from the
 // Scene, with no layout, GL or ImGui. Each kind is one file
 // (lesson_rotation2d.cpp, lesson_drift.cpp, optimiser_frame.cpp,
-// lesson_sphere.cpp) and is registered once, in lesson_frame.cpp; its
+// lesson_sphere.cpp, lesson_quat_lerp.cpp) and is registered once, in lesson_frame.cpp; its
 // picture and controls are its file in src/ui (ui/lesson_view.h).
 struct LessonModule {
     LessonKind kind = LessonKind::None;
@@ -160,6 +193,7 @@ const LessonModule& rotation2dLessonModule();
 const LessonModule& driftLessonModule();
 const LessonModule& optimiserLessonModule();
 const LessonModule& sphereLessonModule();
+const LessonModule& quatLerpLessonModule();
 
 // The module of `kind`; nullptr for LessonKind::None.
 const LessonModule* lessonModule(LessonKind kind);

@@ -33,9 +33,7 @@ std::string deg(double angleDeg) { return formatted("%.1f°", angleDeg); }
 Arc arcOf(const LessonState& lesson) { return lesson.lerpShorterArc ? Arc::Shorter : Arc::AsGiven; }
 
 // The angle turned from q0 to q's direction, in degrees; 0 without one.
-double turnedDeg(const Quat& q0, const Quat& q) {
-    return norm(q) < kNoDirection ? 0.0 : radToDeg(turnedAngle(q0, q));
-}
+double turnedDeg(const Quat& q0, const Quat& q) { return norm(q) < kNoDirection ? 0.0 : radToDeg(turnedAngle(q0, q)); }
 
 QuatLerpLesson quatLerpLesson(const Scene& scene) {
     QuatLerpLesson out;
@@ -64,8 +62,7 @@ QuatLerpLesson quatLerpLesson(const Scene& scene) {
 // keyframes that are not opposite (interpolation.h), else it stays at q0.
 glm::dmat3 slerpMatrix(const QuatLerpLesson& lesson) {
     if (glm::length(glm::dvec4(lesson.q0.w + lesson.target.w, lesson.q0.x + lesson.target.x,
-                               lesson.q0.y + lesson.target.y, lesson.q0.z + lesson.target.z)) <
-        kOppositeKeyframeChord)
+                               lesson.q0.y + lesson.target.y, lesson.q0.z + lesson.target.z)) < kOppositeKeyframeChord)
         return quatToMatrix(lesson.q0);
     return quatToMatrix(slerp(lesson.q0, lesson.target, lesson.t, Arc::AsGiven));
 }
@@ -98,7 +95,8 @@ void adaptQuatLerp(const Scene& scene, const QuatLerpLesson& lesson, FrameDescri
     const glm::dmat3 shrunk = lesson.norm * lesson.norm * nlerpMatrix(lesson);
     for (DrawItem& item : right.items)
         if (item.mesh == MeshKind::Body) item.transform = glm::mat4(glm::mat3(shrunk));
-    right.items.push_back({MeshKind::Body, glm::mat4(glm::mat3(right.bodyRotation)), glm::vec4(1.0f, 1.0f, 1.0f, kGhostAlpha)});
+    right.items.push_back(
+        {MeshKind::Body, glm::mat4(glm::mat3(right.bodyRotation)), glm::vec4(1.0f, 1.0f, 1.0f, kGhostAlpha)});
     right.heading = "LERP q·p·q*, ghost q·p·q⁻¹";
     const bool longWay = !lesson.shorterArc && lesson.dot < 0.0;
     right.readout = {

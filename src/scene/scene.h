@@ -128,13 +128,15 @@ enum class LessonKind {
     Drift,  // matrix drift: float matrices composed, ‖RᵀR − I‖ against the step
     Optimiser,  // gradient descent over Euler angles against steps on the rotation itself
     QuaternionSphere,  // the unit quaternion q on S³, projected into a ball: q, −q, its trail, the paths
+    QuatLerp,  // quaternion LERP: ‖q_t‖ below 1, q·p·q* shrinking the sword, NLERP, SLERP, the sign choice
 };
-inline constexpr NameTable<LessonKind, 5> kLessonKindNames{{{
+inline constexpr NameTable<LessonKind, 6> kLessonKindNames{{{
     {LessonKind::None, "none"},
     {LessonKind::Rotation2D, "rotation_2d"},
     {LessonKind::Drift, "drift"},
     {LessonKind::Optimiser, "optimiser"},
     {LessonKind::QuaternionSphere, "quaternion_sphere"},
+    {LessonKind::QuatLerp, "quat_lerp"},
 }}};
 
 // Which q the quaternion-sphere lesson shows on its ball: the right view's
@@ -176,6 +178,11 @@ struct LessonState {
     // movements composed it, oldest first, with its sign (recordSphereTrail,
     // scene/scene_edit.h). Kept by the lab, never written to a file.
     std::vector<Quat> sphereTrail;
+    // QuatLerp: where along the path's keyframes A → B the step stands, and
+    // whether q1 is first turned to the shorter arc's end (q1 → −q1 when
+    // dot(q0, q1) < 0); without it, the lecture's formula as it stands.
+    double lerpT = 0.5;
+    bool lerpShorterArc = false;
 };
 
 struct Scene {

@@ -528,6 +528,8 @@ const Fields<Scene>& sceneFields() {
         choice("sphere_pole", &LessonState::spherePole, kSpherePoleNames),
         choice("sphere_q", &LessonState::sphereSource, kSphereSourceNames, ChoiceWording::EitherOr),
         choice("sphere_axis", &LessonState::sphereAxis, kAxisNames),
+        number("lerp_t", &LessonState::lerpT, kUnitIntervalRule),
+        flag("lerp_shorter_arc", &LessonState::lerpShorterArc),
     };
     static const Fields<Scene> euler = {
         valueField("seq", &Scene::sequence, readSequence, [](const EulerSeq& seq) { return seq.name(); }),

@@ -728,6 +728,7 @@ std::string anglesDrivenBy(const Scene& scene) {
         case LessonKind::QuaternionSphere:
             if (lessonOwnsViews(scene)) return "θ drives this step: its slider";
             break;
+        case LessonKind::QuatLerp: return "t and the shorter arc drive this step";
         case LessonKind::None: break;
     }
     if (scene.path.enabled) return "the path drives them: its tab, or follow off";

@@ -50,8 +50,8 @@ std::string deg(double angleDeg) {
 
 // The plot in a box; nothing when the box is too small to read.
 // `compact` (in the panel, under the tab that names it): no title, short names.
-void lerpPlot(const QuatLerpLesson& lesson, const UiFonts& fonts, float s, Canvas canvas, ImVec2 boxMin,
-              ImVec2 boxMax, bool compact) {
+void lerpPlot(const QuatLerpLesson& lesson, const UiFonts& fonts, float s, Canvas canvas, ImVec2 boxMin, ImVec2 boxMax,
+              bool compact) {
     const float small = kBodyFontPixels * s;
     if (boxMax.y - boxMin.y < 5.0f * small || boxMax.x - boxMin.x < 140.0f * s || lesson.samples.empty()) return;
     ImDrawList* list = canvas.list;
@@ -171,8 +171,9 @@ void quatLerpControls(const Scene& scene, float, float labelWidth, const Command
 }  // namespace
 
 const LessonView& quatLerpLessonView() {
-    static constexpr LessonView view{LessonKind::QuatLerp,          qlerpview::drawQuatLerp, qlerpview::quatLerpControls,
-                                     nullptr,                      "LERP",                  qlerpview::quatLerpPanelPlot};
+    static constexpr LessonView view{
+        LessonKind::QuatLerp,        qlerpview::drawQuatLerp, qlerpview::quatLerpControls, nullptr, "LERP",
+        qlerpview::quatLerpPanelPlot};
     return view;
 }
 

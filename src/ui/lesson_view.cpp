@@ -8,7 +8,7 @@ namespace {
 
 // Every kind of lesson's picture and controls, registered here and nowhere else.
 const LessonView* const kLessonViews[] = {&rotation2dLessonView(), &driftLessonView(), &optimiserLessonView(),
-                                          &sphereLessonView()};
+                                          &sphereLessonView(), &quatLerpLessonView()};
 
 const LessonView* lessonView(LessonKind kind) {
     for (const LessonView* view : kLessonViews)

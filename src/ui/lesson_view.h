@@ -40,7 +40,8 @@ struct LessonSpace {
 // One kind of lesson, as the panel and the overlay show it: its picture over
 // the views, its rows of the control panel and (optionally) what the pointer
 // does on its picture. Each kind is one file (lesson_rotation2d_view.cpp,
-// lesson_drift_view.cpp, optimiser_view.cpp, lesson_sphere_view.cpp), registered once in
+// lesson_drift_view.cpp, optimiser_view.cpp, lesson_sphere_view.cpp,
+// lesson_quat_lerp_view.cpp), registered once in
 // lesson_view.cpp, beside its numbers in src/scene (scene/lesson_frame.h).
 struct LessonView {
     LessonKind kind = LessonKind::None;
@@ -62,6 +63,7 @@ const LessonView& rotation2dLessonView();
 const LessonView& driftLessonView();
 const LessonView& optimiserLessonView();
 const LessonView& sphereLessonView();
+const LessonView& quatLerpLessonView();
 
 void drawLessonOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale, const LessonSpace& space);
 

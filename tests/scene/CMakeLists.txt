@@ -5,6 +5,7 @@
 # panel, lock marks).
 add_executable(gimbal_scene_tests
   test_frame.cpp
+  test_lesson_quat_lerp.cpp
   test_lesson_sphere.cpp
   test_name_tables.cpp
   test_optimiser_frame.cpp

@@ -123,6 +123,8 @@ inline Scene nonDefaultScene() {
     s.lesson.spherePole = SpherePole::MinusJ;
     s.lesson.sphereSource = SphereSource::Turn;
     s.lesson.sphereAxis = Axis::X;
+    s.lesson.lerpT = 0.125;
+    s.lesson.lerpShorterArc = true;
     s.model = "models/my sword (v2).glb";
     return s;
 }

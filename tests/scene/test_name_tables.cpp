@@ -45,7 +45,7 @@ TEST(NameTables, EveryValueOfEveryEnumRoundTrips) {
     }
     {
         SCOPED_TRACE("LessonKind");
-        expectEveryValueRoundTrips(kLessonKindNames, LessonKind::QuaternionSphere);
+        expectEveryValueRoundTrips(kLessonKindNames, LessonKind::QuatLerp);
     }
     {
         SCOPED_TRACE("Palette");
@@ -98,6 +98,7 @@ TEST(NameTables, NamesAreTheOnesFilesAndCommandLinesUse) {
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Drift), "drift");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::Optimiser), "optimiser");
     EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::QuaternionSphere), "quaternion_sphere");
+    EXPECT_STREQ(kLessonKindNames.nameOf(LessonKind::QuatLerp), "quat_lerp");
     EXPECT_STREQ(kSpherePoleNames.nameOf(SpherePole::MinusOne), "-1");
     EXPECT_STREQ(kSpherePoleNames.nameOf(SpherePole::MinusI), "-i");
     EXPECT_STREQ(kSphereSourceNames.nameOf(SphereSource::RightView), "right_view");
@@ -128,7 +129,7 @@ TEST(NameTables, UnknownNamesAreRefused) {
 TEST(NameTables, ListsForMessages) {
     EXPECT_EQ(kPathInterpolationNames.quotedList(), "\"slerp\", \"nlerp\", \"lerp\", \"matrix_lerp\"");
     EXPECT_EQ(kLessonKindNames.oneOf(),
-              "one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", \"quaternion_sphere\"");
+              "one of \"none\", \"rotation_2d\", \"drift\", \"optimiser\", \"quaternion_sphere\", \"quat_lerp\"");
     EXPECT_EQ(kPathInterpolationNames.orList(), "slerp, nlerp, lerp or matrix_lerp");
     EXPECT_EQ(kSliderAxesNames.orList(), "world or body");
     EXPECT_EQ(kSliderAxesNames.orList(true), "\"world\" or \"body\"");
