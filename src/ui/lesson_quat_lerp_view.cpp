@@ -126,8 +126,10 @@ void lerpPlot(const QuatLerpLesson& lesson, const UiFonts& fonts, float s, Canva
         lerps.emplace_back(xOf(sample.t), yOfShare(sample.lerpTurnedDeg / topDeg));
         slerps.emplace_back(xOf(sample.t), yOfShare(sample.slerpTurnedDeg / topDeg));
     }
+    // SLERP's dashes over LERP's solid line, so both show where they meet
+    // (along the whole of a short arc).
+    addStyledPolyline(list, lerps, kLerp, 2.5f * s, LineStyle::Solid, dash);
     addStyledPolyline(list, slerps, kSlerp, 2.5f * s, LineStyle::Dashed, dash);
-    addStyledPolyline(list, lerps, kLerp, 2.0f * s, LineStyle::Solid, dash);
     addStyledPolyline(list, norms, kNorm, 2.5f * s, LineStyle::Dotted, dash);
     // The step's t, and each curve's value there.
     const float at = xOf(lesson.t);

@@ -247,9 +247,10 @@ TEST(SwordViews, EveryStepAndPresetShowsTheSwordSideOnAndLarge) {
                 SCOPED_TRACE(named.name + (view == &frame.euler ? ", Euler view" : ", quaternion view") +
                              (state.path.enabled ? ", t = " + std::to_string(state.path.t) : ""));
                 EXPECT_GE(seen.angleFromSightDeg, kMinAngleFromSightDeg) << "the sword points nearly at the camera";
-                // Matrix LERP's product shrinks the sword on purpose (the lesson): the
-                // share asked of it shrinks as its x̂ does.
-                const double shrink = glm::length(view->bodyRotation * glm::dvec3(1.0, 0.0, 0.0));
+                // Matrix LERP's product and quaternion LERP's q·p·q* shrink the
+                // sword on purpose (the lessons): the share asked of it shrinks
+                // as the drawn x̂ does.
+                const double shrink = glm::length(glm::mat3(body->transform) * glm::vec3(1.0f, 0.0f, 0.0f));
                 EXPECT_GE(seen.share, kMinScreenShare * std::min(1.0, shrink))
                     << "the sword is " << seen.lengthPx << " px long";
             }
