@@ -70,11 +70,7 @@ DriftLesson driftLesson(const LessonState& lesson) {
 // in the upper part of the view; the plot goes below.
 void adaptDrift(const Scene& scene, const DriftLesson& lesson, FrameDescription& frame) {
     ViewDescription& view = frame.euler;
-    view.items.clear();
-    view.labels.clear();
-    view.showLockMeter = false;
-    view.lockSentence.clear();
-    view.lockHint.clear();
+    clearGimbalView(view);
     view.bodyRotation = lesson.plainMatrix;
     view.items.push_back({MeshKind::Body, glm::mat4(glm::mat3(lesson.plainMatrix)), glm::vec4(1.0f)});
     view.heading = "Float matrix, " + std::to_string(lesson.steps) + " products";

@@ -53,6 +53,14 @@ void applyLesson(const Scene& scene, FrameDescription& frame) {
     if (const LessonModule* module = lessonModule(frame.lesson.kind)) module->adapt(scene, frame);
 }
 
+void clearGimbalView(ViewDescription& view) {
+    view.items.clear();
+    view.labels.clear();
+    view.showLockMeter = false;
+    view.lockSentence.clear();
+    view.lockHint.clear();
+}
+
 glm::ivec4 splitViewForPlot(const Scene& scene, const FrameDescription& frame, double viewShare,
                             ViewDescription& view) {
     if (frame.panel.z > 0 && frame.panel.w > 0) return glm::ivec4(0);

@@ -220,6 +220,10 @@ std::optional<LessonPose> lessonEulerPose(const Scene& scene);
 // Drift the sword takes the drifted matrix.
 void applyLesson(const Scene& scene, FrameDescription& frame);
 
+// Empties a view of the gimbal describeFrame put there (its items, labels,
+// lock meter and lock sentences), for a lesson that draws its own picture.
+void clearGimbalView(ViewDescription& view);
+
 // Gives the lower part of `view` to a lesson's plot: the 3D picture keeps the
 // top `viewShare` of the view (with its camera refitted to the shorter view)
 // and the rest is returned, so no plot is ever drawn over a sword. While the

@@ -77,11 +77,7 @@ void adaptQuatLerp(const Scene& scene, const QuatLerpLesson& lesson, FrameDescri
     // picture: at 16:9 the formulas take the top of the view, where a sword
     // would stand behind them. The panel's numbers are SLERP's rotation.
     ViewDescription& left = frame.euler;
-    left.items.clear();
-    left.labels.clear();
-    left.showLockMeter = false;
-    left.lockSentence.clear();
-    left.lockHint.clear();
+    clearGimbalView(left);
     left.showAxesGizmo = false;
     left.bodyRotation = slerpMatrix(lesson);
     left.heading = "SLERP: " + deg(lesson.slerpTurnedDeg) + " of " + deg(lesson.wholeDeg);

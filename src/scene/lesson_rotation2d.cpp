@@ -27,12 +27,8 @@ Rotation2DLesson rotation2dLesson(const LessonState& lesson) {
 // The left view of the R² step: a flat picture, no gimbal.
 void adaptRotation2D(const Rotation2DLesson& lesson, FrameDescription& frame) {
     ViewDescription& view = frame.euler;
-    view.items.clear();
-    view.labels.clear();
-    view.showLockMeter = false;
+    clearGimbalView(view);
     view.showAxesGizmo = false;
-    view.lockSentence.clear();
-    view.lockHint.clear();
     view.bodyRotation = rotZ(degToRad(lesson.angleDeg));
     view.heading = "Rotation in R²";
     view.readout = {formatted("θ = %.1f°", lesson.angleDeg),

@@ -144,10 +144,7 @@ void lerpPlot(const QuatLerpLesson& lesson, const UiFonts& fonts, float s, Canva
 void drawQuatLerp(const FrameDescription& frame, const UiFonts& fonts, float s, const LessonSpace& space) {
     const glm::ivec4 area = frame.lesson.area;
     if (area.z <= 0 || area.w <= 0) return;
-    const ImVec2 boxMin(static_cast<float>(area.x) + draw::margin(s),
-                        std::max(static_cast<float>(area.y), space.eulerTop) + draw::gap(s));
-    const ImVec2 boxMax(static_cast<float>(area.x + area.z) - draw::margin(s),
-                        static_cast<float>(area.y + area.w) - draw::margin(s));
+    const auto [boxMin, boxMax] = space.eulerPlotBox(area, s);
     lerpPlot(frame.lesson.quatLerp, fonts, s, space.canvas(OverlayArea::EulerView, space.firstGroup), boxMin, boxMax,
              false);
 }

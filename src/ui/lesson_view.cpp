@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+
 namespace gimbal {
 
 namespace {
@@ -17,6 +19,13 @@ const LessonView* lessonView(LessonKind kind) {
 }
 
 }  // namespace
+
+std::pair<ImVec2, ImVec2> LessonSpace::eulerPlotBox(const glm::ivec4& area, float s) const {
+    return {ImVec2(static_cast<float>(area.x) + draw::margin(s),
+                   std::max(static_cast<float>(area.y), eulerTop) + draw::gap(s)),
+            ImVec2(static_cast<float>(area.x + area.z) - draw::margin(s),
+                   static_cast<float>(area.y + area.w) - draw::margin(s))};
+}
 
 void drawLessonOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale, const LessonSpace& space) {
     if (const LessonView* view = lessonView(frame.lesson.kind)) view->overlay(frame, fonts, uiScale, space);

@@ -19,6 +19,7 @@
 #include "ui/ui_context.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 struct ImDrawList;
@@ -35,6 +36,9 @@ struct LessonSpace {
     float quatTop = 0.0f;
     int firstGroup = 0;  // the lesson's plots number their groups from here
     draw::Canvas canvas(OverlayArea area, int group = -1) const { return {list, boxes, area, group}; }
+    // The box of a plot in the lower part of the left view (`area`, from
+    // splitViewForPlot), below its text block and inside its margins.
+    std::pair<ImVec2, ImVec2> eulerPlotBox(const glm::ivec4& area, float s) const;
 };
 
 // One kind of lesson, as the panel and the overlay show it: its picture over
