@@ -556,6 +556,32 @@ TEST_F(LabCore, APlayingPathMovesByThePlaySecondsOnly) {
     EXPECT_DOUBLE_EQ(lab.scene().path.t, speed * 0.25);
 }
 
+// The quaternion-LERP step (found by its lesson): its keyframes 21° apart
+// go the long way as shipped; its rows' SetLesson takes the shorter arc and
+// moves t, while α, β, γ leave the step as it is.
+TEST_F(LabCore, TheQuaternionLerpStepsToggleTakesTheShorterArc) {
+    Lab& lab = labs_[0];
+    int step = 0;
+    while (step < static_cast<int>(tourSteps().size()) &&
+           loadTourStep(step).value().lesson.kind != LessonKind::QuatLerp)
+        ++step;
+    lab.execute(cmd::TourStep{step});
+    ASSERT_EQ(lab.scene().lesson.kind, LessonKind::QuatLerp);
+    EXPECT_NEAR(describeLesson(lab.scene()).quatLerp.wholeDeg, 339.0, 1e-9);
+    LessonState lesson = lab.scene().lesson;
+    lesson.lerpShorterArc = true;
+    lesson.lerpT = 0.5;
+    lesson.kind = LessonKind::None;  // the kind stays the step's
+    lab.execute(cmd::SetLesson{lesson});
+    ASSERT_EQ(lab.scene().lesson.kind, LessonKind::QuatLerp);
+    const QuatLerpLesson shorter = describeLesson(lab.scene()).quatLerp;
+    EXPECT_NEAR(shorter.wholeDeg, 21.0, 1e-9);
+    EXPECT_NEAR(shorter.slerpTurnedDeg, 10.5, 1e-9);
+    const glm::dmat3 before = quatViewRotation(lab.scene());
+    lab.execute(cmd::SetSlider{0, 40.0});
+    EXPECT_EQ(quatViewRotation(lab.scene()), before) << "the lesson owns the views";
+}
+
 TEST_F(LabCore, WhatIsDerivedIsWorkedOutWhenItsInputsChangeNotWhileDrawing) {
     Lab& lab = labs_[0];
     // The optimiser lesson: its runs come with the tour step.
