@@ -15,7 +15,8 @@ namespace {
 
 // Every kind of lesson, registered here and nowhere else.
 const LessonModule* const kLessons[] = {&rotation2dLessonModule(), &driftLessonModule(),    &optimiserLessonModule(),
-                                        &sphereLessonModule(),     &lockTurnLessonModule(), &sandwichLessonModule()};
+                                        &sphereLessonModule(),     &lockTurnLessonModule(), &sandwichLessonModule(),
+                                        &quatLerpLessonModule()};
 
 }  // namespace
 
@@ -51,6 +52,14 @@ std::optional<LessonPose> lessonEulerPose(const Scene& scene) {
 void applyLesson(const Scene& scene, FrameDescription& frame) {
     frame.lesson = describeLesson(scene);
     if (const LessonModule* module = lessonModule(frame.lesson.kind)) module->adapt(scene, frame);
+}
+
+void clearGimbalView(ViewDescription& view) {
+    view.items.clear();
+    view.labels.clear();
+    view.showLockMeter = false;
+    view.lockSentence.clear();
+    view.lockHint.clear();
 }
 
 glm::ivec4 splitViewForPlot(const Scene& scene, const FrameDescription& frame, double viewShare,

@@ -26,6 +26,13 @@
 //   part of q·p (turned by θ/2, with the rest of p's length in its w part)
 //   and q·p·q⁻¹ (turned by θ) with both arcs; the right view the sword drawn
 //   by q·p·q*, s² times as long, beside q·p·q⁻¹, which keeps its length.
+// - Quaternion LERP (LessonKind::QuatLerp): q_t = (1 − t)·q0 + t·q1 between
+//   the path's keyframes, not normalised. The right view's sword is drawn by
+//   q_t·p·q_t*, shrunk by ‖q_t‖², over a ghost of q_t·p·q_t⁻¹ (NLERP's
+//   rotation, full size); the left view gives way to the three formulas and
+//   the plot of ‖q_t‖ and the angle LERP, NLERP and SLERP have turned
+//   against t (its rotation, for the panel's numbers, is SLERP's at t). With
+//   the shorter arc off, keyframes with dot(q0, q1) < 0 go the long way round.
 //
 // Conventions as in docs/conventions.md: column vectors, v' = R·v, angles in
 // degrees in the Scene. Depends on the core and the scene only.
@@ -150,6 +157,31 @@ struct SphereLesson {
     std::vector<SphereMark> marks;
 };
 
+// One t of the quaternion-LERP plot.
+struct QuatLerpSample {
+    double t = 0.0;
+    double norm = 1.0;  // ‖q_t‖ of LERP
+    double lerpTurnedDeg = 0.0;  // LERP's (and NLERP's: the same direction) angle turned from q0
+    double slerpTurnedDeg = 0.0;  // SLERP's: t times the whole
+};
+// Samples of the plot, t from 0 to 1.
+inline constexpr int kQuatLerpPlotSamples = 101;
+
+struct QuatLerpLesson {
+    double t = 0.0;
+    bool shorterArc = false;
+    Quat q0{1, 0, 0, 0};  // keyframe A's unit quaternion
+    Quat q1{1, 0, 0, 0};  // keyframe B's as typed (from its Euler angles)
+    Quat target{1, 0, 0, 0};  // where the paths end: q1, or −q1 with the shorter arc
+    double dot = 1.0;  // dot(q0, q1) as typed
+    Quat lerp{1, 0, 0, 0};  // q_t, not normalised
+    double norm = 1.0;  // ‖q_t‖
+    double wholeDeg = 0.0;  // the angle the path turns from A to B: 2Ω
+    double lerpTurnedDeg = 0.0;  // at t
+    double slerpTurnedDeg = 0.0;
+    std::vector<QuatLerpSample> samples;  // kQuatLerpPlotSamples
+};
+
 // The sandwich's axis u, the lecture's y, and its vector p: the sword's tip
 // at rest, tilted up from x̂ so that p has a part along u (0.6) that q·p
 // moves into its w part, and a part ⟂ u (0.8) that q·p turns by θ/2.
@@ -175,6 +207,7 @@ struct LessonDescription {
     SphereLesson sphere;  // area: the right view
     LockTurnLesson lockTurn;  // area: the plot below the right view (empty with the panel)
     SandwichLesson sandwich;  // area: none (it draws in both views)
+    QuatLerpLesson quatLerp;  // area: the plot (the lower part of the left view)
 };
 
 // The left gimbal's pose when a lesson sets it (the optimiser shows its own
@@ -187,7 +220,7 @@ struct LessonPose {
 // One kind of lesson, as the scene layer knows it: what it works out from the
 // Scene, with no layout, GL or ImGui. Each kind is one file
 // (lesson_rotation2d.cpp, lesson_drift.cpp, optimiser_frame.cpp,
-// lesson_sphere.cpp, lesson_sandwich.cpp) and is registered once, in lesson_frame.cpp; its
+// lesson_sphere.cpp, lesson_sandwich.cpp, lesson_quat_lerp.cpp) and is registered once, in lesson_frame.cpp; its
 // picture and controls are its file in src/ui (ui/lesson_view.h).
 struct LessonModule {
     LessonKind kind = LessonKind::None;
@@ -213,6 +246,7 @@ const LessonModule& lockTurnLessonModule();
 // The lock-turn lesson's numbers (also for its tests).
 LockTurnLesson lockTurnLesson(const Scene& scene);
 const LessonModule& sandwichLessonModule();
+const LessonModule& quatLerpLessonModule();
 
 // The module of `kind`; nullptr for LessonKind::None.
 const LessonModule* lessonModule(LessonKind kind);
@@ -238,6 +272,10 @@ std::optional<LessonPose> lessonEulerPose(const Scene& scene);
 // describeFrame): for Rotation2D the 3D items give way to the plane, for
 // Drift the sword takes the drifted matrix.
 void applyLesson(const Scene& scene, FrameDescription& frame);
+
+// Empties a view of the gimbal describeFrame put there (its items, labels,
+// lock meter and lock sentences), for a lesson that draws its own picture.
+void clearGimbalView(ViewDescription& view);
 
 // Gives the lower part of `view` to a lesson's plot: the 3D picture keeps the
 // top `viewShare` of the view (with its camera refitted to the shorter view)

@@ -130,8 +130,9 @@ enum class LessonKind {
     QuaternionSphere,  // the unit quaternion q on S³, projected into a ball: q, −q, its trail, the paths
     LockTurn,  // the sword story at the lock: a small turn about the lost direction, the angles' jump
     Sandwich,  // the sandwich q·p·q⁻¹ one product at a time, for a q scaled by s
+    QuatLerp,  // quaternion LERP: ‖q_t‖ below 1, q·p·q* shrinking the sword, NLERP, SLERP, the sign choice
 };
-inline constexpr NameTable<LessonKind, 7> kLessonKindNames{{{
+inline constexpr NameTable<LessonKind, 8> kLessonKindNames{{{
     {LessonKind::None, "none"},
     {LessonKind::Rotation2D, "rotation_2d"},
     {LessonKind::Drift, "drift"},
@@ -139,6 +140,7 @@ inline constexpr NameTable<LessonKind, 7> kLessonKindNames{{{
     {LessonKind::QuaternionSphere, "quaternion_sphere"},
     {LessonKind::LockTurn, "lock_turn"},
     {LessonKind::Sandwich, "sandwich"},
+    {LessonKind::QuatLerp, "quat_lerp"},
 }}};
 
 // Which q the quaternion-sphere lesson shows on its ball: the right view's
@@ -183,6 +185,11 @@ struct LessonState {
     std::vector<Quat> sphereTrail;
     // Sandwich: the scale s of q = s·(cos θ/2, sin θ/2·u); 1 is a unit quaternion.
     double sandwichScale = 1.0;
+    // QuatLerp: where along the path's keyframes A → B the step stands, and
+    // whether q1 is first turned to the shorter arc's end (q1 → −q1 when
+    // dot(q0, q1) < 0); without it, the lecture's formula as it stands.
+    double lerpT = 0.5;
+    bool lerpShorterArc = false;
 };
 
 struct Scene {

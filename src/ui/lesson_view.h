@@ -20,6 +20,7 @@
 #include "ui/ui_context.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 struct ImDrawList;
@@ -36,13 +37,16 @@ struct LessonSpace {
     float quatTop = 0.0f;
     int firstGroup = 0;  // the lesson's plots number their groups from here
     draw::Canvas canvas(OverlayArea area, int group = -1) const { return {list, boxes, area, group}; }
+    // The box of a plot in the lower part of the left view (`area`, from
+    // splitViewForPlot), below its text block and inside its margins.
+    std::pair<ImVec2, ImVec2> eulerPlotBox(const glm::ivec4& area, float s) const;
 };
 
 // One kind of lesson, as the panel and the overlay show it: its picture over
 // the views, its rows of the control panel and (optionally) what the pointer
 // does on its picture. Each kind is one file (lesson_rotation2d_view.cpp,
 // lesson_drift_view.cpp, optimiser_view.cpp, lesson_sphere_view.cpp,
-// lesson_sandwich_view.cpp), registered once in
+// lesson_sandwich_view.cpp, lesson_quat_lerp_view.cpp), registered once in
 // lesson_view.cpp, beside its numbers in src/scene (scene/lesson_frame.h).
 struct LessonView {
     LessonKind kind = LessonKind::None;
@@ -66,6 +70,7 @@ const LessonView& optimiserLessonView();
 const LessonView& sphereLessonView();
 const LessonView& lockTurnLessonView();
 const LessonView& sandwichLessonView();
+const LessonView& quatLerpLessonView();
 
 void drawLessonOverlay(const FrameDescription& frame, const UiFonts& fonts, float uiScale, const LessonSpace& space);
 

@@ -125,6 +125,8 @@ inline Scene nonDefaultScene() {
     s.lesson.sphereSource = SphereSource::Turn;
     s.lesson.sphereAxis = Axis::X;
     s.lesson.sandwichScale = 0.33333333333333331;
+    s.lesson.lerpT = 0.125;
+    s.lesson.lerpShorterArc = true;
     s.model = "models/my sword (v2).glb";
     return s;
 }
