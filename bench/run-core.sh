@@ -1,7 +1,8 @@
 #!/bin/sh
 # run-core.sh — builds and runs the rotation-core benchmark against GLM and
-# prints the table of docs/performance.md ("Rotation core against GLM"),
-# then the accuracy near gimbal lock.
+# prints the table of docs/performance.md ("Rotation core against GLM") and
+# the cost of repairing drift (Gram–Schmidt against normalising a
+# quaternion), then the accuracy near gimbal lock.
 #
 #   bench/run-core.sh                  Release build in build-bench/, 20 repetitions
 #   REPS=40 CPU=1 bench/run-core.sh    more repetitions, pinned to CPU 1
@@ -79,6 +80,15 @@ if any(n.startswith("QuatToEulerSeq/") for n in fastest):
     print("|---|---|---:|")
     for seq, kind in seqs.items():
         print(f"| {seq} | {kind} | {ns(f'QuatToEulerSeq/ours/{seq}')} |")
+
+if any(n.startswith("Renormalise/") for n in fastest):
+    print("\nRepairing drift, per call (docs/lecture.md, step 3):\n")
+    print("| precision | Gram–Schmidt 3×3 | normalise quaternion | ratio |")
+    print("|---|---:|---:|---:|")
+    for precision in ("float", "double"):
+        gs, q = f"Renormalise/gram-schmidt/{precision}", f"Renormalise/quat-normalize/{precision}"
+        if gs in fastest and q in fastest:
+            print(f"| {precision} | {ns(gs)} | {ns(q)} | {fastest[gs] / fastest[q]:.1f} |")
 
 calls = sorted(n for n in fastest if n.startswith(("Libm/", "Harness/")))
 if calls:

@@ -13,7 +13,9 @@
 //   matrix → quaternion matrixToQuat           glm::quat_cast
 //   SLERP               slerp                  glm::slerp                 both take the shorter arc
 // plus our quatToEuler in four conventions (Tait–Bryan/proper × intrinsic/
-// extrinsic), and the libm calls these are made of.
+// extrinsic), the two repairs of the lecture's drift (our gramSchmidt of a
+// 3×3 against glm::normalize of a quaternion, float as the drift lesson
+// composes and double), and the libm calls these are made of.
 //
 // Names are operation/side/precision; run-core.sh turns them into the table of
 // docs/performance.md. Times are per operation on independent inputs, so they
@@ -34,6 +36,7 @@
 #include "core/angles.h"
 #include "core/euler.h"
 #include "core/interpolation.h"
+#include "core/matrix.h"
 #include "core/quaternion.h"
 #include "equivalence.h"
 #include "inputs.h"
@@ -130,6 +133,13 @@ void registerAll() {
         add(std::string("QuatToEulerSeq/ours/") + name,
             [&in, seq](std::size_t n) { return quatToEuler(seq, in.quats[n]); });
     }
+
+    // The lecture's "Gram–Schmidt is computationally expensive": the repair a
+    // drifting 3×3 needs after each product against the one a quaternion needs.
+    add("Renormalise/gram-schmidt/float", [&in](std::size_t n) { return gramSchmidt(in.matricesF[n]); });
+    add("Renormalise/quat-normalize/float", [&in](std::size_t n) { return glm::normalize(in.quatsF[n]); });
+    add("Renormalise/gram-schmidt/double", [&in](std::size_t n) { return gramSchmidt(in.matrices[n]); });
+    add("Renormalise/quat-normalize/double", [&in](std::size_t n) { return glm::normalize(in.quats[n]); });
 
     // The libm calls the functions above are made of, one call per operation
     // on the same kind of arguments, to account for where the time goes.
