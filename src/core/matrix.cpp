@@ -1,8 +1,11 @@
 #include "core/matrix.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
+#include "core/angles.h"
 #include "core/quaternion.h"
 
 namespace gimbal {
@@ -55,6 +58,23 @@ Result<glm::dmat3> asRotation(const glm::dmat3& m, double tolerance) {
     // Near an orthonormal matrix, the normalised quaternion of Shepperd's
     // method is a rotation within O(err) of it; its matrix is exact.
     return Result<glm::dmat3>::success(quatToMatrix(matrixToQuat(m)));
+}
+
+ColumnShape columnShape(const glm::dmat3& m) {
+    ColumnShape shape;
+    for (int c = 0; c < 3; ++c) shape.lengths[c] = glm::length(m[c]);
+    double worst = -1.0;
+    for (const auto& [a, b] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
+        const double product = shape.lengths[a] * shape.lengths[b];
+        const double cosine = product > 0.0 ? std::clamp(glm::dot(m[a], m[b]) / product, -1.0, 1.0) : 0.0;
+        if (std::abs(cosine) <= worst) continue;
+        worst = std::abs(cosine);
+        shape.first = a;
+        shape.second = b;
+        shape.cosine = cosine;
+    }
+    shape.angleDeg = radToDeg(std::acos(shape.cosine));
+    return shape;
 }
 
 glm::dmat3 gramSchmidt(const glm::dmat3& m) { return gramSchmidtImpl(m); }

@@ -27,6 +27,19 @@ bool isFinite(const glm::dmat3& m);
 // by the same order). The error names what failed.
 Result<glm::dmat3> asRotation(const glm::dmat3& m, double tolerance = kRotationMatrixTolerance);
 
+// What a drifted matrix has become, as its columns show it: each one's
+// length (1 for a rotation) and the pair of columns whose angle is farthest
+// from 90° (their cosine, not their dot product: columns that are not unit
+// have a dot product that is no angle's cosine).
+struct ColumnShape {
+    glm::dvec3 lengths{1.0};  // ‖m[0]‖, ‖m[1]‖, ‖m[2]‖
+    int first = 0;  // the pair farthest from perpendicular: columns first < second
+    int second = 1;
+    double cosine = 0.0;  // m[first]·m[second] / (‖m[first]‖ ‖m[second]‖)
+    double angleDeg = 90.0;  // between them
+};
+ColumnShape columnShape(const glm::dmat3& m);
+
 // Classical Gram–Schmidt on the columns: x, then y against x, z = x × y.
 glm::dmat3 gramSchmidt(const glm::dmat3& m);
 glm::mat3 gramSchmidt(const glm::mat3& m);

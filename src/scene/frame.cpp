@@ -355,7 +355,9 @@ void addRotationAxis(const AxisAngle& axisAngle, const std::string& thetaText, c
 void describeQuatView(const Scene& scene, const glm::dmat3& rotation, const Quat* composed, ViewDescription& view) {
     view.bodyRotation = rotation;
     view.items.push_back({MeshKind::Body, glm::mat4(glm::mat3(rotation)), glm::vec4(1.0f)});
-    view.heading = "Quaternion";
+    // A path's matrix LERP is no quaternion's: the heading says what is drawn.
+    const bool matrixLerp = scene.path.enabled && scene.path.interpolation == PathInterpolation::MatrixLerp;
+    view.heading = matrixLerp ? "Matrix LERP (entry-wise)" : "Quaternion";
     if (scene.view.showWorldAxes) addPivotAxes(view);
 
     const auto exact = asRotation(rotation, 1e-6);
@@ -388,6 +390,16 @@ void describeQuatView(const Scene& scene, const glm::dmat3& rotation, const Quat
                                      clean(axisAngle.axis.x, 1e-2), clean(axisAngle.axis.y, 1e-2),
                                      clean(axisAngle.axis.z, 1e-2)));
 
+    if (scene.view.showVectorSum) {
+        const VectorSum sum = vectorSum(q);
+        // Two lines, which fit under the others while the panel is shown;
+        // the caption says what r₂ is.
+        view.readout.push_back(formatted("r₁ + r₂ = (%.3f, %.3f, %.3f)", clean(sum.sum.x, 1e-3), clean(sum.sum.y, 1e-3),
+                                         clean(sum.sum.z, 1e-3)));
+        view.readout.push_back(formatted("log(R₂·R₁) = (%.3f, %.3f, %.3f)", clean(sum.composed.x, 1e-3),
+                                         clean(sum.composed.y, 1e-3), clean(sum.composed.z, 1e-3)));
+    }
+
     if (scene.view.showRotationAxis && angleDeg >= 0.5)
         addRotationAxis(axisAngle, "θ = " + degrees(angleDeg), paletteColors(scene.view.palette).rotationAxis, view);
 }
@@ -406,6 +418,16 @@ void addTrails(const Scene& scene, FrameDescription& frame) {
 }
 
 }  // namespace
+
+VectorSum vectorSum(const Quat& unitQ) {
+    VectorSum out;
+    const Quat step = quatFromAxisAngle(glm::dvec3(1.0, 0.0, 0.0), degToRad(kVectorSumStepDeg));
+    out.first = toRotationVector(unitQ);
+    out.second = toRotationVector(step);
+    out.sum = out.first + out.second;
+    out.composed = toRotationVector(canonical(hamilton(step, unitQ)));
+    return out;
+}
 
 glm::vec4 axisColor(Axis axis) {
     // The standard palette's ring colours are the textbook x, y, z.

@@ -172,6 +172,20 @@ struct FrameDescription {
 // axisColor: the standard colour of an axis letter (x red, y green, z blue),
 // for the world axes; rings take theirs from the palette, by order.
 glm::vec4 axisColor(Axis axis);
+
+// The axis-angle step's point that Euler vectors do not add (the right
+// view's readout with ViewOptions::showVectorSum): r₁, the rotation vector of
+// unitQ, and r₂, a turn of kVectorSumStepDeg about world x (what one press of
+// Q turns), beside log(R₂·R₁), the vector of r₁ followed by r₂ about world
+// axes (q₂·q₁, as the sliders compose). All in radians.
+inline constexpr double kVectorSumStepDeg = 5.0;
+struct VectorSum {
+    glm::dvec3 first{0.0};  // r₁
+    glm::dvec3 second{0.0};  // r₂
+    glm::dvec3 sum{0.0};  // r₁ + r₂
+    glm::dvec3 composed{0.0};  // log(R₂·R₁)
+};
+VectorSum vectorSum(const Quat& unitQ);
 glm::vec4 warningColor(Palette palette = Palette::Standard);
 // "1st", "2nd", "3rd": a ring's place in the sequence (index 0, 1, 2).
 const char* ordinalName(int index);

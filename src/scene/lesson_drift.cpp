@@ -62,12 +62,34 @@ DriftLesson driftLesson(const LessonState& lesson) {
     out.roundoffScale = lesson.driftRoundoffScale;
     out.samples = thinnedForPlot(run.samples);
     out.plainMatrix = run.plainMatrix;
+    out.plainShape = columnShape(run.plainMatrix);
     out.quatMatrix = unitQuatMatrix(run.quat);
     return out;
 }
 
+// The drifted matrix's columns, where a rotation's would be its unit axes:
+// arrows from the pivot, as long as each column (in units of the axes'
+// length) with the column's letter, so a stretch or a shear shows as itself.
+void addColumnArrows(const glm::dmat3& m, ViewDescription& view) {
+    constexpr float kAxisLength = 1.2f;  // past the sword's reach, as the right view's axes
+    constexpr const char* kNames[3] = {"x", "y", "z"};
+    for (Axis axis : {Axis::X, Axis::Y, Axis::Z}) {
+        const int c = axisIndex(axis);
+        const glm::vec3 column(m[c]);
+        const float length = glm::length(column);
+        if (length <= 0.0f) continue;
+        const glm::vec3 along = column / length;
+        const glm::vec3 helper = std::abs(along.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+        const glm::vec3 side = glm::normalize(glm::cross(helper, along));
+        glm::mat4 placed(glm::mat3(side, glm::cross(along, side), along));
+        placed = glm::scale(placed, glm::vec3(1.0f, 1.0f, kAxisLength * length));
+        view.items.push_back({MeshKind::Arrow, placed, axisColor(axis)});
+        view.labels.push_back({column * (kAxisLength + 0.12f), kNames[c], axisColor(axis)});
+    }
+}
+
 // The left view of the drift step: the sword drawn with the drifted matrix,
-// in the upper part of the view; the plot goes below.
+// in the upper part of the view, with its columns; the plot goes below.
 void adaptDrift(const Scene& scene, const DriftLesson& lesson, FrameDescription& frame) {
     ViewDescription& view = frame.euler;
     view.items.clear();
@@ -77,10 +99,19 @@ void adaptDrift(const Scene& scene, const DriftLesson& lesson, FrameDescription&
     view.lockHint.clear();
     view.bodyRotation = lesson.plainMatrix;
     view.items.push_back({MeshKind::Body, glm::mat4(glm::mat3(lesson.plainMatrix)), glm::vec4(1.0f)});
+    addColumnArrows(lesson.plainMatrix, view);
     view.heading = "Float matrix, " + std::to_string(lesson.steps) + " products";
     const DriftSample& last = lesson.samples.back();
     view.readout = {formatted("‖RᵀR − I‖ = %.2e   det %.5f", last.matrixOrthoError, last.matrixDeterminant)};
-    if (lesson.roundoffScale > 0.0) view.readout.push_back(formatted("round-off × %.0f", lesson.roundoffScale));
+    // Short lines: at 16:9 a readout line holds about 35 characters.
+    const ColumnShape& shape = lesson.plainShape;
+    constexpr const char* kNames[3] = {"x", "y", "z"};
+    const std::string apart =
+        formatted("%s, %s %.1f° apart", kNames[shape.first], kNames[shape.second], shape.angleDeg);
+    view.readout.push_back(
+        lesson.roundoffScale > 0.0 ? formatted("round-off × %.0f", lesson.roundoffScale) + " · " + apart : apart);
+    view.readout.push_back(
+        formatted("columns x %.3f  y %.3f  z %.3f", shape.lengths.x, shape.lengths.y, shape.lengths.z));
 
     frame.lesson.area = splitViewForPlot(scene, frame, kDriftViewShare, view);
 

@@ -3,7 +3,9 @@
 // two lecture topics the gimbal views cannot show by themselves.
 //
 // - Rotation in R² (LessonKind::Rotation2D): the vector v, its image R(θ)·v
-//   and the 2×2 matrix R(θ) = [[cos θ, −sin θ], [sin θ, cos θ]]. The left
+//   and the 2×2 matrix R(θ) = [[cos θ, −sin θ], [sin θ, cos θ]], and in the
+//   readout the same turn as a complex product, e^{iθ}·(x + iy), the
+//   lecture's way from R² to i, j, k. The left
 //   view's 3D picture gives way to a flat plane (src/ui/lesson_view draws
 //   it); the right view shows the same turn in 3D, Rz(θ), whose upper-left
 //   2×2 block is R(θ).
@@ -11,8 +13,10 @@
 //   times (core/drift.h), ‖RᵀR − I‖ against the step with and without
 //   re-orthonormalisation and |‖q‖ − 1| of the normalised float quaternion.
 //   The left view's sword is drawn with the drifted float matrix as it is
-//   (sheared and scaled, visibly so when the round-off is exaggerated), the
-//   right one with the normalised quaternion.
+//   (sheared and scaled, visibly so when the round-off is exaggerated), with
+//   that matrix's three columns as arrows and their lengths and the most
+//   sheared pair's angle as readouts; the right one with the normalised
+//   quaternion.
 // - The quaternion on S³ (LessonKind::QuaternionSphere): the right view's q
 //   (or a turn by θ about one axis) projected stereographically into a ball
 //   (core/stereographic.h), with −q, where q has been, and the four paths
@@ -27,6 +31,7 @@
 
 #include "core/drift.h"
 #include "core/euler.h"
+#include "core/matrix.h"
 #include "scene/optimiser_frame.h"
 #include "scene/scene.h"
 
@@ -54,6 +59,10 @@ struct Rotation2DLesson {
     glm::dvec2 vector{1.0, 0.0};
     glm::dvec2 rotated{1.0, 0.0};  // matrix · vector
     glm::dmat2 matrix{1.0};  // [column][row], as GLM stores it
+    // The same turn in ℂ, each complex number as (real, imaginary): v as
+    // x + iy, e^{iθ} = cos θ + i sin θ, and their product, which is `rotated`.
+    glm::dvec2 unitComplex{1.0, 0.0};  // e^{iθ}
+    glm::dvec2 complexProduct{1.0, 0.0};  // e^{iθ}·(x + iy), by complex multiplication
 };
 
 struct DriftLesson {
@@ -62,6 +71,7 @@ struct DriftLesson {
     double roundoffScale = 0.0;
     std::vector<DriftSample> samples;  // at most kDriftPlotPoints, log-spaced, the last one at `steps`
     glm::dmat3 plainMatrix{1.0};  // what the left sword is drawn with
+    ColumnShape plainShape;  // its columns' lengths and most sheared pair
     glm::dmat3 quatMatrix{1.0};  // the normalised float quaternion's rotation (right sword)
 };
 

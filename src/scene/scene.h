@@ -88,6 +88,7 @@ struct ViewOptions {
     bool showLockMeter = true;  // the graded lock meter and warning colours
     bool showLostDirection = true;  // the arrow that cannot be reached at the lock
     bool showRotationAxis = true;  // the quaternion's axis and angle (right view)
+    bool showVectorSum = false;  // r₁ + r₂ beside log(R₂·R₁) under the right view's heading (frame.h's vectorSum)
     bool showTrail = true;  // the sword tip's trail along a path
     Palette palette = Palette::Standard;
 };

@@ -502,6 +502,7 @@ const Fields<Scene>& sceneFields() {
         flag("lock_meter", &ViewOptions::showLockMeter),
         flag("lost_direction", &ViewOptions::showLostDirection),
         flag("rotation_axis", &ViewOptions::showRotationAxis),
+        flag("vector_sum", &ViewOptions::showVectorSum),
         flag("trail", &ViewOptions::showTrail),
         choice("palette", &ViewOptions::palette, kPaletteNames, ChoiceWording::EitherOr),
     };

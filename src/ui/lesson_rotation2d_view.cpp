@@ -32,8 +32,8 @@ const ImU32 kVector = IM_COL32(215, 222, 235, 255);
 const ImU32 kRotated = IM_COL32(250, 209, 64, 255);  // the right view's axis colour
 const ImU32 kArc = IM_COL32(255, 150, 90, 255);
 
-// The left view's heading and its two readout lines (adaptRotation2D: θ;
-// v and R·v); the plane and the matrix go below them.
+// The left view's heading and its two readout lines (adaptRotation2D: θ and
+// e^iθ; v and R·v as e^iθ·(x + iy)); the plane and the matrix go below them.
 constexpr int kReadoutLines = 2;
 
 // Where the plane goes in the left view: a square below the heading and

@@ -6,6 +6,7 @@
 add_executable(gimbal_scene_tests
   test_frame.cpp
   test_lesson_sphere.cpp
+  test_lessons.cpp
   test_name_tables.cpp
   test_optimiser_frame.cpp
   test_path.cpp

@@ -58,6 +58,7 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.view.showLockMeter, b.view.showLockMeter);
     EXPECT_EQ(a.view.showLostDirection, b.view.showLostDirection);
     EXPECT_EQ(a.view.showRotationAxis, b.view.showRotationAxis);
+    EXPECT_EQ(a.view.showVectorSum, b.view.showVectorSum);
     EXPECT_EQ(a.view.showTrail, b.view.showTrail);
     EXPECT_EQ(a.view.palette, b.view.palette);
     EXPECT_EQ(a.path.enabled, b.path.enabled);
@@ -101,6 +102,7 @@ inline Scene nonDefaultScene() {
     s.view.showLockMeter = false;
     s.view.showLostDirection = false;
     s.view.showRotationAxis = false;
+    s.view.showVectorSum = true;
     s.view.showTrail = false;
     s.view.palette = Palette::Safe;
     s.path.enabled = true;

@@ -92,8 +92,8 @@ TEST(VectorSum, RotationVectorsDoNotComposeByAdding) {
     const Quat q1 = eulerToQuat(xyz, glm::dvec3(degToRad(30.0), degToRad(35.0), degToRad(45.0)));  // the step's
     const VectorSum sum = vectorSum(q1);
     const glm::dmat3 r2 = rotX(degToRad(kVectorSumStepDeg));
-    const glm::dvec3 composed = logOfMatrix(r2 * eulerToMatrix(xyz, glm::dvec3(degToRad(30.0), degToRad(35.0),
-                                                                             degToRad(45.0))));
+    const glm::dvec3 composed =
+        logOfMatrix(r2 * eulerToMatrix(xyz, glm::dvec3(degToRad(30.0), degToRad(35.0), degToRad(45.0))));
     EXPECT_NEAR(glm::length(sum.composed - composed), 0.0, 1e-12);
     EXPECT_NEAR(glm::length(sum.second - glm::dvec3(degToRad(kVectorSumStepDeg), 0.0, 0.0)), 0.0, 1e-15);
     EXPECT_NEAR(glm::length(sum.sum - (logOfMatrix(quatToMatrix(q1)) + sum.second)), 0.0, 1e-12);

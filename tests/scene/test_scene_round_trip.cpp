@@ -48,6 +48,7 @@ TEST(SceneRoundTrip, NonDefaultSceneReallyDiffersFromDefaultEverywhere) {
     EXPECT_NE(a.view.showLockMeter, d.view.showLockMeter);
     EXPECT_NE(a.view.showLostDirection, d.view.showLostDirection);
     EXPECT_NE(a.view.showRotationAxis, d.view.showRotationAxis);
+    EXPECT_NE(a.view.showVectorSum, d.view.showVectorSum);
     EXPECT_NE(a.view.showTrail, d.view.showTrail);
     EXPECT_NE(a.path.enabled, d.path.enabled);
     EXPECT_NE(a.path.keyADeg, d.path.keyADeg);
