@@ -490,18 +490,28 @@ TEST_F(LabCore, TheQuaternionStepShowsTheNormItTalksAbout) {
 }
 
 // Step 7 gives something to do: Q, and the right sword's r does not move by
-// the 5° about x that Q turned it (Euler vectors do not add).
+// the 5° about x that Q turned it (Euler vectors do not add). Its readout
+// said so before the press: log(R₂·R₁) is where Q takes r, r₁ + r₂ is not.
 TEST_F(LabCore, TheAxisAngleStepsKeyShowsThatEulerVectorsDoNotAdd) {
     Lab& lab = labs_[0];
     lab.execute(cmd::TourStep{6});
     ASSERT_NE(lab.scene().caption.find("Press Q"), std::string::npos);
-    const glm::dvec3 before = describeFrame(lab.scene(), FrameOptions{}).quat.forms.rotationVector;
+    const FrameDescription first = describeFrame(lab.scene(), FrameOptions{});
+    const glm::dvec3 before = first.quat.forms.rotationVector;
+    const VectorSum predicted = vectorSum(first.quat.forms.q);
+    for (const char* line : {"r₁ + r₂ = (", "log(R₂·R₁) = ("}) {
+        EXPECT_TRUE(std::any_of(first.quat.readout.begin(), first.quat.readout.end(),
+                                [&](const std::string& shown) { return shown.rfind(line, 0) == 0; }))
+            << "no readout line \"" << line << "…\"";
+    }
     lab.execute(key(GLFW_KEY_Q, 0, true));
     const glm::dvec3 after = describeFrame(lab.scene(), FrameOptions{}).quat.forms.rotationVector;
     const glm::dvec3 turn(degToRad(kNudgeDeg), 0.0, 0.0);
-    EXPECT_NEAR(turn.x, 0.087, 5e-4);  // the caption's r = (0.087, 0, 0)
+    EXPECT_EQ(kNudgeDeg, kVectorSumStepDeg);  // the caption's r₂ = 5° about x
     EXPECT_GT(glm::length(after - before - turn), 0.01) << "r changed by the turn's own r";
     EXPECT_GT(glm::length(after - before), 0.01) << "Q did not turn the right sword";
+    EXPECT_NEAR(glm::length(after - predicted.composed), 0.0, 1e-9) << "log(R₂·R₁) is not where Q took r";
+    EXPECT_GT(glm::length(predicted.sum - predicted.composed), 0.01);
 }
 
 // Step 5's words against its picture: at the lock the outer and middle rings
