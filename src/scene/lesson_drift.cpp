@@ -23,6 +23,10 @@ namespace {
 // The drift step's 3D picture keeps the upper part of the left view; the
 // plot takes the rest (above the caption, which the overlay keeps clear of).
 constexpr double kDriftViewShare = 0.56;
+// How the left picture is moved clear of the readout: down by this much of
+// the viewport's half-height, drawn this much smaller.
+constexpr float kDriftPictureDrop = 0.4f;
+constexpr float kDriftPictureScale = 0.8f;
 
 Quat driftStep(const LessonState& lesson) {
     return quatFromAxisAngle(glm::normalize(kDriftAxis), degToRad(lesson.driftStepDeg));
@@ -114,6 +118,12 @@ void adaptDrift(const Scene& scene, const DriftLesson& lesson, FrameDescription&
         formatted("columns x %.3f  y %.3f  z %.3f", shape.lengths.x, shape.lengths.y, shape.lengths.z));
 
     frame.lesson.area = splitViewForPlot(scene, frame, kDriftViewShare, view);
+    // The three readout lines cover the upper left of the picture, where the
+    // pivot and the columns' arrows would be: the picture is drawn a little
+    // smaller and lower, in the part of the view below them.
+    const glm::mat4 lower = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -kDriftPictureDrop, 0.0f)) *
+                            glm::scale(glm::mat4(1.0f), glm::vec3(kDriftPictureScale, kDriftPictureScale, 1.0f));
+    view.projection = lower * view.projection;
 
     frame.quat.heading = "Normalised float quaternion";
     frame.quat.readout.insert(frame.quat.readout.begin(), formatted("|‖q‖ − 1| = %.1e", last.quatNormError));
