@@ -24,12 +24,7 @@ constexpr int kSamplesEachWay = 120;
 constexpr double kLockTurnViewShare = 0.56;
 
 // An angle's change, the short way round, in (−180°, 180°].
-double angleChangeDeg(double fromDeg, double toDeg) {
-    double d = std::fmod(toDeg - fromDeg, 360.0);
-    if (d <= -180.0) d += 360.0;
-    if (d > 180.0) d -= 360.0;
-    return d;
-}
+double angleChangeDeg(double fromDeg, double toDeg) { return radToDeg(wrapAngleRad(degToRad(toDeg - fromDeg))); }
 
 struct Turn {
     EulerSeq sequence;
