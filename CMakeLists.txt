@@ -45,10 +45,17 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GimbalWarnings)
 include(EmbedFiles)
 
-find_package(glm REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+if(EMSCRIPTEN)
+  # The web page (scripts/web): the libraries it shares with the window,
+  # and its shell, src/web. No tests, tools or benchmarks are built by em++:
+  # the page's tests drive it in a browser (tests/web).
+  include(WebDependencies)
+else()
+  find_package(glm REQUIRED)
+  find_package(nlohmann_json 3.10 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
 
 # Sources are compiled a few to a unit (CMake's unity build): the headers
 # they share (GLM, nlohmann, GoogleTest, ImGui) are parsed once per unit, not
@@ -64,8 +71,12 @@ add_subdirectory(src/lab)
 add_subdirectory(src/ui)
 add_subdirectory(src/render)
 add_subdirectory(src/picture)
-add_subdirectory(src/headless)
 add_subdirectory(src/app)
+if(EMSCRIPTEN)
+  add_subdirectory(src/web)
+  return()
+endif()
+add_subdirectory(src/headless)
 add_subdirectory(src/cli)
 add_subdirectory(tools)
 

@@ -2,7 +2,10 @@
 # context (its loader goes to the renderer through glad) and input; ImGui's
 # GLFW backend from Debian's libimgui turns that input into ImGui's; our own
 # renderer draws everything (never imgui_impl_opengl3).
-pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+# The web page (src/web) links the same lab core against emscripten's GLFW.
+if(NOT EMSCRIPTEN)
+  pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+endif()
 
 # What needs no window: the lab core (lab.h: the state and every command),
 # the command line, scripted input, presets, the tour, the orientation dump
@@ -46,6 +49,9 @@ list(JOIN GIMBAL_TOUR_NAMES "," GIMBAL_TOUR_FILES)
 set_source_files_properties(tour.cpp PROPERTIES COMPILE_DEFINITIONS "GIMBAL_TOUR_FILES=\"${GIMBAL_TOUR_FILES}\"")
 gimbal_embed_files(gimbal_app_lib FUNCTION tourScene FILES ${GIMBAL_TOUR_SCENES})
 
+if(EMSCRIPTEN)
+  return()
+endif()
 add_executable(gimbal-lab main.cpp app.cpp window_input.cpp window_bench.cpp glfw_window.cpp)
 target_link_libraries(gimbal-lab PRIVATE gimbal_app_lib gimbal_picture gimbal_assets gimbal_scene PkgConfig::GLFW3
                                          PkgConfig::IMGUI)

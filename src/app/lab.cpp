@@ -82,6 +82,15 @@ Result<bool> Lab::start(const std::string& scenePath, const std::string& modelPa
     return Result<bool>::success(true);
 }
 
+bool Lab::resumeTourAt(int index) {
+    if (index < 0 || index >= static_cast<int>(tourSteps().size())) return false;
+    tourIndex_ = index;
+    lastTourIndex_ = index;
+    panel_.presetIndex = -1;
+    setTitle();
+    return true;
+}
+
 std::vector<Effect> Lab::takeEffects() {
     std::vector<Effect> taken;
     taken.swap(effects_);

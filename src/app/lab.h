@@ -60,6 +60,12 @@ public:
     // as a ShowModel effect. A one-line error names the file.
     Result<bool> start(const std::string& scenePath, const std::string& modelPath);
 
+    // The scene started with is tour step `index` (from 0) as a lecturer
+    // left it (the web page's link: the step's scene, moved): the badge
+    // shows the step, and PageDown and PageUp go on from it. False, with
+    // nothing changed, for an index out of range.
+    bool resumeTourAt(int index);
+
     // Carries the command out now; what it asks of the shell is queued.
     void execute(const Command& command);
     std::vector<Effect> takeEffects();

@@ -3,9 +3,12 @@
 #   procedural meshes (procedural.h/.cpp) join the library in their own issue:
 #   add procedural.cpp to GIMBAL_ASSETS_SOURCES.
 
-find_package(PkgConfig REQUIRED)
-# stb only provides headers here; we compile stb_image ourselves.
-pkg_check_modules(GIMBAL_STB REQUIRED stb)
+# stb only provides headers here; we compile stb_image ourselves. The web
+# build's GIMBAL_STB_INCLUDE_DIRS come from cmake/WebDependencies.cmake.
+if(NOT EMSCRIPTEN)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(GIMBAL_STB REQUIRED stb)
+endif()
 
 # How tinygltf 2.7.0 is configured: the same for every file that includes
 # <tiny_gltf.h>, so that all of them see the same declarations. Why each one

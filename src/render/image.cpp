@@ -161,6 +161,38 @@ Result<ImageComparison> compareImages(const Image& a, const Image& b, const Gold
     return Result<ImageComparison>::success(std::move(result));
 }
 
+namespace {
+
+struct NamedRule {
+    const char* name;
+    GoldenRule rule;
+};
+
+// The figures and their measurements are in image.h, beside GoldenRule.
+const NamedRule kNamedRules[] = {
+    {"default", GoldenRule{}},
+    {"web", GoldenRule{}},
+    {"web-desktop", GoldenRule{8, 0.001, 32, 16, 4, 0.15}},
+};
+
+}  // namespace
+
+const GoldenRule* namedGoldenRule(const std::string& name) {
+    for (const auto& named : kNamedRules) {
+        if (name == named.name) return &named.rule;
+    }
+    return nullptr;
+}
+
+std::string goldenRuleNames() {
+    std::string names;
+    for (const auto& named : kNamedRules) {
+        if (!names.empty()) names += ", ";
+        names += named.name;
+    }
+    return names;
+}
+
 bool ImageComparison::passes(const GoldenRule& rule) const {
     return fractionOverTolerance <= rule.maxFraction && worstTilePixels <= rule.maxPixelsPerTile &&
            worstBlockMeanDelta <= rule.maxBlockMeanDelta;

@@ -59,6 +59,23 @@ struct GoldenRule {
     double maxBlockMeanDelta = 0.05;
 };
 
+// Named rules, for golden_check --rule NAME; "default" is GoldenRule{}.
+// Each widens the default only where a measurement showed it must, and says
+// by how much:
+// - "web": the page (src/web) in headless Chromium's SwiftShader against
+//   its own goldens (tests/golden/web): the same rasteriser on both sides,
+//   so the default rule. MEASURED_WEB
+// - "web-desktop": the page against the desktop goldens of the same scene
+//   with the panel (tests/golden/NAME_ui.png, gimbal-render on llvmpipe),
+//   a cross-check that the page draws the same picture. Two rasterisers:
+//   mesh edges are anti-aliased differently, so more edge pixels differ,
+//   and the block means move by the sum of those many small edge
+//   differences. MEASURED_WEB_DESKTOP
+// Returns nullptr for an unknown name.
+const GoldenRule* namedGoldenRule(const std::string& name);
+// The names namedGoldenRule knows, for a usage line: "default, web, ...".
+std::string goldenRuleNames();
+
 struct ImageComparison {
     int maxChannelDelta = 0;  // largest |a − b| over all channels
     std::size_t pixelsOverTolerance = 0;

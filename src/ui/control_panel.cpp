@@ -192,14 +192,23 @@ void presetRow(const PanelState& state, float labelWidth, const CommandSink& act
 void fileRow(PanelState& state, float labelWidth, const CommandSink& act, PanelDrawn& drawn) {
     rowLabel("File", labelWidth);
     const ImGuiStyle& style = ImGui::GetStyle();
-    const float buttons = ImGui::CalcTextSize("Open").x + ImGui::CalcTextSize("Save").x + 4.0f * style.FramePadding.x +
-                          2.0f * style.ItemSpacing.x;
+    const char* openLabel = state.browserFiles ? "Open…" : "Open";
+    const float buttons = ImGui::CalcTextSize(openLabel).x + ImGui::CalcTextSize("Save").x +
+                          4.0f * style.FramePadding.x + 2.0f * style.ItemSpacing.x;
     ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - buttons));
     const bool entered =
         ImGui::InputTextWithHint("##file", "scene.json", &state.filePath, ImGuiInputTextFlags_EnterReturnsTrue);
     drawn.fileFieldRect = itemRect();
     ImGui::SameLine();
-    if ((ImGui::Button("Open") || entered) && !state.filePath.empty()) act(cmd::Open{state.filePath});
+    if (state.browserFiles) {
+        // The page opens its picker for an Open without a file, and names
+        // the download after the field (scene.json when it is empty).
+        if (ImGui::Button(openLabel)) act(cmd::Open{});
+        ImGui::SameLine();
+        if (ImGui::Button("Save")) act(cmd::Save{state.filePath});
+        return;
+    }
+    if ((ImGui::Button(openLabel) || entered) && !state.filePath.empty()) act(cmd::Open{state.filePath});
     ImGui::SameLine();
     if (ImGui::Button("Save") && !state.filePath.empty()) act(cmd::Save{state.filePath});
 }

@@ -67,6 +67,9 @@ enum class SideTab { Scene, Numbers, Plot };
 // What the panel keeps between frames; owned by the app.
 struct PanelState {
     std::string filePath;  // the Open/Save field
+    // The web page: Open asks the browser for files (a picker) and Save
+    // downloads under the field's name, so the field names no folder.
+    bool browserFiles = false;
     std::vector<std::string> presetNames;
     int presetIndex = -1;  // the preset last loaded, −1 for none
     bool showHelp = false;

@@ -1,32 +1,53 @@
 // golden_check — compares a rendered PNG with its golden image under the
 // golden rule (GoldenRule in src/render/image.h, docs/rendering.md).
 //
-//   golden_check ACTUAL.png GOLDEN.png DIFF.png
+//   golden_check [--rule NAME] ACTUAL.png GOLDEN.png DIFF.png
 //
+// --rule picks one of the named rules beside GoldenRule (namedGoldenRule in
+// src/render/image.h: "web", "web-desktop"); without it, the default rule.
 // Prints the figures of the comparison. On failure (or when the sizes
 // differ) the diff image (differing pixels in red over a grey copy, the
 // worst tile outlined in yellow) is written to DIFF.png, the bound that
-// failed is named, and the paths are printed. The rule is compiled in: one
-// rule for every golden, in the render tests and the window test alike.
+// failed is named, and the paths are printed. The rules are compiled in: the
+// default for every desktop golden, in the render tests and the window test
+// alike.
 #include <cstdio>
 #include <string>
 
 #include "render/image.h"
 
 int main(int argc, char** argv) {
-    if (argc != 4) {
-        std::fprintf(stderr, "usage: golden_check ACTUAL.png GOLDEN.png DIFF.png\n");
+    const char* usage = "usage: golden_check [--rule NAME] ACTUAL.png GOLDEN.png DIFF.png\n";
+    int first = 1;
+    const gimbal::GoldenRule* named = nullptr;
+    if (argc > 1 && std::string(argv[1]) == "--rule") {
+        if (argc < 3) {
+            std::fprintf(stderr, "%s", usage);
+            return 2;
+        }
+        named = gimbal::namedGoldenRule(argv[2]);
+        if (!named) {
+            std::fprintf(stderr, "golden_check: no rule named \"%s\" (known: %s)\n", argv[2],
+                         gimbal::goldenRuleNames().c_str());
+            return 2;
+        }
+        first = 3;
+    }
+    if (argc - first != 3) {
+        std::fprintf(stderr, "%s", usage);
         return 2;
     }
-    const std::string actualPath = argv[1];
-    const std::string goldenPath = argv[2];
-    const std::string diffPath = argv[3];
-    const gimbal::GoldenRule rule;
+    const std::string actualPath = argv[first];
+    const std::string goldenPath = argv[first + 1];
+    const std::string diffPath = argv[first + 2];
+    const gimbal::GoldenRule rule = named ? *named : gimbal::GoldenRule{};
 
     auto golden = gimbal::readPng(goldenPath);
     if (!golden) {
-        std::fprintf(stderr, "golden image missing or unreadable: %s (%s); run scripts/update-goldens\n",
-                     goldenPath.c_str(), golden.error().c_str());
+        std::fprintf(stderr, "golden image missing or unreadable: %s (%s); run %s\n", goldenPath.c_str(),
+                     golden.error().c_str(),
+                     named && named == gimbal::namedGoldenRule("web") ? "tests/web/test_page.py --update"
+                                                                       : "scripts/update-goldens");
         return 1;
     }
     auto actual = gimbal::readPng(actualPath);

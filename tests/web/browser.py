@@ -8,9 +8,10 @@ descriptor 3 and writes answers and events on 4, each message JSON ended by a
 NUL byte. Screenshots are the compositor's (Page.captureScreenshot), which is
 what a person sees; gl.readPixels would read the drawing buffer instead.
 
-  python3 browser.py --self-test   a WebGL2 page, its pixels, a click and a
-                                   key read back, and its console: one line
-                                   and exit 0 when all hold
+  python3 browser.py --self-test   a WebGL2 page, its pixels (whole and
+                                   clipped), a click and a key read back,
+                                   and its console: one line and exit 0
+                                   when all hold
 """
 import base64
 import json
@@ -130,7 +131,10 @@ class Browser:
             self.console.append(("error", text))
         elif method == "Log.entryAdded":
             entry = params.get("entry", {})
-            self.console.append((entry.get("level", "info"), entry.get("text", "")))
+            text = entry.get("text", "")
+            if entry.get("url"):
+                text += f" ({entry['url']})"  # which resource, for a failed load
+            self.console.append((entry.get("level", "info"), text))
         self.events.append(event)
 
     # What a test does with the page.
@@ -161,13 +165,23 @@ class Browser:
                   "buttons": buttons, "clickCount": 1 if kind != "mouseMoved" else 0}
         self.call("Input.dispatchMouseEvent", params, session=True)
 
-    def drag(self, x0, y0, x1, y1, steps=10):
-        """Press, move in equal steps (as a hand does), release."""
+    def drag(self, x0, y0, x1, y1, steps=10, between=None):
+        """Press, move in equal steps (as a hand does), release. `between`,
+        when given, is called after each event (the press, every step, the
+        release): a page that reads the mouse once a frame (ImGui 1.86 does)
+        needs a frame between them to see each position."""
+        def after():
+            if between:
+                between()
         self.mouse("mouseMoved", x0, y0)
+        after()
         self.mouse("mousePressed", x0, y0, buttons=1)
+        after()
         for i in range(1, steps + 1):
             self.mouse("mouseMoved", x0 + (x1 - x0) * i / steps, y0 + (y1 - y0) * i / steps, buttons=1)
+            after()
         self.mouse("mouseReleased", x1, y1)
+        after()
 
     def key(self, key, code, key_code, text=None):
         """One key press and release, e.g. key("PageDown", "PageDown", 34)."""
@@ -180,10 +194,28 @@ class Browser:
                                              "windowsVirtualKeyCode": key_code,
                                              "nativeVirtualKeyCode": key_code}, session=True)
 
-    def screenshot(self):
-        """The page as shown, PNG bytes."""
-        data = self.call("Page.captureScreenshot", {"format": "png"}, session=True)["data"]
+    def screenshot(self, clip=None):
+        """The page as shown, PNG bytes. clip: (x, y, width, height) in CSS
+        pixels, e.g. an element's rect(), shot at scale 1 (whole pixels, at
+        deviceScaleFactor 1, are the page's own pixels, unresampled)."""
+        params = {"format": "png"}
+        if clip is not None:
+            x, y, width, height = clip
+            params["clip"] = {"x": x, "y": y, "width": width, "height": height, "scale": 1}
+        data = self.call("Page.captureScreenshot", params, session=True)["data"]
         return base64.b64decode(data)
+
+    def rect(self, expression):
+        """(x, y, width, height) in CSS pixels of the element an expression
+        names, e.g. rect("document.getElementById('canvas')")."""
+        r = self.evaluate(f"(() => {{ const r = ({expression}).getBoundingClientRect(); "
+                          f"return [r.left, r.top, r.width, r.height]; }})()")
+        return tuple(r)
+
+    def animation_frames(self, count=1):
+        """Returns after `count` of the page's animation frames."""
+        self.evaluate(f"new Promise(r => {{ let n = {int(count)}; "
+                      f"const f = () => (--n > 0 ? requestAnimationFrame(f) : r(true)); requestAnimationFrame(f); }})")
 
     def errors(self):
         return [text for level, text in self.console if level in ("error", "assert")]
@@ -270,10 +302,15 @@ def self_test():
             seen = browser.evaluate("window.seen")
             if seen != ["down 100 50", "key PageDown"]:
                 raise BrowserError(f"the page saw {seen}")
-            browser.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+            browser.animation_frames(2)
             _, _, rows = png_pixels(browser.screenshot())
             if max(abs(a - b) for a, b in zip(rows[120][160], (0, 128, 255))) > 2:
                 raise BrowserError(f"after the click the canvas shows {rows[120][160]}, expected (0, 128, 255)")
+            # A clipped shot: the canvas's own pixels, at its size.
+            x, y, w, h = browser.rect("document.getElementById('c')")
+            width, height, rows = png_pixels(browser.screenshot((x + 150, y + 110, 20, 10)))
+            if (width, height) != (20, 10) or max(abs(a - b) for a, b in zip(rows[5][10], (0, 128, 255))) > 2:
+                raise BrowserError(f"a 20x10 clip of the canvas is {width}x{height}, showing {rows[5][10]}")
             if browser.errors():
                 raise BrowserError("console errors: " + "; ".join(browser.errors()))
         print(f"browser.py: WebGL2 page drawn, click and key seen, no console error "
