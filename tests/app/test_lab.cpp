@@ -144,6 +144,35 @@ TEST_F(LabCore, TheTourWalksWithTheClickerAndLeavesWithT) {
     EXPECT_EQ(lab.tourIndex(), 2);
 }
 
+// The web page's link: a step's scene as the lecturer moved it, saved and
+// opened again, is that step again, in that pose, and the clicker goes on.
+TEST_F(LabCore, ASavedStepResumedInTheTourKeepsItsPoseAndStepsOn) {
+    const int lock = stepAbout("gimbal_lock");
+    Lab& lecturer = labs_[0];
+    lecturer.execute(cmd::TourStep{lock});
+    lecturer.execute(cmd::SetSlider{0, 33.0});
+    const std::string saved = (std::filesystem::path(::testing::TempDir()) / "resumed_step.json").string();
+    ASSERT_TRUE(writeSceneFile(lecturer.scene(), saved).ok());
+
+    Lab student;
+    ASSERT_TRUE(student.start(saved, "").ok());
+    EXPECT_FALSE(student.touring());
+    ASSERT_TRUE(student.resumeTourAt(lock));
+    EXPECT_EQ(student.tourIndex(), lock);
+    EXPECT_EQ(state(student), state(lecturer));
+    student.execute(key(GLFW_KEY_PAGE_DOWN, 0, student.touring()));
+    EXPECT_EQ(student.tourIndex(), lock + 1);
+    EXPECT_EQ(state(student), sceneToJson(loadTourStep(static_cast<std::size_t>(lock + 1)).value()));
+
+    // A step the tour does not have changes nothing.
+    Lab other;
+    ASSERT_TRUE(other.start(saved, "").ok());
+    EXPECT_FALSE(other.resumeTourAt(static_cast<int>(tourSteps().size())));
+    EXPECT_FALSE(other.resumeTourAt(-1));
+    EXPECT_FALSE(other.touring());
+    std::filesystem::remove(saved);
+}
+
 TEST_F(LabCore, ThePaletteFromAKeyAScriptLineOrACommandAndItStaysThroughPresetsAndTheTour) {
     labs_[0].execute(cmd::SetPalette{Palette::Safe});  // what --palette safe asks for
     labs_[1].execute(key(GLFW_KEY_V));
