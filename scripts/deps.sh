@@ -26,6 +26,13 @@ GIMBAL_PACKAGES=(
   clang-format-14       # the layout of the sources (scripts/format, format.check)
 )
 
+# The web page (scripts/web) and its browser tests (tests/web): Debian's
+# emscripten (em++ 3.1.6, emscripten's own GLFW, offline), Chromium
+# (headless, WebGL2 through SwiftShader) and dpkg-dev, which unpacks
+# ImGui's source package (scripts/fetch-imgui-sources). scripts/test
+# installs them with the others, since every test runs.
+GIMBAL_WEB_PACKAGES=(emscripten chromium dpkg-dev)
+
 # Tools the tests need as commands, each with the Debian package that gives
 # it: installed only when the command is missing (node and npm may come from
 # a package of their own elsewhere). node and npm run the glTF validator

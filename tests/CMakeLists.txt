@@ -21,6 +21,7 @@ add_subdirectory(app)
 add_subdirectory(bad)
 add_subdirectory(files)
 add_subdirectory(layering)
+add_subdirectory(web)
 # Every source as .clang-format lays it out (scripts/format fixes it).
 add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/format --check)
 set_tests_properties(format.check PROPERTIES LABELS unit)

@@ -14,6 +14,8 @@
 #include <filesystem>
 #include <type_traits>
 
+#include <sys/stat.h>
+
 #include "app/keys.h"
 #include "app/tour.h"
 #include "io/messages.h"
@@ -100,6 +102,11 @@ nlohmann::json rectJson(const glm::vec4& r) { return {r.x, r.y, r.z, r.w}; }
 }  // namespace
 
 bool WebPage::start(const std::vector<std::string>& args) {
+    // Emscripten's file system starts with a umask of 0777, which makes
+    // every new file (the atomic writer gives a new file 0666 & ~umask)
+    // unreadable, even to the page: the download of a saved scene failed
+    // with EACCES. 022, as a desktop has it.
+    ::umask(022);
     std::error_code ec;
     fs::create_directories(kUploadFolder, ec);
     fs::create_directories(kDownloadFolder, ec);
@@ -107,7 +114,22 @@ bool WebPage::start(const std::vector<std::string>& args) {
 
     std::string problem;
     AppOptions options;
-    if (auto parsed = parseCommandLine(args)) {
+    // A link holds a scene and the tour step it was taken at; the window's
+    // command line starts the tour or opens a scene, so the step is read
+    // on its own here (with the same checks) and resumed after the start.
+    std::vector<std::string> rest = args;
+    int resumeStep = 0;
+    if (!rest.empty() && rest.front() == kLinkSceneFile) {
+        const auto tour = std::find(rest.begin(), rest.end(), "--tour");
+        if (tour != rest.end() && tour + 1 != rest.end()) {
+            if (auto step = parseCommandLine({"--tour", *(tour + 1)}))
+                resumeStep = step.value().tourStep;
+            else
+                problem = "the page's address: " + step.error();
+            rest.erase(tour, tour + 2);
+        }
+    }
+    if (auto parsed = parseCommandLine(rest)) {
         options = parsed.take();
         if (const std::string no = notForThePage(options); !no.empty()) {
             problem = "the page's address asks for " + no + ", which only the window does";
@@ -127,6 +149,7 @@ bool WebPage::start(const std::vector<std::string>& args) {
         lab_.setUserScale(options.uiScale);
         started = lab_.start("", "");
         options.tourStep = 0;
+        options.scenePath.clear();
     }
     if (!started) {
         printLine(started.error());
@@ -134,12 +157,9 @@ bool WebPage::start(const std::vector<std::string>& args) {
     }
     if (options.palette) lab_.scene().view.palette = *options.palette;
     if (!openCanvas()) return false;
-    if (options.tourStep > 0) {
-        if (options.scenePath.empty())
-            execute(cmd::TourStep{options.tourStep - 1});
-        else if (!lab_.resumeTourAt(options.tourStep - 1))
-            lab_.error("there is no tour step " + std::to_string(options.tourStep));
-    }
+    if (options.tourStep > 0) execute(cmd::TourStep{options.tourStep - 1});
+    if (resumeStep > 0 && !options.scenePath.empty() && !lab_.resumeTourAt(resumeStep - 1))
+        problem = "the link names tour step " + std::to_string(resumeStep) + ", which the tour does not have";
     if (!problem.empty()) lab_.error(problem);
     carryOutEffects();
     lastFrameMs_ = emscripten_get_now();
