@@ -417,7 +417,9 @@ void WebPage::frame() {
     const std::string capture = captureName_;
     captureName_.clear();
     if (!capture.empty() && panel.messageKind == MessageKind::Note) hiddenNote.swap(panel.message);
+    const double drawStart = emscripten_get_now();
     const bool drawn = drawFrame(seconds);
+    lastDrawMs_ = emscripten_get_now() - drawStart;
     if (!hiddenNote.empty() && panel.message.empty()) panel.message.swap(hiddenNote);
     if (!drawn) return;
     placePress();
@@ -492,6 +494,9 @@ std::string WebPage::stateJson() const {
     for (const glm::vec4& rect : lastDrawn_.angleSliderRects) state["sliders"].push_back(rectJson(rect));
     state["fileField"] = rectJson(lastDrawn_.fileFieldRect);
     state["canvas"] = {lastCanvas_.x, lastCanvas_.y};
+    // The page's own time for the last picture (the panel, the frame's
+    // description, the GL calls), without the browser's compositing.
+    state["drawMs"] = lastDrawMs_;
     state["antiAliasing"] = renderer_ ? antiAliasingName(renderer_->antiAliasing()) : "";
     return state.dump();
 }

@@ -85,7 +85,8 @@ private:
     InputQueue input_;
     std::vector<Command> pending_;
     glm::ivec2 lastCanvas_{0};
-    double lastFrameMs_ = 0.0;
+    double lastFrameMs_ = 0.0;  // when the last animation frame began
+    double lastDrawMs_ = 0.0;  // how long its picture took to draw
     int framesToDraw_ = 3;
     int framesDrawn_ = 0;
     bool started_ = false;  // the first frame is drawn: input is shown to ImGui from then on
