@@ -18,7 +18,10 @@ set(allowed_picture "core;io;scene;assets;lab;ui;render")
 set(allowed_headless "core;io;scene;assets;render;picture")
 set(allowed_app "core;io;scene;assets;lab;ui;render;picture")
 set(allowed_cli "core;io")
-set(folders core io scene assets lab ui render picture headless app cli)
+# The web page's shell uses the window's lab core (app/lab.h and the key
+# table, the command line, the tour, the input queue), not its window.
+set(allowed_web "core;io;scene;assets;lab;ui;render;picture;app")
+set(folders core io scene assets lab ui render picture headless app cli web)
 
 set(problems "")
 file(GLOB present LIST_DIRECTORIES true RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/*")
