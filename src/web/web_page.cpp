@@ -486,9 +486,7 @@ std::string WebPage::stateJson() const {
     state["tourStep"] = lab_.tourIndex() + 1;
     state["tourSteps"] = tourSteps().size();
     state["message"] = panel.message;
-    state["messageKind"] = panel.message.empty()                       ? "none"
-                           : panel.messageKind == MessageKind::Error ? "error"
-                                                                     : "note";
+    state["messageKind"] = panel.message.empty() ? "none" : panel.messageKind == MessageKind::Error ? "error" : "note";
     state["scene"] = nlohmann::json::parse(sceneToJson(lab_.scene()), nullptr, false);
     state["sliders"] = nlohmann::json::array();
     for (const glm::vec4& rect : lastDrawn_.angleSliderRects) state["sliders"].push_back(rectJson(rect));
