@@ -20,6 +20,7 @@ GIMBAL_PACKAGES=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth            # a display for the window tests
+  xdotool               # the window tests that type and click (app.window)
   glslang-tools         # glslangValidator: every shader as GLSL 330 core and ES 300 (shaders.glslang)
   libgles-dev           # GLES3/gl3.h: src/render's GL calls checked against ES 3.0 (gl_calls.es3)
   clang-14 libclang-rt-14-dev   # fuzzers and sanitizers

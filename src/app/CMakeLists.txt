@@ -25,6 +25,13 @@ target_include_directories(gimbal_app_lib PRIVATE ${GLFW3_INCLUDE_DIRS})
 target_link_libraries(gimbal_app_lib PUBLIC gimbal_lab gimbal_ui gimbal_assets gimbal_scene gimbal_io PRIVATE nlohmann_json::nlohmann_json)
 gimbal_warnings(gimbal_app_lib)
 
+# What both shells (this window and the web page, src/web) do around a
+# frame: input to ImGui's GLFW backend, the picture's options, the panel.
+add_library(gimbal_lab_frame STATIC lab_frame.cpp)
+target_include_directories(gimbal_lab_frame PRIVATE ${GLFW3_INCLUDE_DIRS})
+target_link_libraries(gimbal_lab_frame PUBLIC gimbal_app_lib gimbal_picture PkgConfig::IMGUI)
+gimbal_warnings(gimbal_lab_frame)
+
 # The presets, embedded so gimbal-lab runs from any folder. The order of the
 # panel is kPresetFiles in presets.cpp.
 set(GIMBAL_PRESET_SCENES
@@ -53,7 +60,7 @@ if(EMSCRIPTEN)
   return()
 endif()
 add_executable(gimbal-lab main.cpp app.cpp window_input.cpp window_bench.cpp glfw_window.cpp)
-target_link_libraries(gimbal-lab PRIVATE gimbal_app_lib gimbal_picture gimbal_assets gimbal_scene PkgConfig::GLFW3
+target_link_libraries(gimbal-lab PRIVATE gimbal_lab_frame gimbal_app_lib gimbal_picture gimbal_assets gimbal_scene PkgConfig::GLFW3
                                          PkgConfig::IMGUI)
 gimbal_warnings(gimbal-lab)
 install(TARGETS gimbal-lab)

@@ -15,7 +15,6 @@
 #include "app/tour.h"
 #include "io/messages.h"
 #include "render/image.h"
-#include "ui/lesson_view.h"
 
 namespace gimbal {
 
@@ -327,17 +326,17 @@ void LectureWindow::recordDumpStep(const std::string& command) {
     step.model = lab_.scene().model;  // a file's path, "" for the sword, or a built-in model's name
     step.message = panel.message;
     step.messageKind = panel.message.empty() ? "none" : panel.messageKind == MessageKind::Error ? "error" : "note";
-    step.errorBannerDrawn = lastDrawn_.errorBanner;
-    step.jumpHighlightDrawn = lastDrawn_.jumpHighlight;
-    step.helpDrawn = lastDrawn_.help;
+    step.errorBannerDrawn = lastPanel_.drawn.errorBanner;
+    step.jumpHighlightDrawn = lastPanel_.drawn.jumpHighlight;
+    step.helpDrawn = lastPanel_.drawn.help;
     step.panelShown = lab_.panelShown();
     step.captionShown = lab_.captionShown();
     step.historyJump = !lab_.history().empty() && lab_.history().latest().jump;
     step.tourStep = lab_.tourIndex() + 1;
     step.tourSteps = static_cast<int>(tourSteps().size());
-    step.angleSliderRects = lastDrawn_.angleSliderRects;
-    step.fileFieldRect = lastDrawn_.fileFieldRect;
-    step.lessonArea = lastLessonArea_;
+    step.angleSliderRects = lastPanel_.drawn.angleSliderRects;
+    step.fileFieldRect = lastPanel_.drawn.fileFieldRect;
+    step.lessonArea = lastPanel_.lessonArea;
     dump_.add(std::move(step));
 }
 
@@ -355,10 +354,10 @@ bool LectureWindow::drawFrame(double seconds) {
         // The backend read the live pointer and buttons; ImGui must see them
         // as the queued events shown so far left them (input_queue.h). The
         // pointer is live again once the queue has caught up.
-        for (std::size_t i = 0; i < buttonsShown_.size(); ++i) io.MouseDown[i] = buttonsShown_[i];
-        if (replayingClick_ && io.MousePos.x > -FLT_MAX)
-            io.MousePos = ImVec2(static_cast<float>(shownClickAt_.x), static_cast<float>(shownClickAt_.y));
-        if (input_.empty()) replayingClick_ = false;
+        for (std::size_t i = 0; i < pointer_.buttons.size(); ++i) io.MouseDown[i] = pointer_.buttons[i];
+        if (pointer_.replayingClick && io.MousePos.x > -FLT_MAX)
+            io.MousePos = ImVec2(static_cast<float>(pointer_.clickAt.x), static_cast<float>(pointer_.clickAt.y));
+        if (input_.empty()) pointer_.replayingClick = false;
     }
     if (!options_.automated() && io.MousePos.x > -FLT_MAX) {
         // The backend reports screen coordinates; the picture is drawn in
@@ -370,33 +369,10 @@ bool LectureWindow::drawFrame(double seconds) {
         }
     }
 
-    PictureOptions picture;
-    picture.width = fb.x;
-    picture.height = fb.y;
-    picture.showPanel = lab_.panelShown();
-    picture.showText = lab_.captionShown();
-    picture.deltaSeconds = static_cast<float>(seconds);
-    if (lab_.touring())
-        picture.badge = formatted("Step %d / %d", lab_.tourIndex() + 1, static_cast<int>(tourSteps().size()));
-    PanelDrawn drawn;
-    // Before the scene is described: what the panel sets is what this frame draws.
-    const PanelDrawer panel = [&](Scene& scene, const FrameLayout& layout, const FrameSource& describe) {
-        const Clock::time_point panelStart = Clock::now();
-        lastPanel_ = layout.panel;
-        const CommandSink act = [&](const Command& command) { execute(command); };
-        // The R² plane takes the pointer before the panel: a drag there turns θ.
-        lastLessonArea_ = lessonPointerInput(scene, layout, ui_->fonts(), ui_->uiScale(), act);
-        PanelInputs inputs;
-        inputs.layout = &layout;
-        inputs.describe = describe;
-        inputs.fonts = &ui_->fonts();
-        inputs.uiScale = ui_->uiScale();
-        inputs.history = &lab_.history();
-        inputs.act = act;
-        inputs.afterControls = [&] { lab_.recordHistory(); };
-        drawn = drawControlPanel(scene, lab_.panel(), inputs);
-        lastPanelMs_ = millisecondsSince(panelStart);
-    };
+    const PictureOptions picture = labPicture(lab_, fb.x, fb.y, seconds);
+    const CommandSink act = [&](const Command& command) { execute(command); };
+    LabPanelReport report;
+    const PanelDrawer panel = labPanel(lab_, *ui_, act, report);
     // Frames while something moves skip the software anti-aliasing; the last
     // frame after an event (framesToDraw_ counts down to it) is a still one,
     // drawn in full. Automated runs always draw in full (their screenshots are
@@ -409,7 +385,7 @@ bool LectureWindow::drawFrame(double seconds) {
         exitStatus_ = 1;
         return false;
     }
-    lastDrawn_ = drawn;
+    lastPanel_ = report;
     return true;
 }
 

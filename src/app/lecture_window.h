@@ -11,6 +11,7 @@
 #include "app/app.h"
 #include "app/glfw_window.h"
 #include "app/input_queue.h"
+#include "app/lab_frame.h"
 #include "app/lab.h"
 #include "app/orientation_dump.h"
 #include "app/script.h"
@@ -106,7 +107,6 @@ private:
     bool imguiBackend_ = false;
 
     Lab lab_;
-    PanelDrawn lastDrawn_;
     InputQueue input_;  // keys, characters, buttons, the wheel: not yet shown to ImGui
     std::vector<Command> pending_;  // from callbacks, carried out before the next frame
     std::vector<ScriptLine> script_;
@@ -118,8 +118,6 @@ private:
 
     int framesToDraw_ = kFramesAfterEvent;
     bool quit_ = false;
-    bool dragging_ = false;
-    bool pressToPlace_ = false;  // a press on the views or on ImGui: the next frame tells
     glm::dvec2 dragFrom_{0.0};
     // The pointer as the events in order saw it (window coordinates), and
     // the buttons as the queue has shown them: while queued events are
@@ -127,14 +125,11 @@ private:
     // and the buttons from the queue, not the live ones (input_queue.h).
     glm::dvec2 lastCursor_{0.0};
     bool cursorSeen_ = false;
-    glm::dvec2 shownClickAt_{0.0};
-    bool replayingClick_ = false;
-    std::array<bool, 5> buttonsShown_{};
+    ShownPointer pointer_;  // the buttons and the click the queue has shown ImGui, the press to place
     int exitStatus_ = 0;
-    double lastPanelMs_ = 0.0;  // building the panel's ImGui windows, for --bench-frames
     bool benchmarking_ = false;  // --bench-frames sets the renderer's interactive mode itself
-    glm::ivec4 lastPanel_{0};  // the panel's rectangle in the last frame, framebuffer pixels
-    glm::ivec4 lastLessonArea_{0};  // where the lesson took the pointer in the last frame, for the dump
+    LabPanelReport
+        lastPanel_;  // the panel's rectangle, the lesson's pointer area and the panel's time in the last frame
 };
 
 }  // namespace gimbal

@@ -63,7 +63,7 @@ int LectureWindow::bench() {
         const double tSwap = millisecondsSince(swapStart);
         total.push_back(millisecondsSince(start));
         events.push_back(tEvents);
-        panel.push_back(lastPanelMs_);
+        panel.push_back(lastPanel_.panelMs);
         picture.push_back(tPicture);
         finish.push_back(tFinish);
         swap.push_back(tSwap);

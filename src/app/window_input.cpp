@@ -29,38 +29,12 @@ void LectureWindow::installCallbacks() {
     glfwSetWindowContentScaleCallback(w, onContentScale);
 }
 
-namespace {
-
-InputAction actionOf(int glfwAction) {
-    return glfwAction == GLFW_PRESS     ? InputAction::Press
-           : glfwAction == GLFW_RELEASE ? InputAction::Release
-                                        : InputAction::Repeat;
-}
-
-int glfwActionOf(InputAction action) {
-    switch (action) {
-        case InputAction::Press: return GLFW_PRESS;
-        case InputAction::Release: return GLFW_RELEASE;
-        case InputAction::Repeat: return GLFW_REPEAT;
-    }
-    return GLFW_RELEASE;
-}
-
-// Whether ImGui has the keyboard now, between frames. io.WantCaptureKeyboard
-// is worked out at the start of a frame, so it still says "taken" for the
-// keys after the Enter that closed a typed entry (and "free" for those
-// after the click that opened one). The active item is what the next frame
-// will report: the panel has no keyboard navigation and no modal windows.
-bool keyboardTaken() { return ImGui::IsAnyItemActive(); }
-
-}  // namespace
-
 // The callbacks only queue (input_queue.h); deliverInput hands the queue to
 // ImGui's backend and to the lab, one frame's worth at a time.
 void LectureWindow::onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
     LectureWindow& app = self(window);
     const bool modifier = key >= GLFW_KEY_LEFT_SHIFT && key <= GLFW_KEY_RIGHT_SUPER;  // GLFW numbers the eight in a row
-    app.input_.push(InputEvent::key(key, scancode, actionOf(action), mods, modifier));
+    app.input_.push(InputEvent::key(key, scancode, inputActionOf(action), mods, modifier));
     app.wakeUp();
 }
 
@@ -76,7 +50,7 @@ void LectureWindow::onMouseButton(GLFWwindow* window, int button, int action, in
     // first move the pointer is asked for.
     glm::dvec2 at = app.lastCursor_;
     if (!app.cursorSeen_) glfwGetCursorPos(window, &at.x, &at.y);
-    app.input_.push(InputEvent::mouseButton(button, actionOf(action), mods, at.x, at.y));
+    app.input_.push(InputEvent::mouseButton(button, inputActionOf(action), mods, at.x, at.y));
     app.wakeUp();
 }
 
@@ -88,69 +62,19 @@ void LectureWindow::onScroll(GLFWwindow* window, double dx, double dy) {
 
 void LectureWindow::deliverInput() {
     if (input_.empty()) return;
-    GLFWwindow* window = window_->handle();
-    for (const InputEvent& event : input_.takeFrame()) {
-        const int action = glfwActionOf(event.action);
-        switch (event.kind) {
-            case InputEvent::Kind::Key: {
-                ImGui_ImplGlfw_KeyCallback(window, event.code, event.scancode, action, event.mods);
-                if (event.action == InputAction::Release) break;
-                const int key = event.code;
-                const bool nudgeKey = key == GLFW_KEY_Q || key == GLFW_KEY_A || key == GLFW_KEY_W ||
-                                      key == GLFW_KEY_S || key == GLFW_KEY_E || key == GLFW_KEY_D;
-                // Held keys repeat only where repeating makes sense: moving a slider.
-                if (event.action == InputAction::Repeat && !(nudgeKey && (event.mods & GLFW_MOD_CONTROL) == 0)) break;
-                if (auto command = commandForKey(key, event.mods, keyboardTaken(), lab_.touring()))
-                    pending_.push_back(*command);
-                break;
-            }
-            case InputEvent::Kind::Char:
-                ImGui_ImplGlfw_CharCallback(window, event.codepoint);
-                if (auto command = commandForChar(event.codepoint, keyboardTaken())) pending_.push_back(*command);
-                break;
-            case InputEvent::Kind::MouseButton:
-                ImGui_ImplGlfw_MouseButtonCallback(window, event.code, action, event.mods);
-                shownClickAt_ = {event.x, event.y};
-                replayingClick_ = true;
-                if (event.code >= 0 && event.code < static_cast<int>(buttonsShown_.size()))
-                    buttonsShown_[static_cast<std::size_t>(event.code)] = event.action == InputAction::Press;
-                if (event.code != GLFW_MOUSE_BUTTON_LEFT && event.code != GLFW_MOUSE_BUTTON_RIGHT) break;
-                if (event.action == InputAction::Press && !options_.automated()) {
-                    // Whether the press is on a view or on an ImGui window (the
-                    // panel, the R² plane) is known only once a frame has seen
-                    // the pointer where it was pressed: the window draws nothing
-                    // while the pointer moves over the views, so the last
-                    // frame's WantCaptureMouse may be about another place.
-                    pressToPlace_ = true;
-                } else if (event.action == InputAction::Release) {
-                    pressToPlace_ = false;
-                    dragging_ = false;
-                }
-                break;
-            case InputEvent::Kind::Scroll:
-                ImGui_ImplGlfw_ScrollCallback(window, event.dx, event.dy);
-                if (!ImGui::GetIO().WantCaptureMouse && !options_.automated()) pending_.push_back(cmd::Zoom{event.dy});
-                break;
-        }
-    }
+    deliverFrameInput(window_->handle(), input_.takeFrame(), lab_.touring(), !options_.automated(), pointer_, pending_);
     wakeUp();  // the events left wait for the next frames
 }
 
 void LectureWindow::placePress() {
-    if (!pressToPlace_) return;
-    pressToPlace_ = false;
-    // The frame just drawn saw the press: ImGui claimed it, or it is a
-    // drag on one of the two views.
-    if (ImGui::GetIO().WantCaptureMouse) return;
-    dragging_ = true;
-    glfwGetCursorPos(window_->handle(), &dragFrom_.x, &dragFrom_.y);
+    if (pressStartsDrag(pointer_)) glfwGetCursorPos(window_->handle(), &dragFrom_.x, &dragFrom_.y);
 }
 
 void LectureWindow::onCursorPos(GLFWwindow* window, double x, double y) {
     LectureWindow& app = self(window);
     app.lastCursor_ = {x, y};
     app.cursorSeen_ = true;
-    if (app.dragging_) {
+    if (app.pointer_.dragging) {
         app.pending_.push_back(cmd::Orbit{x - app.dragFrom_.x, y - app.dragFrom_.y});
         app.dragFrom_ = {x, y};
         app.wakeUp();
@@ -170,7 +94,7 @@ bool LectureWindow::pointerMayChangeUi(double x, double y) const {
     if (size.x <= 0 || size.y <= 0) return false;
     const double px = x * fb.x / size.x;
     const double py = y * fb.y / size.y;
-    const glm::ivec4& p = lastPanel_;
+    const glm::ivec4& p = lastPanel_.panel;
     return px >= p.x && py >= p.y && px < p.x + p.z && py < p.y + p.w;
 }
 
@@ -187,9 +111,7 @@ void LectureWindow::onFocus(GLFWwindow* window, int focused) {
     LectureWindow& app = self(window);
     if (!focused) {
         // A release outside the window never arrives.
-        app.dragging_ = false;
-        app.pressToPlace_ = false;
-        app.buttonsShown_.fill(false);
+        app.pointer_.forgetButtons();
     }
     app.wakeUp();
 }

@@ -5,7 +5,7 @@
 set(GIMBAL_PAGE_DIR "${CMAKE_BINARY_DIR}/page")
 
 add_executable(gimbal-lab-web main.cpp web_page.cpp)
-target_link_libraries(gimbal-lab-web PRIVATE gimbal_app_lib gimbal_picture nlohmann_json::nlohmann_json)
+target_link_libraries(gimbal-lab-web PRIVATE gimbal_lab_frame gimbal_app_lib gimbal_picture nlohmann_json::nlohmann_json)
 gimbal_warnings(gimbal-lab-web)
 set_target_properties(gimbal-lab-web PROPERTIES
   OUTPUT_NAME gimbal-lab

@@ -16,10 +16,8 @@
 
 #include <sys/stat.h>
 
-#include "app/keys.h"
 #include "app/tour.h"
 #include "io/messages.h"
-#include "ui/lesson_view.h"
 
 namespace gimbal {
 
@@ -80,21 +78,6 @@ std::string notForThePage(const AppOptions& options) {
     if (options.fullscreen) return "fullscreen at the start (the browser allows it only on a click or a key)";
     if (options.windowWidth > 0) return "a window size (?size=WxH fixes the canvas)";
     return "";
-}
-
-InputAction actionOf(int glfwAction) {
-    return glfwAction == GLFW_PRESS     ? InputAction::Press
-           : glfwAction == GLFW_RELEASE ? InputAction::Release
-                                        : InputAction::Repeat;
-}
-
-int glfwActionOf(InputAction action) {
-    switch (action) {
-        case InputAction::Press: return GLFW_PRESS;
-        case InputAction::Release: return GLFW_RELEASE;
-        case InputAction::Repeat: return GLFW_REPEAT;
-    }
-    return GLFW_RELEASE;
 }
 
 nlohmann::json rectJson(const glm::vec4& r) { return {r.x, r.y, r.z, r.w}; }
@@ -293,7 +276,7 @@ void WebPage::carryOutEffects() {
 void WebPage::onKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
     WebPage& page = self(window);
     const bool modifier = key >= GLFW_KEY_LEFT_SHIFT && key <= GLFW_KEY_RIGHT_SUPER;
-    page.input_.push(InputEvent::key(key, scancode, actionOf(action), mods, modifier));
+    page.input_.push(InputEvent::key(key, scancode, inputActionOf(action), mods, modifier));
     page.wakeUp();
 }
 
@@ -305,7 +288,8 @@ void WebPage::onChar(GLFWwindow* window, unsigned int codepoint) {
 
 void WebPage::onMouseButton(GLFWwindow* window, int button, int action, int mods) {
     WebPage& page = self(window);
-    page.input_.push(InputEvent::mouseButton(button, actionOf(action), mods, page.lastCursor_.x, page.lastCursor_.y));
+    page.input_.push(
+        InputEvent::mouseButton(button, inputActionOf(action), mods, page.lastCursor_.x, page.lastCursor_.y));
     page.wakeUp();
 }
 
@@ -320,65 +304,21 @@ void WebPage::onCursorPos(GLFWwindow* window, double x, double y) {
     // picture's.
     WebPage& page = self(window);
     page.lastCursor_ = {x, y};
-    if (page.dragging_) {
+    if (page.pointer_.dragging) {
         page.pending_.push_back(cmd::Orbit{x - page.dragFrom_.x, y - page.dragFrom_.y});
         page.dragFrom_ = {x, y};
     }
     page.wakeUp();
 }
 
-// As the window's (app/window_input.cpp): a frame's worth of the queued
-// events to ImGui's backend, and the commands they mean to pending_.
 void WebPage::deliverInput() {
     if (input_.empty()) return;
-    for (const InputEvent& event : input_.takeFrame()) {
-        const int action = glfwActionOf(event.action);
-        switch (event.kind) {
-            case InputEvent::Kind::Key: {
-                ImGui_ImplGlfw_KeyCallback(window_, event.code, event.scancode, action, event.mods);
-                if (event.action == InputAction::Release) break;
-                const int key = event.code;
-                const bool nudgeKey = key == GLFW_KEY_Q || key == GLFW_KEY_A || key == GLFW_KEY_W ||
-                                      key == GLFW_KEY_S || key == GLFW_KEY_E || key == GLFW_KEY_D;
-                if (event.action == InputAction::Repeat && !(nudgeKey && (event.mods & GLFW_MOD_CONTROL) == 0)) break;
-                if (auto command = commandForKey(key, event.mods, ImGui::IsAnyItemActive(), lab_.touring()))
-                    pending_.push_back(*command);
-                break;
-            }
-            case InputEvent::Kind::Char:
-                ImGui_ImplGlfw_CharCallback(window_, event.codepoint);
-                if (auto command = commandForChar(event.codepoint, ImGui::IsAnyItemActive()))
-                    pending_.push_back(*command);
-                break;
-            case InputEvent::Kind::MouseButton:
-                ImGui_ImplGlfw_MouseButtonCallback(window_, event.code, action, event.mods);
-                shownClickAt_ = {event.x, event.y};
-                replayingClick_ = true;
-                if (event.code >= 0 && event.code < static_cast<int>(buttonsShown_.size()))
-                    buttonsShown_[static_cast<std::size_t>(event.code)] = event.action == InputAction::Press;
-                if (event.code != GLFW_MOUSE_BUTTON_LEFT && event.code != GLFW_MOUSE_BUTTON_RIGHT) break;
-                if (event.action == InputAction::Press) {
-                    pressToPlace_ = true;
-                } else if (event.action == InputAction::Release) {
-                    pressToPlace_ = false;
-                    dragging_ = false;
-                }
-                break;
-            case InputEvent::Kind::Scroll:
-                ImGui_ImplGlfw_ScrollCallback(window_, event.dx, event.dy);
-                if (!ImGui::GetIO().WantCaptureMouse) pending_.push_back(cmd::Zoom{event.dy});
-                break;
-        }
-    }
+    deliverFrameInput(window_, input_.takeFrame(), lab_.touring(), true, pointer_, pending_);
     wakeUp();
 }
 
 void WebPage::placePress() {
-    if (!pressToPlace_) return;
-    pressToPlace_ = false;
-    if (ImGui::GetIO().WantCaptureMouse) return;
-    dragging_ = true;
-    dragFrom_ = lastCursor_;
+    if (pressStartsDrag(pointer_)) dragFrom_ = lastCursor_;
 }
 
 // ---------------------------------------------------------------- frames
@@ -441,40 +381,22 @@ bool WebPage::drawFrame(double seconds) {
     ImGuiIO& io = ImGui::GetIO();
     // ImGui sees the pointer and the buttons as the queued events shown so
     // far left them (app/input_queue.h).
-    for (std::size_t i = 0; i < buttonsShown_.size(); ++i) io.MouseDown[i] = buttonsShown_[i];
-    const glm::dvec2 at = replayingClick_ ? shownClickAt_ : lastCursor_;
+    for (std::size_t i = 0; i < pointer_.buttons.size(); ++i) io.MouseDown[i] = pointer_.buttons[i];
+    const glm::dvec2 at = pointer_.replayingClick ? pointer_.clickAt : lastCursor_;
     io.MousePos = ImVec2(static_cast<float>(at.x), static_cast<float>(at.y));
-    if (input_.empty()) replayingClick_ = false;
+    if (input_.empty()) pointer_.replayingClick = false;
 
-    PictureOptions picture;
-    picture.width = size.x;
-    picture.height = size.y;
-    picture.showPanel = lab_.panelShown();
-    picture.showText = lab_.captionShown();
-    picture.deltaSeconds = static_cast<float>(seconds);
-    if (lab_.touring())
-        picture.badge = formatted("Step %d / %d", lab_.tourIndex() + 1, static_cast<int>(tourSteps().size()));
-    PanelDrawn drawn;
-    const PanelDrawer panel = [&](Scene& scene, const FrameLayout& layout, const FrameSource& describe) {
-        const CommandSink act = [&](const Command& command) { execute(command); };
-        lessonPointerInput(scene, layout, ui_->fonts(), ui_->uiScale(), act);
-        PanelInputs inputs;
-        inputs.layout = &layout;
-        inputs.describe = describe;
-        inputs.fonts = &ui_->fonts();
-        inputs.uiScale = ui_->uiScale();
-        inputs.history = &lab_.history();
-        inputs.act = act;
-        inputs.afterControls = [&] { lab_.recordHistory(); };
-        drawn = drawControlPanel(scene, lab_.panel(), inputs);
-    };
+    const PictureOptions picture = labPicture(lab_, size.x, size.y, seconds);
+    const CommandSink act = [&](const Command& command) { execute(command); };
+    LabPanelReport report;
+    const PanelDrawer panel = labPanel(lab_, *ui_, act, report);
     renderer_->setInteractive(framesToDraw_ > 1 || isPlaying(lab_.scene()));
     auto result = drawPicture(*renderer_, *ui_, lab_.scene(), picture, panel);
     if (!result) {
         printLine(result.error());
         return false;
     }
-    lastDrawn_ = drawn;
+    lastDrawn_ = report.drawn;
     return true;
 }
 

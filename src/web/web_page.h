@@ -14,6 +14,7 @@
 
 #include "app/command_line.h"
 #include "app/input_queue.h"
+#include "app/lab_frame.h"
 #include "app/lab.h"
 #include "picture/picture.h"
 
@@ -91,13 +92,9 @@ private:
     int framesDrawn_ = 0;
     bool started_ = false;  // the first frame is drawn: input is shown to ImGui from then on
     std::string captureName_;  // the screenshot's download name, for the next frame
-    bool dragging_ = false;
-    bool pressToPlace_ = false;
+    ShownPointer pointer_;  // the buttons and the click the queue has shown ImGui, the press to place
     glm::dvec2 dragFrom_{0.0};
-    glm::dvec2 lastCursor_{0.0};
-    glm::dvec2 shownClickAt_{0.0};
-    bool replayingClick_ = false;
-    std::array<bool, 5> buttonsShown_{};
+    glm::dvec2 lastCursor_{0.0};  // canvas pixels
 };
 
 }  // namespace gimbal
