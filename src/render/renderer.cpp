@@ -124,6 +124,7 @@ Result<bool> Renderer::init(GlLoader load, const RendererOptions& options) {
     if (!info) return Result<bool>::failure(info.error());
     info_ = info.value();
     antiAliasing_ = options.antiAliasing;
+    errorCheckFrames_ = std::max(1, options.errorCheckFrames);
     if (antiAliasing_ == AntiAliasing::Auto) antiAliasing_ = info_.software ? AntiAliasing::Edges : AntiAliasing::Msaa4;
 
     auto mesh = buildProgram(ShaderProgram::Mesh);
@@ -509,6 +510,7 @@ Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLu
     ui_.render(ui, frame.width, frame.height);
     glBindVertexArray(0);
 
+    if (framesRendered_++ % errorCheckFrames_ != 0) return Result<bool>::success(true);
     const std::string errors = takeGlErrors();
     if (!errors.empty()) return Result<bool>::failure("rendering the frame: " + errors);
     return Result<bool>::success(true);

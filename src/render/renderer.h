@@ -34,6 +34,12 @@ enum class AntiAliasing { Auto, None, Edges, Fxaa, Msaa4 };
 
 struct RendererOptions {
     AntiAliasing antiAliasing = AntiAliasing::Auto;  // Auto: MSAA on hardware, edges on software
+    // A frame's GL errors are asked for (glGetError) after every
+    // `errorCheckFrames`-th frame and on the first. In a browser each ask is
+    // a round trip to the GPU process, which first finishes the frames
+    // before it: under SwiftShader it took 20–60 ms of every frame
+    // (docs/web.md), so the web page asks less often.
+    int errorCheckFrames = 1;
 };
 
 // As --aa takes them and the benchmarks print them ("auto" before a
@@ -105,6 +111,8 @@ private:
     GLint fxaaTexel_ = -1;
     AntiAliasing antiAliasing_ = AntiAliasing::Fxaa;
     bool interactive_ = false;
+    int errorCheckFrames_ = 1;
+    long framesRendered_ = 0;
     GlObject meshProgram_;
     GlObject fxaaProgram_;
     GlObject edgeProgram_;

@@ -171,6 +171,8 @@ bool WebPage::openCanvas() {
     // (docs/performance.md), as for gimbal-render's --aa auto.
     RendererOptions rendererOptions;
     rendererOptions.antiAliasing = pageSoftwareGl() != 0 ? AntiAliasing::Edges : AntiAliasing::Msaa4;
+    // A GL error is still reported, within 2 s at 60 frames per second.
+    rendererOptions.errorCheckFrames = 120;
     auto renderer = Renderer::create(nullptr, rendererOptions);
     if (!renderer) {
         printLine(renderer.error());
