@@ -111,6 +111,14 @@
       picker.value = '';
       picker.click();
     },
+    fatal(text) {
+      const box = document.createElement('pre');
+      box.id = 'fatal';
+      box.textContent = 'Gimbal Lab cannot run here: ' + text;
+      box.style.cssText = 'margin: 24px; white-space: pre-wrap; color: #ff8a80; font-size: 18px;';
+      stage.replaceChildren(box);
+      say(text);
+    },
     fullscreen(mode) {
       if (document.fullscreenElement) {
         document.exitFullscreen();

@@ -38,6 +38,7 @@ EM_JS(void, pageDownloadFile, (const char* path, const char* name), {
 });
 EM_JS(void, pagePickFiles, (), { window.gimbalPage.pickFiles(); });
 EM_JS(void, pageFullscreen, (int mode), { window.gimbalPage.fullscreen(mode); });
+EM_JS(void, pageFatal, (const char* text), { window.gimbalPage.fatal(UTF8ToString(text)); });
 EM_JS(void, pageSetTitle, (const char* title), { document.title = UTF8ToString(title); });
 // The renderer behind WebGL's "WebKit WebGL", for the choice of anti-aliasing.
 EM_JS(int, pageSoftwareGl, (), {
@@ -135,8 +136,7 @@ bool WebPage::start(const std::vector<std::string>& args) {
         options.scenePath.clear();
     }
     if (!started) {
-        printLine(started.error());
-        return false;
+        return fail(started.error());
     }
     if (options.palette) lab_.scene().view.palette = *options.palette;
     if (!openCanvas()) return false;
@@ -151,8 +151,7 @@ bool WebPage::start(const std::vector<std::string>& args) {
 
 bool WebPage::openCanvas() {
     if (glfwInit() != GLFW_TRUE) {
-        printLine("the page cannot start GLFW");
-        return false;
+        return fail("the page cannot start GLFW");
     }
     const glm::ivec2 size = glm::max(canvasSize(), glm::ivec2(1));
     glfwDefaultWindowHints();
@@ -162,8 +161,7 @@ bool WebPage::openCanvas() {
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     window_ = glfwCreateWindow(size.x, size.y, kLabTitle, nullptr, nullptr);
     if (window_ == nullptr) {
-        printLine("this browser gives the page no WebGL2 context");
-        return false;
+        return fail("this browser gives the page no WebGL2 context, which the lab needs");
     }
     glfwMakeContextCurrent(window_);
     // The canvas's own renderer decides: on software GL (SwiftShader,
@@ -175,8 +173,7 @@ bool WebPage::openCanvas() {
     rendererOptions.errorCheckFrames = 120;
     auto renderer = Renderer::create(nullptr, rendererOptions);
     if (!renderer) {
-        printLine(renderer.error());
-        return false;
+        return fail(renderer.error());
     }
     renderer_ = renderer.take();
     glfwSetWindowUserPointer(window_, this);
@@ -330,7 +327,15 @@ bool WebPage::busy() const {
            !captureName_.empty() || !started_;
 }
 
+bool WebPage::fail(const std::string& problem) {
+    printLine(problem);
+    pageFatal(oneLine(problem).c_str());
+    failed_ = true;
+    return false;
+}
+
 void WebPage::frame() {
+    if (failed_) return;
     const double nowMs = emscripten_get_now();
     const double passed = std::max(0.0, (nowMs - lastFrameMs_) / 1000.0);
     const double seconds = std::min(passed, kMaxFrameSeconds);
@@ -378,7 +383,7 @@ void WebPage::frame() {
 
 bool WebPage::drawFrame(double seconds) {
     const glm::ivec2 size = canvasSize();
-    if (size.x <= 0 || size.y <= 0) return false;
+    if (size.x <= 0 || size.y <= 0) return true;  // a hidden canvas: nothing to draw
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
     // ImGui sees the pointer and the buttons as the queued events shown so
@@ -394,10 +399,7 @@ bool WebPage::drawFrame(double seconds) {
     const PanelDrawer panel = labPanel(lab_, *ui_, act, report);
     renderer_->setInteractive(framesToDraw_ > 1 || isPlaying(lab_.scene()));
     auto result = drawPicture(*renderer_, *ui_, lab_.scene(), picture, panel);
-    if (!result) {
-        printLine(result.error());
-        return false;
-    }
+    if (!result) return fail(result.error());
     lastDrawn_ = report.drawn;
     return true;
 }

@@ -45,7 +45,7 @@ public:
     // parameters as page.js turned them into the window's command line
     // (?tour=5 → --tour 5); a bad one, or a broken linked scene, shows its
     // message over the default start, as a broken file does in the window.
-    // False when the page cannot run at all (no WebGL2): said on stderr.
+    // False when the page cannot run at all (no WebGL2): said on the page.
     bool start(const std::vector<std::string>& args);
     // One animation frame: input, commands, time, and a picture when
     // something changed.
@@ -61,6 +61,9 @@ public:
 
 private:
     bool openCanvas();
+    // The page cannot go on (no WebGL2, a GL error): the message replaces
+    // the canvas, and no frame is drawn after it. Returns false.
+    bool fail(const std::string& problem);
     void rebuildUi(float scale);
     glm::ivec2 canvasSize() const;
     void carryOutEffects();
@@ -90,6 +93,7 @@ private:
     double lastDrawMs_ = 0.0;  // how long its picture took to draw
     int framesToDraw_ = 3;
     int framesDrawn_ = 0;
+    bool failed_ = false;
     bool started_ = false;  // the first frame is drawn: input is shown to ImGui from then on
     std::string captureName_;  // the screenshot's download name, for the next frame
     ShownPointer pointer_;  // the buttons and the click the queue has shown ImGui, the press to place
