@@ -93,7 +93,7 @@
     a.click();
     a.remove();
     setTimeout(() => URL.revokeObjectURL(a.href), 60000);
-    downloads.push({ name: name, size: blob.size, type: blob.type });
+    downloads.push({ name: name, size: blob.size, type: blob.type, blob: blob });
   }
 
   window.gimbalPage = {
@@ -232,6 +232,13 @@
     dismissMessage: () => call('gimbal_dismiss_message'),
     link: () => link().url,
     downloads: downloads,
+    // The bytes of download `index` as base64 (the tests read them back).
+    downloadBase64: async (index) => {
+      const bytes = new Uint8Array(await downloads[index].blob.arrayBuffer());
+      let binary = '';
+      for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+      return btoa(binary);
+    },
     renderer: () => Module.gimbalRenderer || '',
   };
 

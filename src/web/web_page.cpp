@@ -418,6 +418,10 @@ std::string WebPage::stateJson() const {
     for (const glm::vec4& rect : lastDrawn_.angleSliderRects) state["sliders"].push_back(rectJson(rect));
     state["fileField"] = rectJson(lastDrawn_.fileFieldRect);
     state["canvas"] = {lastCanvas_.x, lastCanvas_.y};
+    state["userScale"] = lab_.userScale();  // ?ui-scale, A− and A+, Ctrl+− and Ctrl+=
+    state["uiScale"] = ui_ ? ui_->uiScale() : 0.0f;
+    state["title"] = lab_.scene().title;
+    state["model"] = lab_.scene().model;
     // The page's own time for the last picture (the panel, the frame's
     // description, the GL calls), without the browser's compositing.
     state["drawMs"] = lastDrawMs_;
