@@ -172,7 +172,7 @@ struct NamedRule {
 const NamedRule kNamedRules[] = {
     {"default", GoldenRule{}},
     {"web", GoldenRule{}},
-    {"web-desktop", GoldenRule{8, 0.001, 32, 16, 4, 0.15}},
+    {"web-desktop", GoldenRule{8, 0.0005, 32, 81, 4, 0.6}},
 };
 
 }  // namespace

@@ -61,16 +61,27 @@ struct GoldenRule {
 
 // Named rules, for golden_check --rule NAME; "default" is GoldenRule{}.
 // Each widens the default only where a measurement showed it must, and says
-// by how much:
+// by how much (tests/web/test_page.py, 960x540, the 18 scenes and 18 tour
+// steps):
 // - "web": the page (src/web) in headless Chromium's SwiftShader against
 //   its own goldens (tests/golden/web): the same rasteriser on both sides,
-//   so the default rule. MEASURED_WEB
+//   so the default rule, unwidened. Measured: two runs of the same page,
+//   each in a Chromium of its own, were byte-identical in all 36 shots
+//   (max channel difference 0).
 // - "web-desktop": the page against the desktop goldens of the same scene
-//   with the panel (tests/golden/NAME_ui.png, gimbal-render on llvmpipe),
-//   a cross-check that the page draws the same picture. Two rasterisers:
-//   mesh edges are anti-aliased differently, so more edge pixels differ,
-//   and the block means move by the sum of those many small edge
-//   differences. MEASURED_WEB_DESKTOP
+//   with the panel (tests/golden/NAME_ui.png, gimbal-render on llvmpipe), a
+//   cross-check that the page draws the same picture. The test paints over,
+//   in both, what differs by design: the panel's File row (the page names
+//   the opened file and says "Open…") and, in tour steps, the "Step N / 18"
+//   badge with the title it shortens. Two rasterisers draw the rest.
+//   Measured maxima over the 36, each bound 1.5 times its maximum: 162
+//   pixels over the tolerance (0.031 %, xyz_extrinsic_lock), so 0.05 %; 54
+//   in one tile (lock_xyz and xyz_extrinsic_lock: the α slider's grab at
+//   20° one pixel further left, 2 columns of 27 rows; edge pixels alone
+//   reach 19, sword_example), so 81; block means up to 0.395
+//   (path_nlerp_speed: the Path tab's widgets one level apart over a whole
+//   block, and edges), so 0.6. The channel tolerance stays 8 (edge pixels
+//   differ by up to 242).
 // Returns nullptr for an unknown name.
 const GoldenRule* namedGoldenRule(const std::string& name);
 // The names namedGoldenRule knows, for a usage line: "default, web, ...".

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "golden image missing or unreadable: %s (%s); run %s\n", goldenPath.c_str(),
                      golden.error().c_str(),
                      named && named == gimbal::namedGoldenRule("web") ? "tests/web/test_page.py --update"
-                                                                       : "scripts/update-goldens");
+                                                                      : "scripts/update-goldens");
         return 1;
     }
     auto actual = gimbal::readPng(actualPath);

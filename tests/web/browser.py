@@ -266,6 +266,23 @@ def png_pixels(png):
     return width, height, rows
 
 
+def png_bytes(width, height, rows):
+    """An 8-bit RGB PNG of rows of (r, g, b) tuples, as png_pixels reads
+    them (unfiltered, zlib level 6): for an edited copy of a shot."""
+    import struct
+    import zlib
+
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+    raw = bytearray()
+    for row in rows:
+        raw.append(0)
+        for pixel in row:
+            raw.extend(pixel[:3])
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) +
+            chunk(b"IDAT", zlib.compress(bytes(raw), 6)) + chunk(b"IEND", b""))
+
+
 SELF_TEST_PAGE = """<!doctype html><html><body style="margin:0;background:#000">
 <canvas id="c" width="320" height="240" style="display:block"></canvas><script>
 window.seen = [];
