@@ -182,6 +182,7 @@ bool WebPage::openCanvas() {
     glfwSetMouseButtonCallback(window_, onMouseButton);
     glfwSetCursorPosCallback(window_, onCursorPos);
     glfwSetScrollCallback(window_, onScroll);
+    glfwSetCursorEnterCallback(window_, onCursorEnter);
     lastCanvas_ = canvasSize();
     rebuildUi(uiScaleFor(lastCanvas_.x, lastCanvas_.y, emscripten_get_device_pixel_ratio(), lab_.userScale()));
     return true;
@@ -298,11 +299,20 @@ void WebPage::onScroll(GLFWwindow* window, double dx, double dy) {
     page.wakeUp();
 }
 
+void WebPage::onCursorEnter(GLFWwindow* window, int entered) {
+    // A pointer that left the canvas hovers over nothing, as in the window
+    // (whose backend clears it): the widget it last touched is not lit.
+    WebPage& page = self(window);
+    page.cursorInside_ = entered == GLFW_TRUE;
+    page.wakeUp();
+}
+
 void WebPage::onCursorPos(GLFWwindow* window, double x, double y) {
     // Emscripten's GLFW reports the pointer in canvas pixels, which are the
     // picture's.
     WebPage& page = self(window);
     page.lastCursor_ = {x, y};
+    page.cursorInside_ = true;
     if (page.pointer_.dragging) {
         page.pending_.push_back(cmd::Orbit{x - page.dragFrom_.x, y - page.dragFrom_.y});
         page.dragFrom_ = {x, y};
@@ -390,7 +400,9 @@ bool WebPage::drawFrame(double seconds) {
     // far left them (app/input_queue.h).
     for (std::size_t i = 0; i < pointer_.buttons.size(); ++i) io.MouseDown[i] = pointer_.buttons[i];
     const glm::dvec2 at = pointer_.replayingClick ? pointer_.clickAt : lastCursor_;
-    io.MousePos = ImVec2(static_cast<float>(at.x), static_cast<float>(at.y));
+    const bool held = pointer_.buttons[0] || pointer_.buttons[1] || pointer_.dragging;  // a drag may leave the canvas
+    const bool seen = pointer_.replayingClick || cursorInside_ || held;
+    io.MousePos = seen ? ImVec2(static_cast<float>(at.x), static_cast<float>(at.y)) : ImVec2(-FLT_MAX, -FLT_MAX);
     if (input_.empty()) pointer_.replayingClick = false;
 
     const PictureOptions picture = labPicture(lab_, size.x, size.y, seconds);

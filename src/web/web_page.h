@@ -79,6 +79,7 @@ private:
     static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
     static void onCursorPos(GLFWwindow* window, double x, double y);
     static void onScroll(GLFWwindow* window, double dx, double dy);
+    static void onCursorEnter(GLFWwindow* window, int entered);
 
     GLFWwindow* window_ = nullptr;
     std::unique_ptr<Renderer> renderer_;
@@ -99,6 +100,7 @@ private:
     ShownPointer pointer_;  // the buttons and the click the queue has shown ImGui, the press to place
     glm::dvec2 dragFrom_{0.0};
     glm::dvec2 lastCursor_{0.0};  // canvas pixels
+    bool cursorInside_ = false;  // over the canvas (a moved pointer, no leave since)
 };
 
 }  // namespace gimbal

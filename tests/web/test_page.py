@@ -27,7 +27,8 @@ Checks, one line each (PASS or FAIL, with its figures); exit 1 if any fails:
   5 link       gimbal.link() of step 5 in a dragged pose reopens both
   6 broken     a broken scene and one with a wrong type: an error banner
                "NAME: …", naming the problem, and the scene unchanged
-  7 console    no console error over the whole session
+  7 files      the page's files, downloads and toolbar (file_checks.py)
+  8 console    no console error over the whole session
 and the median frame time while dragging ("interactive frames: median N ms").
 """
 import functools
@@ -45,6 +46,7 @@ import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from browser import Browser, BrowserError, png_bytes, png_pixels  # noqa: E402
+from file_checks import run_file_checks  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SIZE = (960, 540)  # the desktop goldens' size (GIMBAL_GOLDEN_SIZE)
@@ -95,18 +97,18 @@ class Results:
         return ok
 
 
-# Until the page is idle (gimbal.busy() false) and has drawn two more frames;
-# an idle page that draws no more frames counts as settled after a second.
+# Until the page is idle: gimbal.busy() false on two animation frames in a
+# row. The page draws while it is busy (an event asks for three frames, the
+# last a still one) and then draws nothing, so its last picture is the
+# still one of the state it is in.
 SETTLE = """(async (timeoutMs) => {
   const start = performance.now();
   const frame = () => new Promise(r => requestAnimationFrame(r));
+  let idle = 0;
   while (performance.now() - start < timeoutMs) {
     await frame();
-    if (gimbal.busy()) continue;
-    const f = gimbal.frames, idle = performance.now();
-    while (!gimbal.busy() && gimbal.frames < f + 2 && performance.now() - idle < 1000) await frame();
-    if (gimbal.busy()) continue;
-    return {frames: gimbal.frames, ms: performance.now() - start, stalled: gimbal.frames < f + 2};
+    idle = gimbal.busy() ? 0 : idle + 1;
+    if (idle >= 2) return {frames: gimbal.frames, ms: performance.now() - start};
   }
   return {frames: gimbal.frames, ms: performance.now() - start, timeout: true};
 })(%d)"""
@@ -116,7 +118,6 @@ class Page:
     def __init__(self, browser, base):
         self.browser = browser
         self.base = base
-        self.stalls = 0
 
     def js(self, expression):
         return self.browser.evaluate(expression)
@@ -133,8 +134,6 @@ class Page:
         result = self.js(SETTLE % timeout_ms)
         if result.get("timeout"):
             raise BrowserError(f"the page stayed busy for {timeout_ms / 1000:.0f} s")
-        if result.get("stalled"):
-            self.stalls += 1
         return result
 
     def state(self):
@@ -349,7 +348,7 @@ def run_checks(args, page, results, server_base):
                   f"max channel {top('max')[1]['max']} ({top('max')[0]})")
     if shot_times:
         print(f"     {len(shot_times)} shots, median {statistics.median(shot_times):.2f} s each "
-              f"(load, settle, shot); {page.stalls} settles saw no more frames once idle")
+              f"(load, settle, shot)")
 
     # 3. A drag of α's slider on general.json.
     with open(os.path.join(ROOT, "assets", "scenes", "general.json"), encoding="utf-8") as f:
@@ -511,6 +510,10 @@ def main():
         page = Page(browser, f"http://127.0.0.1:{server.port}/")
         try:
             frame_ms, frame_line = run_checks(args, page, results, page.base)
+            if not args.update:
+                page.open(page.base + f"index.html?size={SIZE[0]}x{SIZE[1]}")
+                page.settle()
+                run_file_checks(page, results)
         except BrowserError as error:
             results.check("session", False, f"stopped: {error}")
         errors = browser.errors()
