@@ -38,8 +38,8 @@ InputAction inputActionOf(int glfwAction) {
                                         : InputAction::Repeat;
 }
 
-void deliverFrameInput(GLFWwindow* window, const std::vector<InputEvent>& events, bool touring,
-                       bool viewsTakePointer, ShownPointer& pointer, std::vector<Command>& commands) {
+void deliverFrameInput(GLFWwindow* window, const std::vector<InputEvent>& events, bool touring, bool viewsTakePointer,
+                       ShownPointer& pointer, std::vector<Command>& commands) {
     for (const InputEvent& event : events) {
         const int action = glfwActionOf(event.action);
         switch (event.kind) {
@@ -51,7 +51,8 @@ void deliverFrameInput(GLFWwindow* window, const std::vector<InputEvent>& events
                                       key == GLFW_KEY_S || key == GLFW_KEY_E || key == GLFW_KEY_D;
                 // Held keys repeat only where repeating makes sense: moving a slider.
                 if (event.action == InputAction::Repeat && !(nudgeKey && (event.mods & GLFW_MOD_CONTROL) == 0)) break;
-                if (auto command = commandForKey(key, event.mods, keyboardTaken(), touring)) commands.push_back(*command);
+                if (auto command = commandForKey(key, event.mods, keyboardTaken(), touring))
+                    commands.push_back(*command);
                 break;
             }
             case InputEvent::Kind::Char:

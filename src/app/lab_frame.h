@@ -49,8 +49,8 @@ struct ShownPointer {
 // backend and appends the commands they mean for the lab to `commands`.
 // `viewsTakePointer`: presses may become camera drags and the wheel zooms
 // (not in automated runs, where the pointer is ignored).
-void deliverFrameInput(GLFWwindow* window, const std::vector<InputEvent>& events, bool touring,
-                       bool viewsTakePointer, ShownPointer& pointer, std::vector<Command>& commands);
+void deliverFrameInput(GLFWwindow* window, const std::vector<InputEvent>& events, bool touring, bool viewsTakePointer,
+                       ShownPointer& pointer, std::vector<Command>& commands);
 
 // After the frame that saw a press: true when it is a drag on a view
 // (ImGui did not take it); the caller notes where the drag starts.
