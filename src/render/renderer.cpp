@@ -125,6 +125,7 @@ Result<bool> Renderer::init(GlLoader load, const RendererOptions& options) {
     info_ = info.value();
     antiAliasing_ = options.antiAliasing;
     errorCheckFrames_ = std::max(1, options.errorCheckFrames);
+    edgesOnlyWhenStill_ = options.edgesOnlyWhenStill;
     if (antiAliasing_ == AntiAliasing::Auto) antiAliasing_ = info_.software ? AntiAliasing::Edges : AntiAliasing::Msaa4;
 
     auto mesh = buildProgram(ShaderProgram::Mesh);
@@ -435,7 +436,9 @@ glm::ivec4 Renderer::coveredRect(const ViewDescription& view, int frameHeight) c
 Result<bool> Renderer::render(const FrameDescription& frame, ImDrawData* ui, GLuint targetFramebuffer) {
     // Without anti-aliasing, and with edge strips, the meshes go straight
     // into the target; for FXAA and MSAA into an off-screen target first.
-    const AntiAliasing mode = interactive_ && antiAliasing_ == AntiAliasing::Fxaa ? AntiAliasing::None : antiAliasing_;
+    const bool skipped =
+        antiAliasing_ == AntiAliasing::Fxaa || (antiAliasing_ == AntiAliasing::Edges && edgesOnlyWhenStill_);
+    const AntiAliasing mode = interactive_ && skipped ? AntiAliasing::None : antiAliasing_;
     const bool offscreen = mode == AntiAliasing::Fxaa || mode == AntiAliasing::Msaa4;
     if (offscreen) {
         auto targets = ensureTargets(frame.width, frame.height);

@@ -40,6 +40,10 @@ struct RendererOptions {
     // before it: under SwiftShader it took 20–60 ms of every frame
     // (docs/web.md), so the web page asks less often.
     int errorCheckFrames = 1;
+    // Interactive frames (setInteractive) without the edge strips as well:
+    // the web page under SwiftShader, where they cost a sixth of a frame
+    // (docs/web.md); the still frame drawn when the motion stops has them.
+    bool edgesOnlyWhenStill = false;
 };
 
 // As --aa takes them and the benchmarks print them ("auto" before a
@@ -71,7 +75,8 @@ public:
     // While something moves (a drag, a playing path), a window may ask for
     // interactive frames: they skip FXAA, which on software GL costs about
     // as much as the meshes, and the still frame drawn when the motion stops
-    // is filtered again. Edge anti-aliasing and multisampling are kept.
+    // is filtered again. Edge anti-aliasing and multisampling are kept
+    // (the edge strips too, unless RendererOptions::edgesOnlyWhenStill).
     void setInteractive(bool interactive) { interactive_ = interactive; }
     bool interactive() const { return interactive_; }
 
@@ -112,6 +117,7 @@ private:
     AntiAliasing antiAliasing_ = AntiAliasing::Fxaa;
     bool interactive_ = false;
     int errorCheckFrames_ = 1;
+    bool edgesOnlyWhenStill_ = false;
     long framesRendered_ = 0;
     GlObject meshProgram_;
     GlObject fxaaProgram_;

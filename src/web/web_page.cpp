@@ -171,6 +171,9 @@ bool WebPage::openCanvas() {
     rendererOptions.antiAliasing = pageSoftwareGl() != 0 ? AntiAliasing::Edges : AntiAliasing::Msaa4;
     // A GL error is still reported, within 2 s at 60 frames per second.
     rendererOptions.errorCheckFrames = 120;
+    // While something moves, SwiftShader draws a fifth more frames without
+    // the edge strips (30 against 36 a second at 1280x720, docs/web.md).
+    rendererOptions.edgesOnlyWhenStill = true;
     auto renderer = Renderer::create(nullptr, rendererOptions);
     if (!renderer) {
         return fail(renderer.error());

@@ -1,7 +1,7 @@
 # The picture in order (src/picture): a widget's edit is drawn in its own
 # frame, through the real panel and the lab core; and ImGui's commands past
 # 16-bit indices drawn where they are. OSMesa gives the GL context, in-process.
-add_executable(gimbal_picture_tests test_same_frame.cpp test_imgui_vertex_offset.cpp)
+add_executable(gimbal_picture_tests test_same_frame.cpp test_imgui_vertex_offset.cpp test_interactive_aa.cpp)
 target_link_libraries(gimbal_picture_tests PRIVATE gimbal_picture gimbal_app_lib gimbal_headless_context gimbal_assets
                                                    GTest::gtest_main)
 gimbal_warnings(gimbal_picture_tests)
