@@ -3,13 +3,15 @@
 one headless Chromium (browser.py, SwiftShader), served by one HTTP server
 of our own on 127.0.0.1 at a port the system picks, both stopped at the end.
 
-  test_page.py PAGE_DIR GOLDEN_DIR DESKTOP_GOLDEN_DIR GOLDEN_CHECK OUT_DIR [--update]
+  test_page.py PAGE_DIR GOLDEN_DIR DESKTOP_GOLDEN_DIR GOLDEN_CHECK OUT_DIR [GIMBAL_RENDER] [--update]
 
   PAGE_DIR            the page: index.html, page.js, gimbal-lab.js, gimbal-lab.wasm
   GOLDEN_DIR          the page's goldens (tests/golden/web/NAME.png)
   DESKTOP_GOLDEN_DIR  gimbal-render's goldens (tests/golden/NAME_ui.png), the cross-check
   GOLDEN_CHECK        the golden_check executable (--rule web, --rule web-desktop)
   OUT_DIR             where the shots (web_NAME.png) and any diffs go
+  GIMBAL_RENDER       (optional) the desktop's gimbal-render: a broken scene's
+                      message must be the line it prints for the same file
   --update            write the shots into GOLDEN_DIR as the page's goldens
                       instead of comparing with them (never the desktop ones)
 
@@ -389,7 +391,7 @@ def run_checks(args, page, results, server_base):
     results.check("pagedown", at3 == 3 and at4 == 4, f"tourStep(3) shows step {at3}; after PageDown step {at4}")
 
     # 6. Broken scenes (before 5, which navigates away).
-    broken_checks(page, results, general)
+    broken_checks(page, results, general, args.desktop_render)
 
     # 5. The link of a dragged pose in tour step 5.
     page.js("gimbal.tourStep(5)")
@@ -448,7 +450,21 @@ def interactive_frames(page, seconds=3.0):
                     f"each; slowest {max(times[1:]):.0f} ms)")
 
 
-def broken_checks(page, results, general):
+def desktop_message(render, name, text):
+    """The one-line error the desktop's reader gives for the file `name`
+    holding `text`: gimbal-render run on it in a folder of its own, its
+    stderr line without the program's name."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as folder:
+        with open(os.path.join(folder, name), "w", encoding="utf-8") as f:
+            f.write(text)
+        done = subprocess.run([render, name, "-o", "out.png"], cwd=folder, capture_output=True, text=True,
+                              timeout=60)
+    line = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else ""
+    return done.returncode, line.removeprefix("gimbal-render: ")
+
+
+def broken_checks(page, results, general, render=None):
     page.open_text("general.json", general)
     page.js("gimbal.dismissMessage()")
     page.settle()
@@ -462,11 +478,17 @@ def broken_checks(page, results, general):
         page.open_text(name, text)
         st = page.state()
         message = st["message"]
+        same, desktop = True, ""
+        if render:
+            status, line = desktop_message(render, name, text)
+            same = status != 0 and line == message
+            desktop = f"; the desktop's reader (gimbal-render, exit {status}): " + (
+                "the same line" if same else repr(line))
         results.check("broken " + name,
                       st["messageKind"] == "error" and message.startswith(name + ":") and problem in message
-                      and st["scene"] == good,
+                      and st["scene"] == good and same,
                       f"messageKind {st['messageKind']!r}, message {message!r} (expected \"{name}: …{problem}…\"); "
-                      f"scene {'unchanged' if st['scene'] == good else 'CHANGED'}")
+                      f"scene {'unchanged' if st['scene'] == good else 'CHANGED'}{desktop}")
     page.js("gimbal.dismissMessage()")
     page.settle()
 
@@ -475,14 +497,15 @@ def main():
     argv = sys.argv[1:]
     update = "--update" in argv
     argv = [a for a in argv if a != "--update"]
-    if len(argv) != 5 or any(a.startswith("-") for a in argv):
+    if len(argv) not in (5, 6) or any(a.startswith("-") for a in argv):
         print(__doc__.strip(), file=sys.stderr)
         return 2
 
     class Args:
         pass
     args = Args()
-    args.page, args.golden_dir, args.desktop_dir, args.golden_check, args.out = argv
+    args.page, args.golden_dir, args.desktop_dir, args.golden_check, args.out = argv[:5]
+    args.desktop_render = argv[5] if len(argv) == 6 else None
     args.update = update
     for path, what in ((args.page, "page folder"), (args.desktop_dir, "desktop golden folder")):
         if not os.path.isdir(path):
