@@ -12,6 +12,7 @@
 using gimbal::kPi;
 using gimbal::Quat;
 using gimbal::QuatUnit;
+using gimbal_test::lectureMatrix;
 using gimbal_test::str;
 
 namespace {
@@ -22,14 +23,6 @@ Quat lectureProduct(const Quat& q0, const Quat& q1) {
     const double w1 = q1.w, x1 = q1.x, y1 = q1.y, z1 = q1.z;
     return Quat(w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1, w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1,
                 w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1, w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1);
-}
-
-// The lecture's R_q, entry by entry, for a unit q.
-glm::dmat3 lectureMatrix(const Quat& q) {
-    const double w = q.w, x = q.x, y = q.y, z = q.z;
-    return gimbal_test::fromRows(1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w,
-                                 2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w,
-                                 2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y);
 }
 
 Quat randomQuat(std::mt19937_64& random) {

@@ -12,18 +12,10 @@
 
 using gimbal::kPi;
 using gimbal::Quat;
+using gimbal_test::lectureMatrix;
 using gimbal_test::str;
 
 namespace {
-
-// The lecture's R_q (lecture.txt, "rotate any vector v using the matrix"),
-// entry by entry, for a unit q.
-glm::dmat3 lectureMatrix(const Quat& q) {
-    const double w = q.w, x = q.x, y = q.y, z = q.z;
-    return gimbal_test::fromRows(1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w,
-                                 2 * x * y + 2 * z * w, 1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w,
-                                 2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w, 1 - 2 * x * x - 2 * y * y);
-}
 
 // v turned by `angleRad` about the unit axis u (Rodrigues).
 glm::dvec3 turned(const glm::dvec3& u, double angleRad, const glm::dvec3& v) {

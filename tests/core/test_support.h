@@ -141,6 +141,15 @@ inline double rotationDistance(const glm::dmat3& a, const glm::dmat3& b) {
     return std::atan2(sinTheta, cosTheta);
 }
 
+// The lecture's R_q (lecture.txt, "rotate any vector v using the matrix"),
+// entry by entry, for a unit q.
+inline glm::dmat3 lectureMatrix(const Quat& q) {
+    const double w = q.w, x = q.x, y = q.y, z = q.z;
+    return fromRows(1 - 2 * y * y - 2 * z * z, 2 * x * y - 2 * z * w, 2 * x * z + 2 * y * w, 2 * x * y + 2 * z * w,
+                    1 - 2 * x * x - 2 * z * z, 2 * y * z - 2 * x * w, 2 * x * z - 2 * y * w, 2 * y * z + 2 * x * w,
+                    1 - 2 * x * x - 2 * y * y);
+}
+
 // Uniform on SO(3) (Shoemake, "Uniform random rotations", Graphics Gems III).
 inline Quat randomUnitQuat(std::mt19937_64& rng) {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
