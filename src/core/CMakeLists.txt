@@ -2,6 +2,7 @@
 add_library(gimbal_core STATIC
   axis_angle.cpp
   composition.cpp
+  conventions.cpp
   basic_rotations.cpp
   drift.cpp
   euler.cpp

@@ -5,6 +5,7 @@ add_executable(gimbal_core_tests
   test_axis_angle.cpp
   test_basic_rotations.cpp
   test_composition.cpp
+  test_conventions.cpp
   test_drift.cpp
   test_euler.cpp
   test_euler_lock.cpp
