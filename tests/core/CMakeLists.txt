@@ -6,6 +6,7 @@ add_executable(gimbal_core_tests
   test_basic_rotations.cpp
   test_composition.cpp
   test_conventions.cpp
+  test_conventions_reference.cpp
   test_drift.cpp
   test_euler.cpp
   test_euler_lock.cpp
@@ -18,9 +19,30 @@ add_executable(gimbal_core_tests
   test_quaternion.cpp
   test_sandwich.cpp
   test_stereographic.cpp)
-target_link_libraries(gimbal_core_tests PRIVATE gimbal_core GTest::gtest_main)
+target_link_libraries(gimbal_core_tests PRIVATE gimbal_core nlohmann_json::nlohmann_json GTest::gtest_main)
+# The conventions' reference cases from three.js and scipy, by their source path.
+target_compile_definitions(gimbal_core_tests PRIVATE
+  GIMBAL_CONVENTIONS_DATA="${PROJECT_SOURCE_DIR}/tests/data/conventions")
 # For glm/gtx/euler_angles.hpp, which the lock tests compare against.
 target_compile_definitions(gimbal_core_tests PRIVATE GLM_ENABLE_EXPERIMENTAL)
 gimbal_warnings(gimbal_core_tests)
 # Prefixed and labelled so `ctest -L core` (or -R "^core\.") runs exactly these.
 gimbal_gtests(gimbal_core_tests PREFIX "core." PROPERTIES LABELS core)
+
+# The committed three.js reference cases are what three.js writes
+# (tools/threejs/make-reference.mjs); skipped without node or three.
+find_program(GIMBAL_NODE_EXECUTABLE node)
+if(GIMBAL_NODE_EXECUTABLE)
+  add_test(NAME core.threejs_reference_regenerates
+    COMMAND ${CMAKE_COMMAND}
+      -DNODE=${GIMBAL_NODE_EXECUTABLE}
+      -DSCRIPT=${PROJECT_SOURCE_DIR}/tools/threejs/make-reference.mjs
+      -DGENERATED=${CMAKE_CURRENT_BINARY_DIR}/threejs_reference.jsonl
+      -DCOMMITTED=${PROJECT_SOURCE_DIR}/tests/data/conventions/threejs_reference.jsonl
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/threejs_reference.cmake)
+else()
+  add_test(NAME core.threejs_reference_regenerates COMMAND ${CMAKE_COMMAND} -E echo
+    "skipped: node was not found when configuring; install nodejs, run scripts/install-threejs and configure again")
+endif()
+set_tests_properties(core.threejs_reference_regenerates PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:"
+  LABELS core)
