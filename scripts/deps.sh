@@ -19,6 +19,7 @@ GIMBAL_PACKAGES=(
   fonts-dejavu-core     # the UI font, embedded at build time
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  libeigen3-dev         # Eigen 3.4: the conventions test compares our Eigen form with eulerAngles (tests/core)
   xvfb xauth            # a display for the window tests
   xdotool               # the window tests that type and click (app.window)
   glslang-tools         # glslangValidator: every shader as GLSL 330 core and ES 300 (shaders.glslang)
@@ -48,7 +49,9 @@ gimbal_missing_command_packages() {
   done
 }
 
-# Only bench/ needs these (the gimbal-convert comparison with scipy).
+# Only bench/ needs these (the gimbal-convert comparison with scipy), and the
+# generators of the committed scipy reference cases (tests/data/operations,
+# tests/data/conventions), which the tests read without scipy.
 GIMBAL_BENCH_PACKAGES=(python3 python3-scipy)
 
 gimbal_missing_packages() {

@@ -29,6 +29,21 @@ gimbal_warnings(gimbal_core_tests)
 # Prefixed and labelled so `ctest -L core` (or -R "^core\.") runs exactly these.
 gimbal_gtests(gimbal_core_tests PREFIX "core." PROPERTIES LABELS core)
 
+# The Eigen form of the conventions (core/conventions.h) against Eigen 3.4
+# itself (libeigen3-dev, scripts/deps.sh), in a program of its own so that
+# the core's tests need no Eigen; without Eigen it is reported as skipped.
+find_package(Eigen3 3.3 NO_MODULE QUIET)
+if(TARGET Eigen3::Eigen)
+  add_executable(gimbal_core_eigen_tests test_conventions_eigen.cpp)
+  target_link_libraries(gimbal_core_eigen_tests PRIVATE gimbal_core Eigen3::Eigen GTest::gtest_main)
+  gimbal_warnings(gimbal_core_eigen_tests)
+  gimbal_gtests(gimbal_core_eigen_tests PREFIX "core." PROPERTIES LABELS core)
+else()
+  add_test(NAME core.ConventionsEigen COMMAND ${CMAKE_COMMAND} -E echo
+    "skipped: Eigen 3 was not found when configuring; install libeigen3-dev (scripts/deps.sh) and configure again")
+  set_tests_properties(core.ConventionsEigen PROPERTIES SKIP_REGULAR_EXPRESSION "^skipped:" LABELS core)
+endif()
+
 # The committed three.js reference cases are what three.js writes
 # (tools/threejs/make-reference.mjs); skipped without node or three.
 find_program(GIMBAL_NODE_EXECUTABLE node)
