@@ -225,18 +225,21 @@ std::string codeOf(Tool tool, const std::string& variant, bool quaternion) {
         case Tool::Unity: return "transform.eulerAngles = new Vector3(x, y, z)";
         case Tool::Unreal: return "FRotator(Pitch, Yaw, Roll)";
         case Tool::Ros:
-            return quaternion ? "geometry_msgs/Quaternion {x, y, z, w}" : "tf2::Quaternion q; q.setRPY(roll, pitch, yaw)";
+            return quaternion ? "geometry_msgs/Quaternion {x, y, z, w}"
+                              : "tf2::Quaternion q; q.setRPY(roll, pitch, yaw)";
         case Tool::Aerospace: return "yaw ψ, pitch θ, roll φ (NED)";
         case Tool::Blender: return "obj.rotation_mode = '" + variant + "'; obj.rotation_euler = (x, y, z)";
         case Tool::Gltf: return "\"rotation\": [x, y, z, w]";
         case Tool::Eigen: {
             std::string axes;
-            for (char letter : variant) axes += std::string(axes.empty() ? "" : ", ") + static_cast<char>('0' + letter - 'X');
+            for (char letter : variant)
+                axes += std::string(axes.empty() ? "" : ", ") + static_cast<char>('0' + letter - 'X');
             return "R.eulerAngles(" + axes + ") = (e0, e1, e2)";
         }
         case Tool::Glm: return "glm::eulerAngles(q) = (pitch, yaw, roll)";
         case Tool::Scipy:
-            return quaternion ? "Rotation.as_quat() = [x, y, z, w]" : "Rotation.from_euler('" + variant + "', [a1, a2, a3])";
+            return quaternion ? "Rotation.as_quat() = [x, y, z, w]"
+                              : "Rotation.from_euler('" + variant + "', [a1, a2, a3])";
     }
     return "";
 }

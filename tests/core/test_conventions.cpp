@@ -107,8 +107,8 @@ TEST(Conventions, EachToolsAnglesAreItsStatedProduct) {
             EXPECT_TRUE(matricesNear(readMatrix(Tool::Blender, order, {a, b, c}), r(2) * r(1) * r(0), 1e-14));
         }
         const double x = deg(a), y = deg(b), z = deg(c);
-        EXPECT_TRUE(matricesNear(readMatrix(Tool::Unity, "", {x, y, z}),
-                                 inOurAxes(kUnity, rotY(b) * rotX(a) * rotZ(c)), 1e-13));
+        EXPECT_TRUE(matricesNear(readMatrix(Tool::Unity, "", {x, y, z}), inOurAxes(kUnity, rotY(b) * rotX(a) * rotZ(c)),
+                                 1e-13));
         // FRotator(Pitch, Yaw, Roll) = (a, b, c).
         EXPECT_TRUE(matricesNear(readMatrix(Tool::Unreal, "", {x, y, z}),
                                  inOurAxes(kUnreal, rotZ(b) * rotY(-a) * rotX(-c)), 1e-13));
@@ -120,8 +120,8 @@ TEST(Conventions, EachToolsAnglesAreItsStatedProduct) {
         EXPECT_TRUE(matricesNear(readMatrix(Tool::Glm, "", {a, b, c}), rotZ(c) * rotY(b) * rotX(a), 1e-14));
         for (const EulerSeq& seq : EulerSeq::all()) {
             SCOPED_TRACE(seq.name());
-            EXPECT_TRUE(matricesNear(readMatrix(Tool::Scipy, seq.name(), {a, b, c}), explicitProduct(seq, {a, b, c}),
-                                     1e-14));
+            EXPECT_TRUE(
+                matricesNear(readMatrix(Tool::Scipy, seq.name(), {a, b, c}), explicitProduct(seq, {a, b, c}), 1e-14));
             if (seq.isIntrinsic()) {
                 EXPECT_TRUE(matricesNear(readMatrix(Tool::Eigen, seq.name(), {a, b, c}),
                                          explicitProduct(seq, {a, b, c}), 1e-14));
@@ -284,9 +284,9 @@ TEST(ConventionsUnreal, SameNumbersAsAerospaceYawPitchRoll) {
     std::mt19937_64 rng(1151);
     for (int n = 0; n < 200; ++n) {
         const double yaw = uniform(rng, -180, 180), pitch = uniform(rng, -90, 90), roll = uniform(rng, -180, 180);
-        EXPECT_LT(rotationDistance(read(Tool::Unreal, "", {pitch, yaw, roll}),
-                                   read(Tool::Aerospace, "", {yaw, pitch, roll})),
-                  1e-13);
+        EXPECT_LT(
+            rotationDistance(read(Tool::Unreal, "", {pitch, yaw, roll}), read(Tool::Aerospace, "", {yaw, pitch, roll})),
+            1e-13);
     }
 }
 
@@ -299,7 +299,8 @@ TEST(Conventions, LockIsReportedInTheToolsOwnWay) {
     EXPECT_NEAR(three.values[0].value, 0.5, 1e-4);
     // Ours (here scipy's form, in three's axes) locks only within 4e-9 rad,
     // so it keeps both angles.
-    const ToolForm scipy = anglesForm(gimbal::toToolForms(Tool::Scipy, gimbal::toToolAxes(Tool::ThreeJs, nearLock), "XYZ"));
+    const ToolForm scipy =
+        anglesForm(gimbal::toToolForms(Tool::Scipy, gimbal::toToolAxes(Tool::ThreeJs, nearLock), "XYZ"));
     EXPECT_FALSE(scipy.gimbalLock);
     EXPECT_NEAR(scipy.values[2].value, 0.2, 1e-9);
 }

@@ -60,8 +60,9 @@ TEST(ConventionsEigen, AnglesAreEigensEulerAngles) {
             // Eigen's own angles lose digits near the lock (atan2 of small
             // entries); 1e-6 rad from it, as the cases below show.
             const double middle = ours[1];
-            const double fromLock = seq.isProper() ? std::min(std::abs(middle), gimbal::kPi - std::abs(middle))
-                                                   : std::abs(gimbal::kPi / 2 - std::abs(std::remainder(middle, gimbal::kPi)));
+            const double fromLock = seq.isProper()
+                                        ? std::min(std::abs(middle), gimbal::kPi - std::abs(middle))
+                                        : std::abs(gimbal::kPi / 2 - std::abs(std::remainder(middle, gimbal::kPi)));
             if (fromLock < 1e-6) continue;
             for (int k = 0; k < 3; ++k)
                 EXPECT_LT(std::abs(gimbal::wrapAngleRad(ours[k] - eigen[k])), 1e-12)
