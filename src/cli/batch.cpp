@@ -31,7 +31,7 @@ constexpr std::size_t kReadChunkBytes = std::size_t{64} << 10;
 // Output is written when it grows past this, even in the middle of a chunk.
 constexpr std::size_t kFlushBytes = std::size_t{256} << 10;
 
-constexpr const char* kInputKinds = "euler, quat, matrix, axis_angle, rotvec";
+constexpr const char* kInputKinds = "euler, quat, matrix, axis_angle, rotvec, from_tool";
 constexpr const char* kOperations = "compose, apply, interp";
 
 constexpr JsonLimits kBatchJsonLimits{static_cast<std::size_t>(kMaxBatchJsonDepth), kNoJsonLimit};
@@ -88,6 +88,20 @@ Result<std::array<double, N>> readNumbers(const Json& value, const std::string& 
         numbers[n] = number.value();
     }
     return R::success(numbers);
+}
+
+// Any number of numbers: their count is the reader's to check (a tool takes
+// three angles or four quaternion numbers).
+Result<std::vector<double>> readNumberList(const Json& value, const std::string& field) {
+    using R = Result<std::vector<double>>;
+    if (!value.is_array()) return R::failure(field + ": expected an array of numbers, got " + describe(value));
+    std::vector<double> numbers;
+    for (std::size_t n = 0; n < value.size(); ++n) {
+        const auto number = readNumber(value[n], field + '[' + std::to_string(n) + ']');
+        if (!number) return R::failure(number.error());
+        numbers.push_back(number.value());
+    }
+    return R::success(std::move(numbers));
 }
 
 Result<std::string> readString(const Json& value, const std::string& field, const char* example) {
@@ -166,12 +180,29 @@ Result<RotationInput> readInput(const std::string& kind, const Json& value) {
         if (!deg) return R::failure(deg.error());
         return R::success(AxisAngleInput{axis.value(), deg.value()});
     }
+    if (kind == "from_tool") {
+        if (const auto keys = checkObjectKeys(value, "from_tool", {"tool", "values"}, {"order"}); !keys)
+            return R::failure(keys.error());
+        auto tool = readString(value["tool"], "from_tool.tool", "\"unity\"");
+        if (!tool) return R::failure(tool.error());
+        std::string order;
+        if (value.contains("order")) {
+            auto named = readString(value["order"], "from_tool.order", "\"ZYX\"");
+            if (!named) return R::failure(named.error());
+            order = named.take();
+        }
+        auto values = readNumberList(value["values"], "from_tool.values");
+        if (!values) return R::failure(values.error());
+        return R::success(ToolInput{tool.take(), std::move(order), values.take()});
+    }
     const auto rad = readNumbers<3>(value, "rotvec");
     if (!rad) return R::failure(rad.error());
     return R::success(RotvecInput{rad.value()});
 }
 
-bool isInputKind(const std::string& key) { return isOneOf(key, {"euler", "quat", "matrix", "axis_angle", "rotvec"}); }
+bool isInputKind(const std::string& key) {
+    return isOneOf(key, {"euler", "quat", "matrix", "axis_angle", "rotvec", "from_tool"});
+}
 
 bool isOperation(const std::string& key) { return isOneOf(key, {"compose", "apply", "interp"}); }
 
@@ -274,6 +305,7 @@ Result<Request> parseBatchRequestJson(std::string_view line) {
         return R::failure("expected a JSON object such as {\"quat\": [1, 0, 0, 0]}, got " + describe(root));
 
     std::optional<std::string> toSeq;
+    bool tools = false;
     std::string kind;
     std::string operation;
     for (const auto& item : root.items()) {
@@ -282,6 +314,10 @@ Result<Request> parseBatchRequestJson(std::string_view line) {
             auto seq = readString(item.value(), "to_seq", "\"ZYX\"");
             if (!seq) return R::failure(seq.error());
             toSeq = seq.take();
+        } else if (key == "tools") {
+            if (!item.value().is_boolean())
+                return R::failure("tools: expected true or false, got " + describe(item.value()));
+            tools = item.value().get<bool>();
         } else if (isInputKind(key)) {
             if (!kind.empty())
                 return R::failure("more than one rotation given (" + kind + " and " + key +
@@ -294,19 +330,21 @@ Result<Request> parseBatchRequestJson(std::string_view line) {
             operation = key;
         } else {
             return R::failure("unknown key " + quoteForMessage(key) + "; expected one of " + kInputKinds + ", " +
-                              kOperations + ", and optionally to_seq");
+                              kOperations + ", and optionally to_seq and tools");
         }
     }
     if (!kind.empty() && !operation.empty())
         return R::failure("a rotation and an operation given (" + kind + " and " + operation +
                           "); a line holds one rotation to convert or one operation");
+    if (tools && !operation.empty())
+        return R::failure("tools: only a conversion answers in other tools' forms; " + operation + " does not");
     if (!operation.empty()) return readOperation(operation, root[operation], std::move(toSeq));
     if (kind.empty())
         return R::failure(std::string("no rotation given; expected exactly one of ") + kInputKinds +
                           ", or an operation: " + kOperations);
     auto input = readInput(kind, root[kind]);
     if (!input) return R::failure(input.error());
-    return R::success(ConversionRequest{input.take(), std::move(toSeq)});
+    return R::success(ConversionRequest{input.take(), std::move(toSeq), tools});
 }
 
 void appendLineError(std::uint64_t lineNumber, std::string_view message, std::string& out) {

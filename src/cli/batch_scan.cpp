@@ -209,7 +209,7 @@ bool sameBits(const std::array<double, N>& a, const std::array<double, N>& b) {
 }  // namespace
 
 bool sameRequestBits(const ConversionRequest& a, const ConversionRequest& b) {
-    if (a.toSeq != b.toSeq || a.input.index() != b.input.index()) return false;
+    if (a.toSeq != b.toSeq || a.tools != b.tools || a.input.index() != b.input.index()) return false;
     if (const auto* e = std::get_if<EulerInput>(&a.input)) {
         const auto& f = std::get<EulerInput>(b.input);
         return e->seq == f.seq && sameBits(e->deg, f.deg);
@@ -222,6 +222,11 @@ bool sameRequestBits(const ConversionRequest& a, const ConversionRequest& b) {
     if (const auto* x = std::get_if<AxisAngleInput>(&a.input)) {
         const auto& y = std::get<AxisAngleInput>(b.input);
         return sameBits(x->axis, y.axis) && std::memcmp(&x->deg, &y.deg, sizeof(double)) == 0;
+    }
+    if (const auto* t = std::get_if<ToolInput>(&a.input)) {
+        const auto& u = std::get<ToolInput>(b.input);
+        return t->tool == u.tool && t->order == u.order && t->values.size() == u.values.size() &&
+               std::memcmp(t->values.data(), u.values.data(), sizeof(double) * t->values.size()) == 0;
     }
     return sameBits(std::get<RotvecInput>(a.input).rad, std::get<RotvecInput>(b.input).rad);
 }

@@ -15,7 +15,8 @@ namespace {
 struct InputFlag {
     const char* name;
     const char* valueNames;  // for messages
-    std::size_t valueCount;
+    std::size_t valueCount;  // at most
+    std::size_t fewestValues = 0;  // at least; 0 for exactly valueCount
 };
 
 constexpr InputFlag kInputFlags[] = {
@@ -24,6 +25,7 @@ constexpr InputFlag kInputFlags[] = {
     {"--matrix", "M00 M01 M02 M10 M11 M12 M20 M21 M22", 9},
     {"--axis-angle", "AX AY AZ DEG", 4},
     {"--rotvec", "RX RY RZ", 3},
+    {"--from-tool", "TOOL[:ORDER] N1 N2 N3 [N4]", 5, 4},
 };
 
 bool isFlagLike(const std::string& arg) { return arg.size() >= 2 && arg[0] == '-' && arg[1] == '-'; }
@@ -53,9 +55,13 @@ Result<std::vector<std::string>> takeValues(const std::vector<std::string>& args
         values.push_back(arg);
         ++next;
     }
-    if (values.size() < flag.valueCount)
-        return R::failure(std::string(flag.name) + ": expected " + std::to_string(flag.valueCount) + " values (" +
-                          flag.valueNames + "), got " + std::to_string(values.size()));
+    const std::size_t fewest = flag.fewestValues > 0 ? flag.fewestValues : flag.valueCount;
+    if (values.size() < fewest) {
+        const std::string count = (fewest < flag.valueCount ? std::to_string(fewest) + " or " : std::string()) +
+                                  std::to_string(flag.valueCount);
+        return R::failure(std::string(flag.name) + ": expected " + count + " values (" + flag.valueNames + "), got " +
+                          std::to_string(values.size()));
+    }
     return R::success(std::move(values));
 }
 
@@ -105,6 +111,17 @@ Result<RotationInput> parseInput(const InputFlag& flag, const std::vector<std::s
         const auto deg = parseDecimal(values[3], prefix + "axis_angle.deg");
         if (!deg) return R::failure(deg.error());
         return R::success(AxisAngleInput{axis.value(), deg.value()});
+    }
+    if (name == "--from-tool") {
+        // "unity" or "threejs:ZYX": the tool, then its Euler order.
+        const std::size_t colon = values[0].find(':');
+        ToolInput tool{values[0].substr(0, colon), colon == std::string::npos ? "" : values[0].substr(colon + 1), {}};
+        for (std::size_t n = 1; n < values.size(); ++n) {
+            const auto number = parseDecimal(values[n], prefix + "from_tool.values[" + std::to_string(n - 1) + "]");
+            if (!number) return R::failure(number.error());
+            tool.values.push_back(number.value());
+        }
+        return R::success(tool);
     }
     const auto rad = parseNumbers<3>(values, 0, prefix + "rotvec");
     if (!rad) return R::failure(rad.error());
@@ -386,6 +403,8 @@ Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
             commandLine.request.toSeq = args[next++];
         } else if (arg == "--json") {
             commandLine.json = true;
+        } else if (arg == "--tools") {
+            commandLine.request.tools = true;
         } else if (arg == "--batch") {
             batch = true;
         } else if (isFlagLike(arg) || (arg.size() > 1 && arg[0] == '-')) {
@@ -403,7 +422,7 @@ Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
     }
     if (!inputFlag)
         return R::failure(
-            "no rotation given: use one of --euler, --quat, --matrix, --axis-angle, --rotvec, or --batch");
+            "no rotation given: use one of --euler, --quat, --matrix, --axis-angle, --rotvec, --from-tool, or --batch");
     return R::success(commandLine);
 }
 
@@ -414,7 +433,7 @@ with the gimbal-lock flag; compose two rotations in both orders, apply one to
 a vector, interpolate between two.
 
 Usage:
-  gimbal-convert ROTATION [--to-seq SEQ] [--json]
+  gimbal-convert ROTATION [--to-seq SEQ] [--tools] [--json]
   gimbal-convert --batch  < lines.jsonl > answers.jsonl
   gimbal-convert compose ROTATION then ROTATION [--to-seq SEQ] [--json]
   gimbal-convert apply ROTATION --vector VX VY VZ [--json]
@@ -436,9 +455,36 @@ ROTATION is exactly one of:
   --axis-angle AX AY AZ DEG axis (any non-zero length, normalised) and angle
                             in degrees.
   --rotvec RX RY RZ         rotation vector: angle times unit axis, in radians.
+  --from-tool TOOL[:ORDER] N1 N2 N3 [N4]
+                            numbers as another tool writes them, in its own
+                            axes, order and unit (docs/conventions.md): three
+                            angles, or for ros, gltf and scipy a quaternion
+                            x, y, z, w. TOOL is one of
+                              threejs:ORDER  new THREE.Euler(x, y, z, 'ORDER'), rad,
+                                             ORDER XYZ (default) YXZ ZXY ZYX YZX XZY;
+                                             x left, y up, z forward
+                              unity          transform.eulerAngles (x, y, z), deg;
+                                             x right, y up, z forward, left-handed
+                              unreal         FRotator(Pitch, Yaw, Roll), deg;
+                                             x forward, y right, z up, left-handed
+                              ros            roll, pitch, yaw (fixed axes), rad, or
+                                             x, y, z, w; x forward, y left, z up
+                              aerospace      yaw, pitch, roll (intrinsic ZYX), deg;
+                                             NED: x forward, y right, z down
+                              blender:MODE   rotation_euler (x, y, z), rad, MODE as
+                                             three.js's but extrinsic; z up
+                              gltf           node.rotation x, y, z, w; y up, z forward
+                              eigen:SEQ      R.eulerAngles(a0, a1, a2) = (e0, e1, e2),
+                                             rad; SEQ intrinsic, as --euler (ZYX)
+                              glm            glm::eulerAngles (pitch, yaw, roll), rad
+                              scipy:SEQ      from_euler(SEQ, angles) as --euler (xyz),
+                                             rad, or as_quat x, y, z, w
 Options:
   --to-seq SEQ              Euler sequence of the output (default: the input's
                             sequence for --euler, else XYZ).
+  --tools                   also the rotation as each of those tools writes it
+                            (each in its default order, or in the order given
+                            to --from-tool for its own tool), with the lock flag.
   --json                    print one JSON object (as --batch does) instead of text.
 
 Angles up to 1e9 degrees in magnitude are accepted and wrapped.
@@ -459,6 +505,9 @@ Examples (from the lecture):
       z = sin(−π/12)sin(π/4)); the same rotation as --euler yxz 90 -30 0.
   gimbal-convert --euler xyz 10 20 30 --to-seq XYZ --json
       extrinsic xyz (10°, 20°, 30°) written as intrinsic XYZ, as one JSON object.
+  gimbal-convert --from-tool unity 0 90 0 --tools
+      Unity's yaw of 90° (clockwise seen from above, y up) is 90° about our
+      −z (z up), and FRotator(0, 90, 0) in Unreal.
 
 Operations (the first ROTATION is A, the second B; each is any of the forms above):
   compose A then B          both orders of the product: "A then B" = qB·qA (the
@@ -494,9 +543,13 @@ Batch mode (--batch):
     "matrix": [[m00, m01, m02], [m10, m11, m12], [m20, m21, m22]]
     "axis_angle": {"axis": [x, y, z], "deg": angle}
     "rotvec": [x, y, z]                       (radians)
-  and optionally "to_seq": "ZYX". The answer has the keys
+    "from_tool": {"tool": "threejs", "order": "ZYX", "values": [x, y, z]}
+                                              (order optional, as --from-tool)
+  and optionally "to_seq": "ZYX" and "tools": true. The answer has the keys
     "quat", "matrix", "axis_angle" {"axis", "deg"}, "rotvec",
-    "euler" {"seq", "deg", "gimbal_lock"}
+    "euler" {"seq", "deg", "gimbal_lock"}, and with "tools" also
+    "tools": [{"tool", "label", "axes", "form", "order", "names", "values",
+               "unit", "gimbal_lock", "code"}, ...]
   with numbers at full precision. A line may instead hold one operation, its
   rotations written as {"quat": [...]} and so on:
     "compose": {"a": {...}, "b": {...}}       (and optionally "to_seq")

@@ -1,8 +1,9 @@
 // command_line.h — the flags of gimbal-convert and its --help text.
 //
 //   gimbal-convert (--euler SEQ A1 A2 A3 | --quat W X Y Z | --matrix M00 ... M22
-//                   | --axis-angle AX AY AZ DEG | --rotvec RX RY RZ)
-//                  [--to-seq SEQ] [--json]
+//                   | --axis-angle AX AY AZ DEG | --rotvec RX RY RZ
+//                   | --from-tool TOOL[:ORDER] N1 N2 N3 [N4])
+//                  [--to-seq SEQ] [--tools] [--json]
 //   gimbal-convert --batch
 //   gimbal-convert compose ROTATION then ROTATION [--to-seq SEQ] [--json]
 //   gimbal-convert apply ROTATION --vector VX VY VZ [--json]

@@ -72,16 +72,21 @@ Result<Quat> quatOf(const EulerInput& input) {
     return Result<Quat>::success(eulerToQuat(seq.value(), anglesRad));
 }
 
+// q normalised, if its norm is within kQuatNormTolerance of 1; field names it
+// in the message. Its components are finite.
+Result<Quat> unitWithinTolerance(const Quat& q, const char* field) {
+    const double n = norm(q);
+    if (n == 0.0) return fail(std::string(field) + ": (0, 0, 0, 0) has norm 0 and is not a rotation");
+    if (!(std::abs(n - 1.0) <= kQuatNormTolerance))
+        return fail(std::string(field) + ": norm " + formatNumber(n) + " is not within " +
+                    formatNumber(kQuatNormTolerance) + " of 1; a rotation quaternion has norm 1");
+    return normalized(q);
+}
+
 Result<Quat> quatOf(const QuatInput& input) {
     if (auto finite = checkAllFinite(input.wxyz, "quat"); !finite) return fail(finite.error());
     const auto& c = input.wxyz;
-    const Quat q(c[0], c[1], c[2], c[3]);
-    const double n = norm(q);
-    if (n == 0.0) return fail("quat: (0, 0, 0, 0) has norm 0 and is not a rotation");
-    if (!(std::abs(n - 1.0) <= kQuatNormTolerance))
-        return fail("quat: norm " + formatNumber(n) + " is not within " + formatNumber(kQuatNormTolerance) +
-                    " of 1; a rotation quaternion has norm 1");
-    return normalized(q);
+    return unitWithinTolerance(Quat(c[0], c[1], c[2], c[3]), "quat");
 }
 
 Result<Quat> quatOf(const MatrixInput& input) {
@@ -123,6 +128,35 @@ Result<Quat> quatOf(const RotvecInput& input) {
     return Result<Quat>::success(quatFromRotationVector({input.rad[0], input.rad[1], input.rad[2]}));
 }
 
+Result<Quat> quatOf(const ToolInput& input) {
+    const auto tool = kToolNames.parse(input.tool);
+    if (!tool)
+        return fail("from_tool.tool: unknown tool " + quoteForMessage(input.tool) + "; expected " + kToolNames.oneOf());
+    if (auto order = toolVariant(*tool, input.order); !order) return fail("from_tool.order: " + order.error());
+    const ToolConvention& convention = toolConvention(*tool);
+    const std::size_t count = input.values.size();
+    const bool angles = convention.writesAngles && count == 3;
+    const bool quaternion = convention.writesQuat && count == 4;
+    if (angles || quaternion) {
+        const bool deg = convention.angleUnit == ToolUnit::Deg;
+        for (std::size_t n = 0; n < count; ++n) {
+            const Field field{"from_tool.values", static_cast<int>(n)};
+            const auto ok =
+                angles ? checkAngle(input.values[n], field, deg ? kMaxAngleDeg : kMaxAngleRad, deg ? "°" : " rad")
+                       : checkFinite(input.values[n], field);
+            if (!ok) return fail(ok.error());
+        }
+    }
+    if (quaternion) {
+        const auto& v = input.values;
+        if (auto unit = unitWithinTolerance(Quat(v[3], v[0], v[1], v[2]), "from_tool.values"); !unit) return unit;
+    }
+    // The core checks the count of numbers, in the tool's own words.
+    const auto q = fromTool(*tool, input.order, input.values);
+    if (!q) return fail("from_tool: " + q.error());
+    return q;
+}
+
 }  // namespace
 
 std::string cutForMessage(std::string_view text, std::size_t maxBytes) {
@@ -141,7 +175,7 @@ std::string quoteForMessage(std::string_view text) {
 }
 
 const char* inputKindName(const RotationInput& input) {
-    static constexpr const char* kNames[] = {"euler", "quat", "matrix", "axis_angle", "rotvec"};
+    static constexpr const char* kNames[] = {"euler", "quat", "matrix", "axis_angle", "rotvec", "from_tool"};
     return kNames[input.index()];
 }
 
@@ -184,7 +218,17 @@ Result<Conversion> convert(const ConversionRequest& request) {
     if (!q) return Result<Conversion>::failure(q.error());
     const Result<EulerSeq> seq = outputSeq(request.toSeq, {&request.input});
     if (!seq) return Result<Conversion>::failure(seq.error());
-    return Result<Conversion>::success(conversionOf(q.value(), seq.value()));
+    Conversion conversion = conversionOf(q.value(), seq.value());
+    if (request.tools) {
+        const auto* typed = std::get_if<ToolInput>(&request.input);
+        for (Tool tool : allTools()) {
+            // The tool the numbers were typed in answers in the order typed.
+            const bool same = typed && kToolNames.parse(typed->tool) == tool;
+            for (ToolForm& form : toToolForms(tool, conversion.quat, same ? typed->order : ""))
+                conversion.tools.push_back(std::move(form));
+        }
+    }
+    return Result<Conversion>::success(std::move(conversion));
 }
 
 }  // namespace gimbal

@@ -8,13 +8,14 @@
 // printed canonical, matrices by rows.
 //
 // Error messages name the field as the batch JSON spells it ("quat",
-// "euler.deg[1]", "matrix[2][0]", "axis_angle.axis", "to_seq"), so a message
-// reads the same in both modes.
+// "euler.deg[1]", "matrix[2][0]", "axis_angle.axis", "from_tool.values[2]",
+// "to_seq"), so a message reads the same in both modes.
 // Depends on gimbal_core only.
 #pragma once
 
 #include "core/angles.h"
 #include "core/axis_angle.h"
+#include "core/conventions.h"
 #include "core/euler.h"
 #include "core/result.h"
 
@@ -24,6 +25,7 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 namespace gimbal {
 
@@ -62,13 +64,25 @@ struct RotvecInput {
     std::array<double, 3> rad{};
 };
 
-using RotationInput = std::variant<EulerInput, QuatInput, MatrixInput, AxisAngleInput, RotvecInput>;
+// Numbers typed in another tool's form (core/conventions.h): the tool's name,
+// its Euler order where it takes one ("" for its default), and three angles
+// in the tool's unit or, for ROS, glTF and scipy, a quaternion x, y, z, w.
+struct ToolInput {
+    std::string tool;  // unparsed, so that a bad name is reported with its field
+    std::string order;
+    std::vector<double> values;
+};
+
+using RotationInput = std::variant<EulerInput, QuatInput, MatrixInput, AxisAngleInput, RotvecInput, ToolInput>;
 
 struct ConversionRequest {
     RotationInput input = QuatInput{{1.0, 0.0, 0.0, 0.0}};
     // The Euler sequence of the output; unset means the input's sequence for
     // Euler input and intrinsic XYZ (the lecture's Rx·Ry·Rz) otherwise.
     std::optional<std::string> toSeq;
+    // Also every tool's forms (core/conventions.h), each in its default
+    // order, or in the order given for a ToolInput's own tool.
+    bool tools = false;
 };
 
 // One rotation in every representation.
@@ -79,10 +93,11 @@ struct Conversion {
     glm::dvec3 rotationVectorRad{0.0};
     EulerSeq seq;
     EulerAngles euler;  // in seq, radians, with the lock flag
+    std::vector<ToolForm> tools;  // when asked for, allTools()' forms in order
 };
 
 // The name of an input kind as a batch key: "euler", "quat", "matrix",
-// "axis_angle" or "rotvec".
+// "axis_angle", "rotvec" or "from_tool".
 const char* inputKindName(const RotationInput& input);
 
 // The sequence named by text, or an error naming field that lists what a
@@ -99,7 +114,8 @@ std::string cutForMessage(std::string_view text, std::size_t maxBytes);
 std::string quoteForMessage(std::string_view text);
 
 // The unit quaternion of one input, checked (finite numbers, angle range,
-// known sequence, unit quaternion, proper rotation matrix, non-zero axis):
+// known sequence, unit quaternion, proper rotation matrix, non-zero axis,
+// known tool and order, a tool's count of numbers):
 // a quat input keeps the sign it was given, every other form is canonical.
 Result<Quat> unitQuatOf(const RotationInput& input);
 

@@ -127,6 +127,56 @@ std::string productFormula(const EulerSeq& seq) {
     return formula;
 }
 
+// ,"tools":[...]: each form as {"tool", "label", "axes", "form" ("euler" or
+// "quat"), "order" (where the tool takes one), "names", "values", "unit",
+// "gimbal_lock", "code"}, keys in that order. Strings, so through nlohmann,
+// which escapes them and writes numbers that read back exactly.
+void appendToolsJson(const std::vector<ToolForm>& forms, std::string& out) {
+    nlohmann::ordered_json tools = nlohmann::ordered_json::array();
+    for (const ToolForm& form : forms) {
+        const ToolConvention& convention = toolConvention(form.tool);
+        nlohmann::ordered_json entry;
+        entry["tool"] = kToolNames.nameOf(form.tool);
+        entry["label"] = convention.label;
+        entry["axes"] = convention.axes;
+        entry["form"] = form.quaternion ? "quat" : "euler";
+        if (!form.variant.empty()) entry["order"] = form.variant;
+        nlohmann::ordered_json names = nlohmann::ordered_json::array();
+        nlohmann::ordered_json values = nlohmann::ordered_json::array();
+        for (const ToolValue& value : form.values) {
+            names.push_back(value.name);
+            values.push_back(value.value + 0.0);  // −0 as 0, as the other numbers
+        }
+        entry["names"] = names;
+        entry["values"] = values;
+        entry["unit"] = kToolUnitNames.nameOf(form.values.front().unit);
+        entry["gimbal_lock"] = form.gimbalLock;
+        entry["code"] = form.code;
+        tools.push_back(entry);
+    }
+    out += ",\"tools\":" + tools.dump();
+}
+
+// One line per form: the tool, its numbers by name and unit, how it is given
+// them; the first form of a tool is followed by the tool's axes.
+void appendToolsText(const std::vector<ToolForm>& forms, std::string& text) {
+    text += "as other tools write it (each in its own axes; docs/conventions.md)\n";
+    for (std::size_t n = 0; n < forms.size(); ++n) {
+        const ToolForm& form = forms[n];
+        const ToolConvention& convention = toolConvention(form.tool);
+        std::string names, values;
+        for (const ToolValue& value : form.values) {
+            names += (names.empty() ? "" : ", ") + std::string(value.name);
+            values += (values.empty() ? "" : ", ") + formatText(value.value) + (value.unit == ToolUnit::Deg ? "°" : "");
+        }
+        const char* unit = form.values.front().unit == ToolUnit::Rad ? " rad" : "";
+        text += label(std::string(convention.label) + (form.variant.empty() ? "" : " " + form.variant)) + "(" + names +
+                ") = (" + values + ")" + unit + (form.gimbalLock ? ", gimbal lock" : "") + "   " + form.code + "\n";
+        if (n + 1 == forms.size() || forms[n + 1].tool != form.tool)
+            text += label("") + "axes: " + convention.axes + "\n";
+    }
+}
+
 }  // namespace
 
 void appendConversionJson(const Conversion& conversion, std::string& out) {
@@ -147,8 +197,10 @@ void appendConversionJson(const Conversion& conversion, std::string& out) {
     const glm::dvec3& angles = conversion.euler.anglesRad;
     json.numbers(glm::dvec3(radToDeg(angles.x), radToDeg(angles.y), radToDeg(angles.z)));
     json.text(",\"gimbal_lock\":");
-    json.text(conversion.euler.gimbalLock ? "true}}" : "false}}");
+    json.text(conversion.euler.gimbalLock ? "true}" : "false}");
     json.appendTo(out);
+    if (!conversion.tools.empty()) appendToolsJson(conversion.tools, out);
+    out += '}';
 }
 
 void appendErrorJson(std::string_view message, std::string& out) {
@@ -175,6 +227,7 @@ std::string formatConversionText(const Conversion& conversion) {
     } else {
         text += "gimbal lock              no\n";
     }
+    if (!conversion.tools.empty()) appendToolsText(conversion.tools, text);
     return text;
 }
 

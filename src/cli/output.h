@@ -3,7 +3,11 @@
 //
 // A conversion's JSON keys (DESIGN.md, "Command lines"): "quat" [w, x, y, z]
 // canonical, "matrix" [[row 0], [row 1], [row 2]], "axis_angle" {"axis",
-// "deg"}, "rotvec" [3] in radians, "euler" {"seq", "deg" [3], "gimbal_lock"}.
+// "deg"}, "rotvec" [3] in radians, "euler" {"seq", "deg" [3], "gimbal_lock"};
+// with --tools also "tools", one object per tool's form (core/conventions.h):
+// {"tool", "label", "axes", "form" ("euler" or "quat"), "order" (where the
+// tool takes one), "names", "values", "unit" ("rad", "deg" or "none"),
+// "gimbal_lock", "code"}.
 // The operations (operations.h):
 // - compose: "a", "b" {"quat"}, "a_then_b" and "b_then_a" (each a
 //   conversion's object), "angle_between_deg";

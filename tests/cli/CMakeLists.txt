@@ -8,6 +8,7 @@ add_executable(gimbal_convert_tests
   test_batch_scan.cpp
   test_command_line.cpp
   test_convert.cpp
+  test_from_tool.cpp
   test_gimbal_convert_binary.cpp
   test_operations.cpp
   test_operations_reference.cpp

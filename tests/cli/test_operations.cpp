@@ -391,10 +391,10 @@ TEST(OperationBatchLines, BadLinesNameTheirField) {
                     "interp: duplicate key \"t\"");
     expectLineError(R"({"colour": 1})",
                     "unknown key \"colour\"; expected one of euler, quat, matrix, axis_angle, "
-                    "rotvec, compose, apply, interp, and optionally to_seq");
+                    "rotvec, from_tool, compose, apply, interp, and optionally to_seq and tools");
     expectLineError("{}",
-                    "no rotation given; expected exactly one of euler, quat, matrix, axis_angle, rotvec, or an "
-                    "operation: compose, apply, interp");
+                    "no rotation given; expected exactly one of euler, quat, matrix, axis_angle, rotvec, from_tool, "
+                    "or an operation: compose, apply, interp");
 }
 
 // A bad operation is one error line, numbered, and the next line is answered.
