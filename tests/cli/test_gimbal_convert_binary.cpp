@@ -142,6 +142,30 @@ TEST(GimbalConvertBinary, JsonFlagPrintsOneObject) {
     EXPECT_NEAR(answer["quat"][2].get<double>(), std::sqrt(0.5), 1e-12);
 }
 
+TEST(GimbalConvertBinary, FromToolWithToolsAsTextAndJson) {
+    const ToolRun help = runTool({"--help"});
+    for (const char* part : {"--from-tool TOOL[:ORDER] N1 N2 N3 [N4]", "--tools", "FRotator(Pitch, Yaw, Roll)",
+                             "gimbal-convert --from-tool unity 0 90 0 --tools", "\"from_tool\""})
+        EXPECT_NE(help.out.find(part), std::string::npos) << part;
+    const ToolRun text = runTool({"--from-tool", "unity", "0", "90", "0", "--tools"});
+    EXPECT_EQ(text.exitStatus, 0) << text.err;
+    EXPECT_NE(text.out.find("Unreal Engine            (Pitch, Yaw, Roll) = (0°, 90°, 0°)"), std::string::npos)
+        << text.out;
+    const ToolRun json = runTool({"--from-tool", "unity", "0", "90", "0", "--tools", "--json"});
+    EXPECT_EQ(json.exitStatus, 0) << json.err;
+    ASSERT_EQ(lines(json.out).size(), 1u);
+    const Json answer = Json::parse(json.out);
+    EXPECT_EQ(answer["tools"].size(), 12u);
+    EXPECT_EQ(answer["tools"][5]["tool"], "aerospace");
+    EXPECT_NEAR(answer["tools"][5]["values"][0].get<double>(), 90.0, 1e-12);  // heading 90°: east
+    ToolRun run = runTool({"--from-tool", "unity", "0", "90"});
+    EXPECT_EQ(run.exitStatus, 2);
+    expectOneErrorLine(run, "--from-tool: expected 4 or 5 values");
+    run = runTool({"--from-tool", "maya", "0", "90", "0"});
+    EXPECT_EQ(run.exitStatus, 1);
+    expectOneErrorLine(run, "from_tool.tool: unknown tool \"maya\"");
+}
+
 TEST(GimbalConvertBinary, UsageErrorsExitTwo) {
     ToolRun run = runTool({"--frobnicate"});
     EXPECT_EQ(run.exitStatus, 2);

@@ -290,6 +290,37 @@ TEST(ConventionsUnreal, SameNumbersAsAerospaceYawPitchRoll) {
     }
 }
 
+// docs/conventions.md's formulas in our own axes (x forward, y left, z up),
+// each checked here as written there.
+TEST(Conventions, DocumentedFormulasInOurAxes) {
+    std::mt19937_64 rng(2026);
+    const auto ours = [](const char* seq, double a1, double a2, double a3) {
+        return gimbal::eulerToQuat(*EulerSeq::parse(seq), {a1, a2, a3});
+    };
+    for (int n = 0; n < 200; ++n) {
+        const double a = uniform(rng, -3.1, 3.1), b = uniform(rng, -3.1, 3.1), c = uniform(rng, -3.1, 3.1);
+        const double x = deg(a), y = deg(b), z = deg(c);
+        // three.js 'ABC' (x, y, z) is our intrinsic σ(A)σ(B)σ(C), σ: X → Y, Y → Z, Z → X
+        // (three's X is our y, its Y our z, its Z our x), each angle its own letter's.
+        EXPECT_LT(rotationDistance(read(Tool::ThreeJs, "XYZ", {a, b, c}), ours("YZX", a, b, c)), 1e-14);
+        EXPECT_LT(rotationDistance(read(Tool::ThreeJs, "ZYX", {a, b, c}), ours("XZY", c, b, a)), 1e-14);
+        EXPECT_LT(rotationDistance(read(Tool::ThreeJs, "YXZ", {a, b, c}), ours("ZYX", b, a, c)), 1e-14);
+        // Unity (x, y, z) is our intrinsic ZYX(−y, x, −z); Unreal (Pitch, Yaw,
+        // Roll) and aerospace (ψ, θ, φ) are ZYX(−Yaw, −Pitch, Roll), ZYX(−ψ, −θ, φ).
+        EXPECT_LT(rotationDistance(read(Tool::Unity, "", {x, y, z}), ours("ZYX", -b, a, -c)), 1e-13);
+        EXPECT_LT(rotationDistance(read(Tool::Unreal, "", {x, y, z}), ours("ZYX", -b, -a, c)), 1e-13);
+        EXPECT_LT(rotationDistance(read(Tool::Aerospace, "", {x, y, z}), ours("ZYX", -a, -b, c)), 1e-13);
+        // So Unity (x, y, z) is Unreal (Pitch, Yaw, Roll) = (−x, y, −z).
+        EXPECT_LT(rotationDistance(read(Tool::Unity, "", {x, y, z}), read(Tool::Unreal, "", {-x, y, -z})), 1e-13);
+        // Blender 'ABC' (x, y, z) is our extrinsic abc; GLM (pitch, yaw, roll) our xyz.
+        EXPECT_LT(rotationDistance(read(Tool::Blender, "ZXY", {a, b, c}), ours("zxy", c, a, b)), 1e-14);
+        EXPECT_LT(rotationDistance(read(Tool::Glm, "", {a, b, c}), ours("xyz", a, b, c)), 1e-14);
+        // glTF and three.js quaternions [x, y, z, w] are ours (w, z, x, y).
+        const Quat q = randomUnitQuat(rng);
+        EXPECT_TRUE(quatsNear(read(Tool::Gltf, "", {q.x, q.y, q.z, q.w}), Quat(q.w, q.z, q.x, q.y), 1e-15));
+    }
+}
+
 TEST(Conventions, LockIsReportedInTheToolsOwnWay) {
     // three.js: the middle angle within 4.5e-4 rad of ±π/2 (|m13| ≥ 0.9999999) locks.
     const Quat nearLock = gimbal::fromTool(Tool::ThreeJs, "XYZ", {0.3, gimbal::kPi / 2 - 1e-4, 0.2}).value();
