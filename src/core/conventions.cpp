@@ -102,7 +102,9 @@ std::vector<ToolConvention> makeConventions() {
             "rotation_mode 'ABC', rotation_euler (x, y, z): A first, then B, then C, about the fixed axes: "
             "R = R_C·R_B·R_A (extrinsic abc); bpy holds radians, the panel shows degrees",
             "https://docs.blender.org/api/current/mathutils.html#mathutils.Euler, "
-            "https://docs.blender.org/api/current/bpy.types.Object.html#bpy.types.Object.rotation_mode"};
+            "https://docs.blender.org/api/current/bpy.types.Object.html#bpy.types.Object.rotation_mode, "
+            "https://projects.blender.org/blender/blender/src/branch/main/source/blender/blenlib/intern/"
+            "math_rotation.cc"};
     c[6] = {Tool::Gltf,
             "glTF 2.0",
             "x left, y up, z forward (the front of an asset faces +z); right-handed",
@@ -211,6 +213,41 @@ glm::dvec3 threeJsAngles(const std::string& order, const glm::dmat3& rTool, bool
         angles[k] = 0.0;
     }
     return angles;
+}
+
+// Blender's mat3_normalized_to_eulO (blenlib math_rotation.cc, Shoemake's
+// "Euler Angle Conversion", Graphics Gems IV) for its modes ABC, extrinsic,
+// angles named after their axes: both solutions, the one with the smaller
+// |x| + |y| + |z| written; while cos(middle) ≤ EULER_HYPOT_EPSILON = 3.75e-5
+// (within 3.75e-5 rad of the lock) the last-applied angle is 0. Blender reads
+// m[column][row], as GLM stores it, so its formulas are transcribed as they
+// stand. Odd orders (XZY, YXZ, ZYX) negate the angles.
+glm::dvec3 blenderAngles(const std::string& mode, const glm::dmat3& mat, bool& lock) {
+    const EulerSeq seq = *EulerSeq::parse(mode);
+    const int i = axisIndex(seq.axis(0)), j = axisIndex(seq.axis(1)), k = axisIndex(seq.axis(2));
+    const bool odd = j != (i + 1) % 3;
+    const double cy = std::hypot(mat[i][i], mat[i][j]);
+    glm::dvec3 first(0.0), second(0.0);
+    lock = !(cy > 0.0000375);
+    if (!lock) {
+        first[i] = std::atan2(mat[j][k], mat[k][k]);
+        first[j] = std::atan2(-mat[i][k], cy);
+        first[k] = std::atan2(mat[i][j], mat[i][i]);
+        second[i] = std::atan2(-mat[j][k], -mat[k][k]);
+        second[j] = std::atan2(-mat[i][k], -cy);
+        second[k] = std::atan2(-mat[i][j], -mat[i][i]);
+    } else {
+        first[i] = std::atan2(-mat[k][j], mat[j][j]);
+        first[j] = std::atan2(-mat[i][k], cy);
+        first[k] = 0.0;
+        second = first;
+    }
+    if (odd) {
+        first = -first;
+        second = -second;
+    }
+    const auto size = [](const glm::dvec3& e) { return std::abs(e.x) + std::abs(e.y) + std::abs(e.z); };
+    return size(first) > size(second) ? second : first;
 }
 
 std::string numberText(double value) {
@@ -338,6 +375,8 @@ std::vector<ToolForm> toToolForms(Tool tool, const Quat& unitQ, std::string_view
         glm::dvec3 numbers(0.0);
         if (tool == Tool::ThreeJs) {
             numbers = threeJsAngles(form.variant, quatToMatrix(qTool), form.gimbalLock);
+        } else if (tool == Tool::Blender) {
+            numbers = blenderAngles(form.variant, quatToMatrix(qTool), form.gimbalLock);
         } else {
             const EulerAngles euler = quatToEuler(recipe.seq, qTool);
             glm::dvec3 a = euler.anglesRad;

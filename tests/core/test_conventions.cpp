@@ -167,9 +167,11 @@ TEST(Conventions, EveryFormReadsBackAsTheSameRotation) {
                 for (const ToolForm& form : gimbal::toToolForms(tool, q, variant)) {
                     const Quat back = read(tool, form.quaternion ? "" : form.variant, numbers(form));
                     // At the lock a3 is set to 0: ours moves the rotation by at
-                    // most 3·kGimbalLockToleranceRad (euler.h), three.js's own
-                    // rule, within 4.5e-4 rad of the lock, by up to 1e-3 rad.
-                    const double atLock = tool == Tool::ThreeJs ? 1e-3 : 3.0 * gimbal::kGimbalLockToleranceRad;
+                    // most 3·kGimbalLockToleranceRad (euler.h); three.js's own
+                    // rule, within 4.5e-4 rad of the lock, and Blender's, within
+                    // 3.75e-5 rad, by up to 1e-3 rad.
+                    const bool wideBand = tool == Tool::ThreeJs || tool == Tool::Blender;
+                    const double atLock = wideBand ? 1e-3 : 3.0 * gimbal::kGimbalLockToleranceRad;
                     const double tolerance = form.gimbalLock ? atLock : 1e-12;
                     EXPECT_LT(rotationDistance(back, q), tolerance) << str(q) << " as " << form.code;
                 }
@@ -319,6 +321,28 @@ TEST(Conventions, DocumentedFormulasInOurAxes) {
         const Quat q = randomUnitQuat(rng);
         EXPECT_TRUE(quatsNear(read(Tool::Gltf, "", {q.x, q.y, q.z, q.w}), Quat(q.w, q.z, q.x, q.y), 1e-15));
     }
+}
+
+// Blender writes, of the two solutions, the one with the smaller
+// |x| + |y| + |z| (mat3_normalized_to_eulO): extrinsic xyz (3, 0.2, 3) rad
+// reads back as (3 − π, π − 0.2, 3 − π), its middle angle beyond ±π/2.
+TEST(Conventions, BlenderWritesTheSmallerOfTwoSolutions) {
+    const Quat q = read(Tool::Blender, "XYZ", {3.0, 0.2, 3.0});
+    const ToolForm blender = anglesForm(gimbal::toToolForms(Tool::Blender, q, "XYZ"));
+    EXPECT_NEAR(blender.values[0].value, 3.0 - gimbal::kPi, 1e-12);
+    EXPECT_NEAR(blender.values[1].value, gimbal::kPi - 0.2, 1e-12);
+    EXPECT_NEAR(blender.values[2].value, 3.0 - gimbal::kPi, 1e-12);
+    // Where the usual solution is the smaller, it is the one written.
+    const ToolForm small =
+        anglesForm(gimbal::toToolForms(Tool::Blender, read(Tool::Blender, "ZYX", {0.1, -0.5, 1.0}), "ZYX"));
+    EXPECT_NEAR(small.values[0].value, 0.1, 1e-12);
+    EXPECT_NEAR(small.values[1].value, -0.5, 1e-12);
+    EXPECT_NEAR(small.values[2].value, 1.0, 1e-12);
+    // Within 3.75e-5 rad of the lock the last-applied angle is 0.
+    const ToolForm lock = anglesForm(
+        gimbal::toToolForms(Tool::Blender, read(Tool::Blender, "XYZ", {0.3, gimbal::kPi / 2 - 1e-5, 0.2}), "XYZ"));
+    EXPECT_TRUE(lock.gimbalLock);
+    EXPECT_EQ(lock.values[2].value, 0.0);
 }
 
 TEST(Conventions, LockIsReportedInTheToolsOwnWay) {
