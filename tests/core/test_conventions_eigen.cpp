@@ -48,6 +48,7 @@ std::vector<EulerSeq> eigenSequences() {
 
 TEST(ConventionsEigen, AnglesAreEigensEulerAngles) {
     std::mt19937_64 rng(34);
+    double worst = 0.0;
     for (const EulerSeq& seq : eigenSequences()) {
         SCOPED_TRACE(seq.name());
         const int a0 = gimbal::axisIndex(seq.axis(0)), a1 = gimbal::axisIndex(seq.axis(1)),
@@ -64,11 +65,14 @@ TEST(ConventionsEigen, AnglesAreEigensEulerAngles) {
                                         ? std::min(std::abs(middle), gimbal::kPi - std::abs(middle))
                                         : std::abs(gimbal::kPi / 2 - std::abs(std::remainder(middle, gimbal::kPi)));
             if (fromLock < 1e-6) continue;
-            for (int k = 0; k < 3; ++k)
-                EXPECT_LT(std::abs(gimbal::wrapAngleRad(ours[k] - eigen[k])), 1e-12)
-                    << "e" << k << ": ours " << ours[k] << ", Eigen " << eigen[k];
+            for (int k = 0; k < 3; ++k) {
+                const double difference = std::abs(gimbal::wrapAngleRad(ours[k] - eigen[k]));
+                EXPECT_LT(difference, 1e-12) << "e" << k << ": ours " << ours[k] << ", Eigen " << eigen[k];
+                worst = std::max(worst, difference);
+            }
         }
     }
+    std::printf("[ Eigen ] worst angle difference from R.eulerAngles %.3g rad\n", worst);
 }
 
 TEST(ConventionsEigen, ReadsAsAngleAxisProducts) {

@@ -51,6 +51,7 @@ TEST(ConventionsThreeJs, MatchesThreeJsEulerAndQuaternion) {
     const auto lines = readLines("threejs_reference.jsonl");
     ASSERT_GE(lines.size(), 400u);
     int lockCases = 0;
+    double worstAngle = 0.0, worstRotation = 0.0;
     for (const Json& line : lines) {
         SCOPED_TRACE(line["case"].get<std::string>());
         const std::string order = line["order"];
@@ -63,6 +64,7 @@ TEST(ConventionsThreeJs, MatchesThreeJsEulerAndQuaternion) {
             const auto read = gimbal::fromTool(Tool::ThreeJs, order, threeAngles.get<std::vector<double>>());
             ASSERT_TRUE(read.ok()) << read.error();
             EXPECT_LT(rotationDistance(read.value(), ours), 1e-15);
+            worstRotation = std::max(worstRotation, rotationDistance(read.value(), ours));
             // Matrix4.makeRotationFromEuler: the same matrix, rows.
             const glm::dmat3 m = gimbal::quatToMatrix(gimbal::toToolAxes(Tool::ThreeJs, read.value()));
             for (int r = 0; r < 3; ++r)
@@ -74,11 +76,15 @@ TEST(ConventionsThreeJs, MatchesThreeJsEulerAndQuaternion) {
         for (std::size_t k = 0; k < 3; ++k) {
             // Off the lock three's angles and ours are the same to round-off;
             // in three's lock band both set the third angle to exactly 0.
-            EXPECT_LT(angleDifference(form.values[k].value, threeAngles[k].get<double>()), 1e-12)
-                << form.values[k].name << " = " << form.values[k].value << ", three.js " << threeAngles[k];
+            const double difference = angleDifference(form.values[k].value, threeAngles[k].get<double>());
+            EXPECT_LT(difference, 1e-12) << form.values[k].name << " = " << form.values[k].value << ", three.js "
+                                         << threeAngles[k];
+            worstAngle = std::max(worstAngle, difference);
         }
         if (form.gimbalLock) ++lockCases;
     }
+    std::printf("[ three.js ] worst angle difference %.3g rad, worst rotation from its Euler %.3g rad\n", worstAngle,
+                worstRotation);
     // The near-lock cases 1e-4, 1e-6 and 0 rad from it fall in three's band.
     EXPECT_EQ(lockCases, 6 * 2 * 3);
 }
@@ -86,6 +92,7 @@ TEST(ConventionsThreeJs, MatchesThreeJsEulerAndQuaternion) {
 TEST(ConventionsScipy, MatchesScipyAsEulerFromEulerAndAsQuat) {
     const auto lines = readLines("scipy_reference.jsonl");
     ASSERT_GE(lines.size(), 1000u);
+    double worstAngle = 0.0, worstAtLock = 0.0;
     for (const Json& line : lines) {
         SCOPED_TRACE(line["case"].get<std::string>());
         const std::string seq = line["seq"];
@@ -121,10 +128,14 @@ TEST(ConventionsScipy, MatchesScipyAsEulerFromEulerAndAsQuat) {
         // entry, which keeps only half the digits there (√(2·2.2e-16) ≈ 2e-8
         // rad); ours is snapped to the lock exactly.
         const double tolerance = scipyLock ? 1e-7 : 1e-9;
-        for (std::size_t k = 0; k < 3; ++k)
-            EXPECT_LT(angleDifference(form.values[k].value, scipyAngles[k].get<double>()), tolerance)
+        for (std::size_t k = 0; k < 3; ++k) {
+            const double difference = angleDifference(form.values[k].value, scipyAngles[k].get<double>());
+            EXPECT_LT(difference, tolerance)
                 << form.values[k].name << " = " << form.values[k].value << ", scipy " << scipyAngles[k];
+            (scipyLock ? worstAtLock : worstAngle) = std::max(scipyLock ? worstAtLock : worstAngle, difference);
+        }
     }
+    std::printf("[ scipy ] worst angle difference %.3g rad off the lock, %.3g rad at it\n", worstAngle, worstAtLock);
 }
 
 }  // namespace
