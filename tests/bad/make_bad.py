@@ -200,6 +200,11 @@ def convert():
         "batch_nul": '{"quat": [1, 0, 0, 0]}\0garbage',
         "batch_unterminated": '{"quat": "' + "u" * 900000,
         "batch_million_digits": '{"quat": [' + "9" * 900000 + ', 0, 0, 0]}',
+        "batch_tool_unknown": '{"from_tool": {"tool": "maya", "values": [0, 0, 0]}}',
+        "batch_tool_order": '{"from_tool": {"tool": "threejs", "order": "xyz", "values": [0, 0, 0]}}',
+        "batch_tool_count": '{"from_tool": {"tool": "gltf", "values": [0, 0, 1]}}',
+        "batch_tool_not_unit": '{"from_tool": {"tool": "ros", "values": [0, 0, 0, 2]}}',
+        "batch_tool_huge": '{"from_tool": {"tool": "unity", "values": [0, 1e300, 0]}}',
     }
     # Each bad line sits between two good ones: the answer must be on line 2
     # and the third line must still be converted.
@@ -216,6 +221,9 @@ def convert():
         "args_not_unit": ["--quat", "0", "0", "0", "0"],
         "args_none": [],
         "args_million_digits": ["--quat", "9" * 100000, "0", "0", "0"],
+        "args_tool_missing_value": ["--from-tool", "unreal", "0", "90"],
+        "args_tool_nan": ["--from-tool", "aerospace", "0", "nan", "0"],
+        "args_tool_fixed_order": ["--from-tool", "unity:ZXY", "0", "90", "0"],
     }
     for name, values in args.items():
         files[name + ".args"] = "".join(v + "\n" for v in values)
