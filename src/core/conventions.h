@@ -15,7 +15,9 @@
 // - A tool's Euler angles, in the tool's axes, are one of our 24 sequences
 //   with the tool's numbers put in sequence order and some negated
 //   (EulerRecipe). The tool's units and ranges are applied at this edge only:
-//   a ToolForm holds the numbers exactly as the tool would print them.
+//   a ToolForm holds the numbers as the tool would print them (three.js's and
+//   Blender's own extraction rules, lock bands included, are transcribed;
+//   the others are our exact angles in the tool's ranges).
 // - Quaternions a tool writes (ROS, glTF, scipy) are (x, y, z, w), canonical
 //   (w ≥ 0, as our own printing).
 // Depends on GLM only.
@@ -92,8 +94,9 @@ struct ToolForm {
     std::string variant;  // the order used; "" for a quaternion or a fixed convention
     bool quaternion = false;
     std::vector<ToolValue> values;
-    // At the lock the tool's own rule sets its third angle to 0 (Eigen's
-    // ranges differ, docs/conventions.md); false for a quaternion.
+    // At (or, for three.js and Blender, near) the lock: the tool's rule has
+    // set the last angle of its order to 0 and put the turn into the first
+    // (docs/conventions.md); false for a quaternion.
     bool gimbalLock = false;
     std::string code;  // how the tool is given these numbers: "new THREE.Euler(x, y, z, 'XYZ')"
 };
