@@ -457,9 +457,10 @@ ROTATION is exactly one of:
   --rotvec RX RY RZ         rotation vector: angle times unit axis, in radians.
   --from-tool TOOL[:ORDER] N1 N2 N3 [N4]
                             numbers as another tool writes them, in its own
-                            axes, order and unit (docs/conventions.md): three
-                            angles, or for ros, gltf and scipy a quaternion
-                            x, y, z, w. TOOL is one of
+                            axes, order and unit (docs/conventions.md), turned
+                            into ours (x forward, y left, z up): three angles,
+                            or for ros, gltf and scipy a quaternion x, y, z, w.
+                            TOOL is one of
                               threejs:ORDER  new THREE.Euler(x, y, z, 'ORDER'), rad,
                                              ORDER XYZ (default) YXZ ZXY ZYX YZX XZY;
                                              x left, y up, z forward
