@@ -304,9 +304,16 @@ def case_signals_window(w):
         return SKIP
     for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
         before = snapshot(w)
-        p = subprocess.Popen([A.xvfb_run, "-a", "-s", "-screen 0 1280x800x24", "sh", "-c",
-                              'echo $$ > lab.pid; exec "$0" "$@"', A.lab, scene(LOCK), "--window-size", "640x400",
-                              "--frames", "1000000", "--dump-orientations", "dump.json"],
+        # The shell records the lab's own exit status: xvfb-run's is its
+        # command's, unless its own clean-up after the command loses a race
+        # with the X server it stops ("problem while cleaning up temporary
+        # directory", exit 5, seen once in a fresh-clone run), which says
+        # nothing of gimbal-lab.
+        # (Job control on, so that the lab started in the background does
+        # not inherit an ignored SIGINT, which it would rightly keep.)
+        p = subprocess.Popen([A.xvfb_run, "-a", "-s", "-screen 0 1280x800x24", "bash", "-c",
+                              'set -m; "$0" "$@" & echo $! > lab.pid; wait $!; echo $? > lab.status', A.lab, scene(LOCK),
+                              "--window-size", "640x400", "--frames", "1000000", "--dump-orientations", "dump.json"],
                              cwd=w, stdin=subprocess.DEVNULL, stderr=subprocess.PIPE, env=lab_env([A.lab], None))
         pidfile = os.path.join(w, "lab.pid")
         wait_for(lambda: os.path.exists(pidfile) and open(pidfile).read().endswith("\n"), 30)
@@ -314,8 +321,12 @@ def case_signals_window(w):
         with open(os.path.join(w, "lab.pid")) as f:
             os.kill(int(f.read()), sig)
         _, err = p.communicate(timeout=30)
-        check(p.returncode == 128 + sig, "%s: exit %s: %s" % (sig.name, p.returncode, err))
+        status_file = os.path.join(w, "lab.status")
+        status = open(status_file).read().strip() if os.path.exists(status_file) else "none"
+        check(status == str(128 + sig), "%s: exit %s (xvfb-run %s): %s" % (sig.name, status, p.returncode, err))
         os.remove(os.path.join(w, "lab.pid"))
+        if os.path.exists(status_file):
+            os.remove(status_file)
         unchanged(w, before, "a signal to gimbal-lab")
 
 
