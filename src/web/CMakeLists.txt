@@ -13,7 +13,7 @@ set_target_properties(gimbal-lab-web PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${GIMBAL_PAGE_DIR}")
 
 set(GIMBAL_PAGE_EXPORTS
-  _main _gimbal_open_uploads _gimbal_tour_step _gimbal_dismiss_message _gimbal_scale_ui _gimbal_screenshot
+  _main _gimbal_open_uploads _gimbal_restart _gimbal_tour_step _gimbal_dismiss_message _gimbal_scale_ui _gimbal_screenshot
   _gimbal_save _gimbal_open _gimbal_toggle_fullscreen _gimbal_state _gimbal_link_scene _gimbal_busy _gimbal_frames)
 list(JOIN GIMBAL_PAGE_EXPORTS "," GIMBAL_PAGE_EXPORT_LIST)
 target_link_options(gimbal-lab-web PRIVATE

@@ -44,6 +44,7 @@ EMSCRIPTEN_KEEPALIVE void gimbal_open_uploads(const char* names) {
     page().openUploads(list);
 }
 
+EMSCRIPTEN_KEEPALIVE void gimbal_restart() { page().restart(); }
 EMSCRIPTEN_KEEPALIVE void gimbal_tour_step(int step) { page().execute(gimbal::cmd::TourStep{step - 1}); }
 EMSCRIPTEN_KEEPALIVE void gimbal_dismiss_message() { page().execute(gimbal::cmd::DismissMessage{}); }
 EMSCRIPTEN_KEEPALIVE void gimbal_scale_ui(double factor) { page().execute(gimbal::cmd::ScaleUi{factor}); }

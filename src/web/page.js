@@ -229,6 +229,8 @@
       call('gimbal_open_uploads', name);
     },
     tourStep: (n) => call('gimbal_tour_step', n),
+    // The page as a new visit finds it, without loading it again.
+    restart: () => call('gimbal_restart'),
     dismissMessage: () => call('gimbal_dismiss_message'),
     link: () => link().url,
     downloads: downloads,

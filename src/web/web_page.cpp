@@ -95,7 +95,24 @@ bool WebPage::start(const std::vector<std::string>& args) {
     fs::create_directories(kUploadFolder, ec);
     fs::create_directories(kDownloadFolder, ec);
     fs::current_path(kUploadFolder, ec);
+    args_ = args;
+    if (!openCanvas()) return false;
+    if (!startLab(args)) return false;
+    lastFrameMs_ = emscripten_get_now();
+    return true;
+}
 
+void WebPage::restart() {
+    pending_.clear();
+    input_.clear();
+    pointer_ = ShownPointer{};
+    captureName_.clear();
+    lab_ = Lab();
+    if (!startLab(args_)) return;
+    rebuildUi(ui_->uiScale());
+}
+
+bool WebPage::startLab(const std::vector<std::string>& args) {
     std::string problem;
     AppOptions options;
     // A link holds a scene and the tour step it was taken at; the window's
@@ -139,13 +156,11 @@ bool WebPage::start(const std::vector<std::string>& args) {
         return fail(started.error());
     }
     if (options.palette) lab_.scene().view.palette = *options.palette;
-    if (!openCanvas()) return false;
     if (options.tourStep > 0) execute(cmd::TourStep{options.tourStep - 1});
     if (resumeStep > 0 && !options.scenePath.empty() && !lab_.resumeTourAt(resumeStep - 1))
         problem = "the link names tour step " + std::to_string(resumeStep) + ", which the tour does not have";
     if (!problem.empty()) lab_.error(problem);
     carryOutEffects();
-    lastFrameMs_ = emscripten_get_now();
     return true;
 }
 

@@ -51,6 +51,11 @@ public:
     // something changed.
     void frame();
 
+    // The page as a new visit finds it, without loading it again: a new lab
+    // started as the address says, a new ImGui context (no tab or widget
+    // state carries over), the sword. The tests shoot each golden after it.
+    void restart();
+
     // From page.js.
     void execute(const Command& command);
     void openUploads(const std::vector<std::string>& names);
@@ -61,6 +66,8 @@ public:
 
 private:
     bool openCanvas();
+    // Starts lab_ as `args` say; a problem with them is shown, not fatal.
+    bool startLab(const std::vector<std::string>& args);
     // The page cannot go on (no WebGL2, a GL error): the message replaces
     // the canvas, and no frame is drawn after it. Returns false.
     bool fail(const std::string& problem);
@@ -85,6 +92,7 @@ private:
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<UiContext> ui_;
     bool imguiBackend_ = false;
+    std::vector<std::string> args_;  // the address's, for restart()
     Lab lab_;
     PanelDrawn lastDrawn_;
     InputQueue input_;

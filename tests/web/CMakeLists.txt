@@ -13,7 +13,7 @@ if(GIMBAL_WEB_PAGE_DIR)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_page.py ${GIMBAL_WEB_PAGE_DIR}
       ${PROJECT_SOURCE_DIR}/tests/golden/web ${PROJECT_SOURCE_DIR}/tests/golden $<TARGET_FILE:golden_check>
       ${CMAKE_CURRENT_BINARY_DIR}/out $<TARGET_FILE:gimbal-render>)
-  # About 80 s, the longest test of the run: started first, beside the rest.
+  # About 45 s, the longest test of the run: started first, beside the rest.
   set_tests_properties(web.page PROPERTIES LABELS web TIMEOUT 600 COST 10000)
   add_test(NAME web.browser_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser.py --self-test)
   set_tests_properties(web.browser_self_test PROPERTIES LABELS web TIMEOUT 120)

@@ -290,7 +290,10 @@ def run_checks(args, page, results, server_base):
         started = time.monotonic()
         # A fresh page for each, as each desktop golden is a fresh
         # gimbal-render: the panel's tab and the like carry over otherwise.
-        page.open(page.base + "index.html?size=%dx%d" % SIZE)
+        # gimbal.restart() is a new visit without loading the page again
+        # (a reload compiles its WebAssembly anew: 1.3 s a shot).
+        page.js("gimbal.restart()")
+        page.settle()
         if kind == "scene":
             with open(os.path.join(ROOT, "assets", "scenes", what), encoding="utf-8") as f:
                 page.open_text(what, f.read())
