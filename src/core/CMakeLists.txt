@@ -6,6 +6,7 @@ add_library(gimbal_core STATIC
   basic_rotations.cpp
   drift.cpp
   euler.cpp
+  euler_track.cpp
   hamilton.cpp
   interpolation.cpp
   lock.cpp

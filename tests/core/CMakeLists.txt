@@ -10,6 +10,7 @@ add_executable(gimbal_core_tests
   test_drift.cpp
   test_euler.cpp
   test_euler_lock.cpp
+  test_euler_track.cpp
   test_hamilton.cpp
   test_interpolation.cpp
   test_lecture_examples.cpp
