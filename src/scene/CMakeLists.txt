@@ -15,6 +15,8 @@ add_library(gimbal_scene STATIC
   optimiser_frame.cpp
   palette.cpp
   path.cpp
+  recording.cpp
+  recording_bvh.cpp
   scene_edit.cpp
   scene_json.cpp)
 target_include_directories(gimbal_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)

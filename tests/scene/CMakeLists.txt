@@ -15,6 +15,7 @@ add_executable(gimbal_scene_tests
   test_name_tables.cpp
   test_optimiser_frame.cpp
   test_path.cpp
+  test_recording.cpp
   test_scene_assets.cpp
   test_scene_errors.cpp
   test_scene_field_table.cpp
