@@ -4,6 +4,7 @@
 #
 #   make-sword OUT.glb     the sword of assets/sword.glb (docs/sword.md)
 #   make-aircraft OUT.glb  the aircraft of assets/aircraft.glb (docs/aircraft.md)
+#   make-recordings OUT    the sample recordings of assets/recordings (docs/recordings.md)
 #
 # What they share: grid patches into meshes and the checks on them
 # (mesh_builder.h), and the program that writes the parts as binary glTF
@@ -25,3 +26,11 @@ gimbal_warnings(make-sword)
 add_executable(make-aircraft make_aircraft.cpp aircraft_geometry.cpp)
 target_link_libraries(make-aircraft PRIVATE gimbal_model_tool)
 gimbal_warnings(make-aircraft)
+
+# make-recordings OUT/NAME: the sample recordings of assets/recordings
+# (docs/recordings.md), chosen by file name; the maths core and the atomic
+# writer only.
+add_executable(make-recordings make_recordings.cpp)
+target_link_libraries(make-recordings PRIVATE gimbal_core gimbal_io)
+target_compile_options(make-recordings PRIVATE -ffp-contract=off)
+gimbal_warnings(make-recordings)

@@ -372,6 +372,14 @@ Result<CommandLine> parseCommandLine(const std::vector<std::string>& args) {
     for (const OperationSyntax& syntax : kOperationSyntaxes)
         if (!args.empty() && args[0] == syntax.name) return parseOperation(args, syntax);
 
+    if (!args.empty() && args[0] == "trace") {
+        auto trace = parseTraceArguments(args, 1);
+        if (!trace) return R::failure(trace.error());
+        commandLine.mode = CliMode::Trace;
+        commandLine.trace = trace.take();
+        return R::success(commandLine);
+    }
+
     if (!args.empty() && args[0] == "optimise") {
         auto optimise = parseOptimise(args, 1);
         if (!optimise) return R::failure(optimise.error());
@@ -430,7 +438,8 @@ const char* helpText() {
     return R"(gimbal-convert: convert one 3D rotation into every form the lecture uses:
 quaternion, rotation matrix, axis-angle, rotation vector and Euler angles,
 with the gimbal-lock flag; compose two rotations in both orders, apply one to
-a vector, interpolate between two.
+a vector, interpolate between two; trace a recorded motion through the
+Euler angles of a sequence, with its lock events and jumps.
 
 Usage:
   gimbal-convert ROTATION [--to-seq SEQ] [--tools] [--json]
@@ -440,6 +449,9 @@ Usage:
   gimbal-convert interp ROTATION to ROTATION --t T [--no-shortest] [--json]
   gimbal-convert optimise (--preset NAME | [--seq SEQ] --from-deg A1 A2 A3 --to-quat W X Y Z)
                           [--method gd|gn] [--max-iter N] [--tol RAD] [--trace]
+  gimbal-convert trace FILE [--seq SEQ] [--margin DEG] [--jump DEG] [--format jsonl|csv]
+                       [--summary-only] [--joint NAME] [--quat-order wxyz|xyzw]
+                       [--euler SEQ --unit deg|rad]
   gimbal-convert --help
 
 ROTATION is exactly one of:
@@ -588,6 +600,40 @@ Optimiser lab (optimise):
   Example:
     gimbal-convert optimise --preset lock
       the Euler descent takes about 26 times the steps of the quaternion one.
+
+Recordings (trace, docs/recordings.md):
+  Reads a recorded orientation, FILE.csv or FILE.bvh, and writes each sample
+  as Euler angles in SEQ, then a summary line.
+    CSV: a header row, a time column t or time (seconds), and a quaternion
+         (columns w,x,y,z or qw,qx,qy,qz in any order, or q0..q3) or three
+         Euler angles (columns like ZYX_deg_1, ZYX_deg_2, ZYX_deg_3, or
+         a1,a2,a3 with --euler and --unit); '#' lines are comments.
+    BVH: HIERARCHY and MOTION; the orientation of one joint (default the
+         root): its ancestors' and its own channel rotations, BVH's y-up
+         axes turned into ours (x forward, y left, z up).
+  --seq SEQ                 the sequence of the output angles (default XYZ).
+  --margin DEG              a sample is locked when its middle angle is within
+                            DEG of the lock (default 5).
+  --jump DEG                a jump: a raw angle changing by more than DEG
+                            between samples while the body turns less (default 30).
+  --format jsonl|csv        JSON lines (default) or CSV with a header; the CSV's
+                            summary line starts with "# summary ".
+  --summary-only            only the summary.
+  --joint NAME              BVH: the joint to follow.
+  --quat-order wxyz|xyzw    CSV: the order of q0..q3 (default wxyz).
+  --euler SEQ --unit deg|rad
+                            CSV: the convention of columns a1, a2, a3.
+  Each sample: {"t", "raw_deg" (as extracted), "filtered_deg" (unwrapped,
+  continuous: the Euler filter), "lock", "lock_distance_deg", "jump"}; the
+  summary: {"summary": {"file", "format", "seq", "margin_deg", "samples",
+  "closest_lock_distance_deg", "lock_events": [{"start_s", "end_s",
+  "samples"}], "jumps", "largest_jump": {"t", "angle", "change_deg"} or null}}.
+  Example:
+    gimbal-convert trace assets/recordings/aircraft_loop.csv --seq ZYX --summary-only
+      an aircraft loop: locked from 2.84 s to 3.16 s (nose up) and from
+      8.84 s to 9.16 s (nose down); yaw and roll flip by about 180° there.
+  A file that cannot be read is one line naming the file and the line and
+  column (or the BVH joint and frame), exit status 1.
 
 Exit status: 0 on success; 1 if the input is not a rotation (in --batch: if
 any line was bad); 2 if the command line cannot be read. A run that does not

@@ -10,6 +10,8 @@
 //   gimbal-convert interp ROTATION to ROTATION --t T [--no-shortest] [--json]
 //   gimbal-convert optimise (--preset NAME | [--seq SEQ] --from-deg A1 A2 A3 --to-quat W X Y Z)
 //                           [--method gd|gn] [--max-iter N] [--tol RAD] [--trace]
+//   gimbal-convert trace FILE [--seq SEQ] [--margin DEG] [--jump DEG] [--format jsonl|csv]
+//                  [--summary-only] [--joint NAME] [--quat-order wxyz|xyzw] [--euler SEQ --unit deg|rad]
 //   gimbal-convert --help
 //
 // ROTATION is one input flag (--euler, --quat, ...); in an operation its values
@@ -24,6 +26,7 @@
 #include "cli/convert.h"
 #include "cli/operations.h"
 #include "cli/optimise.h"
+#include "cli/trace.h"
 
 #include <string>
 #include <vector>
@@ -34,7 +37,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;  // not a rotation; in --batch, any bad line
 inline constexpr int kExitUsage = 2;  // the command line cannot be read
 
-enum class CliMode { Convert, Batch, Compose, Apply, Interp, Optimise, Help };
+enum class CliMode { Convert, Batch, Compose, Apply, Interp, Optimise, Trace, Help };
 
 struct CommandLine {
     CliMode mode = CliMode::Convert;
@@ -44,6 +47,7 @@ struct CommandLine {
     ApplyRequest apply;  // for CliMode::Apply
     InterpRequest interp;  // for CliMode::Interp
     OptimiseRequest optimise;  // for CliMode::Optimise
+    TraceRequest trace;  // for CliMode::Trace
 };
 
 // args excludes the program name.

@@ -1,6 +1,6 @@
 // main.cpp — gimbal-convert: one rotation from flags, an operation on
 // rotations (compose, apply, interp), --batch JSON lines, or the optimiser lab
-// (optimise).
+// (optimise), or the trace of a recording (trace).
 // The work is in gimbal_convert_lib; this file only wires it to the streams.
 // Every message is one bounded line (io/messages.h), and output that does not
 // reach standard output (a full disk, a closed descriptor) is an error.
@@ -45,6 +45,11 @@ int run(const std::vector<std::string>& args) {
             const auto json = gimbal::runOptimise(commandLine.value().optimise);
             if (!json) return printError(gimbal::kExitBadInput, json.error());
             gimbal::writeStandardOutput(json.value());
+            return finish(gimbal::kExitOk);
+        }
+        case gimbal::CliMode::Trace: {
+            const auto traced = gimbal::runTrace(commandLine.value().trace);
+            if (!traced) return printError(gimbal::kExitBadInput, traced.error());
             return finish(gimbal::kExitOk);
         }
         case gimbal::CliMode::Convert:

@@ -17,7 +17,7 @@ set(allowed_render "core;io;scene;assets")
 set(allowed_picture "core;io;scene;assets;lab;ui;render")
 set(allowed_headless "core;io;scene;assets;render;picture")
 set(allowed_app "core;io;scene;assets;lab;ui;render;picture")
-set(allowed_cli "core;io")
+set(allowed_cli "core;io;scene")
 # The web page's shell uses the window's lab core (app/lab.h and the key
 # table, the command line, the tour, the input queue), not its window.
 set(allowed_web "core;io;scene;assets;lab;ui;render;picture;app")

@@ -23,7 +23,8 @@ add_executable(gimbal_scene_tests
   test_scene_round_trip.cpp)
 target_link_libraries(gimbal_scene_tests PRIVATE gimbal_scene nlohmann_json::nlohmann_json GTest::gtest_main)
 # Test data by absolute path, never through the working directory.
-target_compile_definitions(gimbal_scene_tests PRIVATE GIMBAL_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+target_compile_definitions(gimbal_scene_tests PRIVATE GIMBAL_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes"
+  GIMBAL_RECORDINGS_DIR="${PROJECT_SOURCE_DIR}/assets/recordings")
 gimbal_warnings(gimbal_scene_tests)
 # The prefix lets `ctest -R scene` select exactly these tests.
 gimbal_gtests(gimbal_scene_tests PREFIX "scene.")

@@ -211,3 +211,25 @@ TEST(RecordingFiles, TheExtensionChoosesTheReader) {
     ASSERT_FALSE(read.ok());
     EXPECT_EQ(read.error(), "motion.txt: not a recording: expected a .csv or .bvh file");
 }
+
+TEST(RecordingFiles, EverySampleRecordingLoads) {
+    const struct {
+        const char* name;
+        std::size_t samples;
+        double endS;
+    } samples[] = {
+        {"aircraft_loop.csv", 601, 12.0}, {"spinning_top.csv", 1001, 10.0}, {"arm.bvh", 120, 119 * 0.033333}};
+    for (const auto& sample : samples) {
+        for (const char* joint : {"", "Wrist"}) {
+            RecordingOptions options;
+            const bool bvh = std::string(sample.name) == "arm.bvh";
+            if (bvh) options.joint = joint;
+            const auto read =
+                gimbal::readRecordingFile(std::string(GIMBAL_RECORDINGS_DIR) + "/" + sample.name, options);
+            ASSERT_TRUE(read.ok()) << read.error();
+            EXPECT_EQ(read.value().samples.size(), sample.samples) << sample.name;
+            EXPECT_DOUBLE_EQ(read.value().samples.back().timeS, sample.endS) << sample.name;
+            if (!bvh) break;
+        }
+    }
+}

@@ -35,3 +35,15 @@ foreach(model IN ITEMS sword aircraft)
     set_tests_properties(${model}_glb_validates PROPERTIES SKIP_REGULAR_EXPRESSION "^skipped:")
   endif()
 endforeach()
+
+# The sample recordings of assets/recordings (docs/recordings.md): each is
+# make-recordings' output, byte for byte.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/recordings)
+foreach(recording IN ITEMS aircraft_loop.csv spinning_top.csv arm.bvh)
+  add_test(NAME recording_${recording}_regenerates
+    COMMAND ${CMAKE_COMMAND}
+      -DTOOL=$<TARGET_FILE:make-recordings>
+      -DGENERATED=${CMAKE_CURRENT_BINARY_DIR}/recordings/${recording}
+      -DCOMMITTED=${PROJECT_SOURCE_DIR}/assets/recordings/${recording}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/regenerate_and_compare.cmake)
+endforeach()
