@@ -14,6 +14,8 @@ message it must give; run_bad.py runs one case.
   OUTDIR/convert/  *.jsonl for gimbal-convert --batch (stdin), *.args for
                    gimbal-convert (one argument per line)
   OUTDIR/render/   *.args for gimbal-render (one argument per line)
+  OUTDIR/recordings/  *.csv and *.bvh for gimbal-convert trace FILE, with the
+                   arguments in FILE.args (one a line) after it where there is one
 
 A file's data may also be FIFO (a named pipe is made) or Link(target) (a
 symbolic link).
@@ -224,6 +226,8 @@ def convert():
         "args_tool_missing_value": ["--from-tool", "unreal", "0", "90"],
         "args_tool_nan": ["--from-tool", "aerospace", "0", "nan", "0"],
         "args_tool_fixed_order": ["--from-tool", "unity:ZXY", "0", "90", "0"],
+        "args_trace_margin": ["trace", "motion.csv", "--margin", "100"],
+        "args_trace_no_file": ["trace", "--seq", "ZYX"],
     }
     for name, values in args.items():
         files[name + ".args"] = "".join(v + "\n" for v in values)
@@ -242,6 +246,60 @@ def render():
         "render_device_with_osmesa": ["--backend", "osmesa", "--device", "0", "--info"],
     }
     return {name + ".args": "".join(v + "\n" for v in values) for name, values in args.items()}
+
+
+# A valid arm of two joints (recording.h), each recording case one defect of it.
+BVH_ARM = """HIERARCHY
+ROOT Hips
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT Knee
+  {
+    OFFSET 0 -40 0
+    CHANNELS 3 Xrotation Yrotation Zrotation
+    End Site
+    {
+      OFFSET 0 -40 0
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.04
+0 0 0 10 20 30 40 50 60
+0 0 0 11 21 31 41 51 61
+"""
+
+
+def recordings():
+    good = "t,w,x,y,z\n0,1,0,0,0\n"
+    deep = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 0\n" + "".join(
+        "JOINT j%d { OFFSET 0 0 0 CHANNELS 0\n" % n for n in range(1, 100000))
+    files = {
+        "csv_missing_column.csv": "t,w,x,y\n0,1,0,0\n",
+        "csv_not_numeric.csv": good + "1,1,0,zero,0\n",
+        "csv_nan.csv": good + "1,NaN,0,0,0\n",
+        "csv_not_unit.csv": good + "1,0.9,0,0,0\n",
+        "csv_zero_quaternion.csv": good + "1,0,0,0,0\n",
+        "csv_time_backwards.csv": good + "2,1,0,0,0\n1,1,0,0,0\n",
+        "csv_no_time.csv": "w,x,y,z\n1,0,0,0\n",
+        "csv_euler_no_convention.csv": "t,a1,a2,a3\n0,10,20,30\n",
+        "csv_euler_huge.csv": "t,XYZ_deg_1,XYZ_deg_2,XYZ_deg_3\n0,0,1e300,0\n",
+        "csv_random.csv": bytes(random.Random(18).randrange(256) for _ in range(4096)),
+        "csv_fifo.csv": FIFO,
+        "bvh_unknown_channel.bvh": BVH_ARM.replace("Xrotation Yrotation Zrotation", "Xrotation Qrotation Zrotation"),
+        "bvh_missing_joint.bvh": BVH_ARM,
+        "bvh_missing_joint.bvh.args": "--joint\nAnkle\n",
+        "bvh_short_motion.bvh": BVH_ARM.replace("Frames: 2", "Frames: 3"),
+        "bvh_huge_frames.bvh": BVH_ARM.replace("Frames: 2", "Frames: 4000000000"),
+        "bvh_many_frames_no_data.bvh": BVH_ARM.replace("Frames: 2", "Frames: 9999999"),
+        "bvh_not_a_number.bvh": BVH_ARM.replace("41 51 61", "41 fifty 61"),
+        "bvh_deep.bvh": deep,
+        "bvh_truncated.bvh": BVH_ARM[:120],
+        "recording.txt": good,
+    }
+    return files
 
 
 def write(folder, files):
@@ -270,6 +328,7 @@ def main():
     write(os.path.join(out, "scenes"), scenes())
     write(os.path.join(out, "convert"), convert())
     write(os.path.join(out, "render"), render())
+    write(os.path.join(out, "recordings"), recordings())
     write(out, {"secret.bin": bytes(80)})
 
 

@@ -73,6 +73,13 @@ def main():
         with open(path, encoding="utf-8") as f:
             command = [a.convert] + f.read().splitlines()
         prefix = "gimbal-convert: "
+    elif kind == "trace":
+        path = os.path.join(a.corpus, "recordings", a.name)
+        command = [a.convert, "trace", path, "--summary-only"]
+        if os.path.exists(path + ".args"):
+            with open(path + ".args", encoding="utf-8") as f:
+                command += f.read().splitlines()
+        prefix = "gimbal-convert: "
     elif kind == "render":
         path = os.path.join(a.corpus, "render", a.name)
         with open(path, encoding="utf-8") as f:
