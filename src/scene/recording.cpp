@@ -123,10 +123,10 @@ public:
                                std::to_string(fields.size() > kMaxCsvColumns ? kMaxCsvColumns + 1 : fields.size()) +
                                    (fields.size() > kMaxCsvColumns ? "+" : "") + " fields, the header has " +
                                    std::to_string(header.size()));
-            if (recording.samples.size() == kMaxRecordingSamples)
+            if (recording.samples.size() == options_.maxSamples)
                 return failure(lineNumber_, 1,
-                               "more than " + std::to_string(kMaxRecordingSamples) +
-                                   " rows; recordings are limited to " + std::to_string(kMaxRecordingSamples) +
+                               "more than " + std::to_string(options_.maxSamples) +
+                                   " rows; recordings are limited to " + std::to_string(options_.maxSamples) +
                                    " samples");
             auto sample = readRow(fields, header, recording.samples);
             if (!sample.ok()) return Result<Recording>::failure(sample.error());

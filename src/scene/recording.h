@@ -68,6 +68,8 @@ struct RecordingOptions {
     std::optional<EulerSeq> eulerSeq;  // for a1, a2, a3 columns
     std::optional<AngleUnit> eulerUnit;
     std::string joint;  // BVH: the joint to follow; "" for the root
+    // CSV rows, BVH frames: at most kMaxRecordingSamples (tests lower it).
+    std::size_t maxSamples = kMaxRecordingSamples;
 };
 
 enum class RecordingFormat { Csv, Bvh };

@@ -189,10 +189,10 @@ private:
         const Token framesToken = next();
         long long frames = 0;
         const NumberError framesError =
-            parseWholeNumber(framesToken.text, 0, static_cast<long long>(kMaxRecordingSamples), frames);
+            parseWholeNumber(framesToken.text, 0, static_cast<long long>(options_.maxSamples), frames);
         if (framesError == NumberError::OutOfRange)
             return fail(at(framesToken, "Frames: " + describe(framesToken) + " is more than the limit of " +
-                                            std::to_string(kMaxRecordingSamples) + " frames"));
+                                            std::to_string(options_.maxSamples) + " frames"));
         if (framesError != NumberError::None)
             return fail(at(framesToken, "Frames: expected a whole number, got " + describe(framesToken)));
         if (frames == 0) return fail(at(framesToken, "Frames: 0: the recording has no frames"));

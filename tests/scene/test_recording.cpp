@@ -137,6 +137,16 @@ TEST(RecordingCsv, ErrorsNameFileLineAndColumn) {
     EXPECT_EQ(csvError("t,w,x,y,t\n"), "r.csv:1:9: column \"t\" named twice (columns 1 and 5)");
 }
 
+TEST(RecordingCsv, RowsPastTheLimitAreAnError) {
+    RecordingOptions options;
+    options.maxSamples = 3;
+    const std::string rows = "t,w,x,y,z\n0,1,0,0,0\n1,1,0,0,0\n2,1,0,0,0\n";
+    EXPECT_EQ(csvError(rows, options), "(read)");
+    EXPECT_EQ(csvError(rows + "3,1,0,0,0\n", options),
+              "r.csv:5:1: more than 3 rows; recordings are limited to 3 samples");
+    EXPECT_EQ(gimbal::kMaxRecordingSamples, RecordingOptions().maxSamples);
+}
+
 TEST(RecordingBvh, AxisMappingIsGltfs) {
     EXPECT_EQ(gimbal::kBvhFromOurs, gimbal::toolConvention(gimbal::Tool::Gltf).fromOurs);
     EXPECT_DOUBLE_EQ(glm::determinant(gimbal::kBvhFromOurs), 1.0);
@@ -189,6 +199,9 @@ TEST(RecordingBvh, ErrorsNameTheLineOrTheJointAndFrame) {
               "r.bvh: joint Shoulder, frame 3: the MOTION section ends here (no Xposition); Frames: says 3");
     EXPECT_EQ(bvhError(edited("Frames: 2", "Frames: 99999999999")),
               "r.bvh:22:9: Frames: \"99999999999\" is more than the limit of 10000000 frames");
+    RecordingOptions oneFrame;
+    oneFrame.maxSamples = 1;
+    EXPECT_EQ(bvhError(kArm, oneFrame), "r.bvh:22:9: Frames: \"2\" is more than the limit of 1 frames");
     EXPECT_EQ(bvhError(edited("-55 65", "-55 x65")),
               "r.bvh:25:25: joint Elbow, frame 2, Zrotation: \"x65\" is not a decimal number");
     EXPECT_EQ(bvhError(edited("Frame Time: 0.04", "Frame Time: 0")),
