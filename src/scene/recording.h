@@ -48,6 +48,7 @@ inline constexpr std::size_t kMaxRecordingSamples = 10'000'000;  // CSV rows, BV
 inline constexpr std::size_t kMaxCsvColumns = 256;
 inline constexpr std::size_t kMaxBvhJoints = 1024;
 inline constexpr std::size_t kMaxBvhDepth = 256;  // nesting of joints
+inline constexpr double kMaxBvhFrameTimeS = 86400.0;  // a day a frame
 // As gimbal-convert's --quat: |‖q‖ − 1| at most this, then normalised.
 inline constexpr double kRecordingQuatNormTolerance = 1e-3;
 // Euler angles in a CSV, in degrees: larger ones lose the precision of a

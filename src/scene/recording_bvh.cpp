@@ -201,8 +201,10 @@ private:
         const Token timeToken = next();
         const auto frameTime = number(timeToken, "Frame Time");
         if (!frameTime.ok()) return fail(frameTime.error());
-        if (!(frameTime.value() > 0.0))
-            return fail(at(timeToken, "Frame Time: " + describe(timeToken) + " is not a positive number of seconds"));
+        // At most a day a frame, so that every frame's time stays finite.
+        if (!(frameTime.value() > 0.0 && frameTime.value() <= kMaxBvhFrameTimeS))
+            return fail(at(timeToken,
+                           "Frame Time: " + describe(timeToken) + " is not a positive number of seconds up to 86400"));
 
         Recording recording;
         recording.format = RecordingFormat::Bvh;

@@ -205,7 +205,9 @@ TEST(RecordingBvh, ErrorsNameTheLineOrTheJointAndFrame) {
     EXPECT_EQ(bvhError(edited("-55 65", "-55 x65")),
               "r.bvh:25:25: joint Elbow, frame 2, Zrotation: \"x65\" is not a decimal number");
     EXPECT_EQ(bvhError(edited("Frame Time: 0.04", "Frame Time: 0")),
-              "r.bvh:23:13: Frame Time: \"0\" is not a positive number of seconds");
+              "r.bvh:23:13: Frame Time: \"0\" is not a positive number of seconds up to 86400");
+    EXPECT_EQ(bvhError(edited("Frame Time: 0.04", "Frame Time: 1e308")),
+              "r.bvh:23:13: Frame Time: \"1e308\" is not a positive number of seconds up to 86400");
     EXPECT_EQ(bvhError(arm + "7\n"), "r.bvh:26:1: a value after the last frame: Frames: says 2");
     EXPECT_EQ(bvhError("HIERARCHY\nROOT A\n{\n"), "r.bvh:4:1: expected OFFSET, got the end of the file");
     EXPECT_EQ(bvhError(""), "r.bvh:1:1: expected HIERARCHY, got the end of the file");
