@@ -239,15 +239,11 @@ private:
         if (options_.quatOrder == QuatOrder::Xyzw)
             return headerFailure(end, "--quat-order is for q0..q3 columns; this table holds Euler angles");
         if (count(named) > 0) {
-            if (auto ok =
-                    missing(named, std::array<const char*, 3>{"SEQ_UNIT_1", "SEQ_UNIT_2", "SEQ_UNIT_3"}.data(), 3);
-                !ok.ok())
-                return headerFailure(end, "Euler angle column " + namedConvention->seq.name() + "_" +
-                                              (namedConvention->unit == AngleUnit::Deg ? "deg" : "rad") + "_" +
-                                              std::to_string(named[0] == kNone   ? 1
-                                                             : named[1] == kNone ? 2
-                                                                                 : 3) +
-                                              " is missing");
+            for (std::size_t k = 0; k < 3; ++k)
+                if (named[k] == kNone)
+                    return headerFailure(end, "column " + namedConvention->seq.name() +
+                                                  (namedConvention->unit == AngleUnit::Deg ? "_deg_" : "_rad_") +
+                                                  std::to_string(k + 1) + " is missing");
             if (options_.eulerSeq && *options_.eulerSeq != namedConvention->seq)
                 return headerFailure(end, "--euler " + options_.eulerSeq->name() + " disagrees with the header's " +
                                               namedConvention->seq.name());

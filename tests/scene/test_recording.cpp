@@ -132,6 +132,7 @@ TEST(RecordingCsv, ErrorsNameFileLineAndColumn) {
               "of Euler angles (SEQ_UNIT_1..3 / a1,a2,a3)");
     EXPECT_EQ(csvError("t,XYZ_deg_1,XYZ_deg_2,XYZ_deg_3\n0,1e7,0,0\n"),
               "r.csv:2:3: column \"XYZ_deg_1\": 1e+07 is outside [-1e6, 1e6] degrees");
+    EXPECT_EQ(csvError("t,zyx_rad_1,zyx_rad_3\n0,1,2\n"), "r.csv:1:22: column zyx_rad_2 is missing");
     EXPECT_EQ(csvError("t,w,x,y,z\n"), "r.csv:1:1: no rows after the header");
     EXPECT_EQ(csvError(""), "r.csv:1:1: no header row (the file holds no table)");
     EXPECT_EQ(csvError("t,w,x,y,t\n"), "r.csv:1:9: column \"t\" named twice (columns 1 and 5)");
