@@ -316,8 +316,12 @@ private:
             if (!value.ok()) return R::failure(value.error());
             const double deg = layout_.unit == AngleUnit::Deg ? value.value() : radToDeg(value.value());
             if (!(std::abs(deg) <= kMaxRecordingAngleDeg))
-                return fail(layout_.euler[k], "column " + inQuotes(std::string(header[layout_.euler[k]].text)) + ": " +
-                                                  formatNumber(value.value()) + " is outside [-1e6, 1e6] degrees");
+                return fail(
+                    layout_.euler[k],
+                    "column " + inQuotes(std::string(header[layout_.euler[k]].text)) + ": " +
+                        formatNumber(value.value()) +
+                        (layout_.unit == AngleUnit::Rad ? " rad (" + formatNumber(deg) + " degrees)" : std::string()) +
+                        " is outside [-1e6, 1e6] degrees");
             anglesRad[static_cast<glm::length_t>(k)] = degToRad(deg);
         }
         sample.q = eulerToQuat(layout_.seq, anglesRad);

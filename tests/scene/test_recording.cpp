@@ -133,6 +133,13 @@ TEST(RecordingCsv, ErrorsNameFileLineAndColumn) {
     EXPECT_EQ(csvError("t,XYZ_deg_1,XYZ_deg_2,XYZ_deg_3\n0,1e7,0,0\n"),
               "r.csv:2:3: column \"XYZ_deg_1\": 1e+07 is outside [-1e6, 1e6] degrees");
     EXPECT_EQ(csvError("t,zyx_rad_1,zyx_rad_3\n0,1,2\n"), "r.csv:1:22: column zyx_rad_2 is missing");
+    EXPECT_EQ(csvError("t,XYZ_rad_1,XYZ_rad_2,XYZ_rad_3\n0,0,0,1e5\n"),
+              "r.csv:2:7: column \"XYZ_rad_3\": 100000 rad (5.72958e+06 degrees) is outside [-1e6, 1e6] degrees");
+    EXPECT_EQ(csvError(std::string("t,w,x,y,z\n0,1,0,0\0,0\n", 20)), "r.csv:2:8: a NUL byte");
+    std::string wide = "t,w,x,y,z";
+    for (int n = 0; n < 300; ++n) wide += ",c" + std::to_string(n);
+    // At the 257th field, c251.
+    EXPECT_EQ(csvError(wide + "\n"), "r.csv:1:1156: more than 256 columns");
     EXPECT_EQ(csvError("t,w,x,y,z\n"), "r.csv:1:1: no rows after the header");
     EXPECT_EQ(csvError(""), "r.csv:1:1: no header row (the file holds no table)");
     EXPECT_EQ(csvError("t,w,x,y,t\n"), "r.csv:1:9: column \"t\" named twice (columns 1 and 5)");
