@@ -34,8 +34,11 @@ std::string slurp(const std::string& path) {
 
 // The paths here are the build's, with no characters a shell would read.
 Traced trace(const std::string& arguments) {
-    const std::string out = testing::TempDir() + "trace_out.txt";
-    const std::string err = testing::TempDir() + "trace_err.txt";
+    // Named after the test: ctest runs the tests of this file side by side.
+    const std::string base =
+        testing::TempDir() + "trace_" + testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string out = base + ".out";
+    const std::string err = base + ".err";
     const std::string command = std::string(GIMBAL_CONVERT_PATH) + " trace " + arguments + " >" + out + " 2>" + err;
     const int status = std::system(command.c_str());
     Traced result;
