@@ -47,20 +47,41 @@ def lab_env(cmd, env):
     return env
 
 
+# xvfb-run's own clean-up after its command sometimes loses a race with the
+# X server it stops: it then prints this line and exits 5 whatever its
+# command did (seen in fresh-clone runs, under the sanitizers' load). That
+# says nothing of gimbal-lab, so lab() records the lab's own exit status
+# (LAB_STATUS below) and run() reports that, without xvfb-run's line.
+XVFB_CLEANUP_RACE = b"xvfb-run: error: problem while cleaning up temporary directory\n"
+LAB_STATUS = "GIMBAL_TEST_LAB_STATUS"
+
+
 def run(cmd, cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, timeout=30, preexec=None, env=None):
-    env = lab_env(cmd, env)
+    env = dict(lab_env(cmd, env) or os.environ)
+    status_fd, status_path = tempfile.mkstemp(prefix="lab-status-")  # outside the folder under test
+    os.close(status_fd)
+    env[LAB_STATUS] = status_path
     try:
         p = subprocess.run(cmd, cwd=cwd, stdin=stdin, stdout=stdout, stderr=subprocess.PIPE, timeout=timeout,
                            preexec_fn=preexec, env=env)
+        with open(status_path) as f:
+            recorded = f.read().strip()
     except subprocess.TimeoutExpired:
         check(False, "still running after %d s (a hang): %s" % (timeout, " ".join(cmd)))
         return None, b"", b""
-    return p.returncode, p.stdout or b"", p.stderr
+    finally:
+        os.remove(status_path)
+    err = p.stderr
+    if cmd[:1] == [A.xvfb_run] and recorded and p.returncode == 5 and err.endswith(XVFB_CLEANUP_RACE):
+        return int(recorded), p.stdout or b"", err[:-len(XVFB_CLEANUP_RACE)]
+    return p.returncode, p.stdout or b"", err
 
 
 def lab(args):
-    """gimbal-lab under its own X server."""
-    return [A.xvfb_run, "-a", "-s", "-screen 0 1280x800x24", A.lab] + args
+    """gimbal-lab under its own X server; the shell between them writes the
+    lab's exit status where LAB_STATUS says (run() reads it)."""
+    return [A.xvfb_run, "-a", "-s", "-screen 0 1280x800x24", "sh", "-c",
+            '"$0" "$@"; s=$?; [ -z "$%s" ] || echo $s > "$%s"; exit $s' % (LAB_STATUS, LAB_STATUS), A.lab] + args
 
 
 def expect(cmd, cwd, status, line, **kw):
