@@ -177,6 +177,22 @@ void Lab::execute(const Command& command) {
                 history_.clear();
                 scene_.lesson.sphereTrail.clear();
             },
+            [&](const cmd::SetOrientationFromTool& c) {
+                if (anglesIdle("typed numbers change nothing here")) return;
+                const auto typed = fromTool(c.tool, c.variant, c.numbers);
+                if (!typed) {
+                    error(typed.error());
+                    return;
+                }
+                // Both sides show the typed orientation: q exactly, the
+                // sliders its angles read back (at the lock, the extraction's
+                // own choice of α and γ).
+                scene_.quatState = canonical(typed.value());
+                const glm::dvec3 anglesRad = quatToEuler(scene_.sequence, scene_.quatState).anglesRad;
+                scene_.eulerDeg = {radToDeg(anglesRad.x), radToDeg(anglesRad.y), radToDeg(anglesRad.z)};
+                history_.clear();
+                scene_.lesson.sphereTrail.clear();
+            },
             [&](const cmd::ResetOrientation&) {
                 if (anglesIdle("Reset both changes nothing here")) return;
                 leaveSetUp();

@@ -5,6 +5,7 @@
 // same code, the same Scene. No GL, no GLFW, no ImGui here.
 #pragma once
 
+#include "core/conventions.h"
 #include "core/euler.h"
 #include "scene/scene.h"
 #include "scene/scene_edit.h"
@@ -50,6 +51,16 @@ struct ToggleSliderAxes {};
 struct ToggleFrame {};  // intrinsic ↔ extrinsic
 struct SyncQuatToEuler {};
 struct ResetOrientation {};
+// Numbers typed in another tool's form (core/conventions.h, fromTool): three
+// angles in the tool's unit and variant, or four quaternion numbers
+// (x, y, z, w) for a tool that writes one. Both sides take the orientation:
+// the quaternion side exactly, the sliders its angles read back in the
+// scene's sequence (the reverse of q ← Euler). A bad number changes nothing.
+struct SetOrientationFromTool {
+    Tool tool = Tool::ThreeJs;
+    std::string variant;  // "" for the tool's default
+    std::vector<double> numbers;
+};
 // A tour step's own parameters (θ, the drift, the optimiser's settings).
 struct SetLesson {
     LessonState lesson;
@@ -151,13 +162,13 @@ struct Quit {};
 
 using Command =
     std::variant<cmd::SetSlider, cmd::NudgeSlider, cmd::SetSequence, cmd::SetSliderAxes, cmd::ToggleSliderAxes,
-                 cmd::ToggleFrame, cmd::SyncQuatToEuler, cmd::ResetOrientation, cmd::SetLesson, cmd::Preset,
-                 cmd::NextPreset, cmd::PreviousPreset, cmd::ToggleTour, cmd::NextStep, cmd::PreviousStep, cmd::TourStep,
-                 cmd::FollowPath, cmd::SetKeyframe, cmd::CaptureKeyframe, cmd::SetPathT, cmd::PlayPath,
-                 cmd::SetPathLoop, cmd::SetPathSpeed, cmd::SetInterpolation, cmd::Open, cmd::Drop, cmd::Save,
-                 cmd::Screenshot, cmd::SetCamera, cmd::Orbit, cmd::Zoom, cmd::ResetCamera, cmd::Key, cmd::Wait,
-                 cmd::TogglePanel, cmd::ToggleCaption, cmd::ToggleHelp, cmd::ToggleFullscreen, cmd::DismissMessage,
-                 cmd::Escape, cmd::ScaleUi, cmd::SetPalette, cmd::NextPalette, cmd::Quit>;
+                 cmd::ToggleFrame, cmd::SyncQuatToEuler, cmd::ResetOrientation, cmd::SetOrientationFromTool,
+                 cmd::SetLesson, cmd::Preset, cmd::NextPreset, cmd::PreviousPreset, cmd::ToggleTour, cmd::NextStep,
+                 cmd::PreviousStep, cmd::TourStep, cmd::FollowPath, cmd::SetKeyframe, cmd::CaptureKeyframe,
+                 cmd::SetPathT, cmd::PlayPath, cmd::SetPathLoop, cmd::SetPathSpeed, cmd::SetInterpolation, cmd::Open,
+                 cmd::Drop, cmd::Save, cmd::Screenshot, cmd::SetCamera, cmd::Orbit, cmd::Zoom, cmd::ResetCamera,
+                 cmd::Key, cmd::Wait, cmd::TogglePanel, cmd::ToggleCaption, cmd::ToggleHelp, cmd::ToggleFullscreen,
+                 cmd::DismissMessage, cmd::Escape, cmd::ScaleUi, cmd::SetPalette, cmd::NextPalette, cmd::Quit>;
 
 // Where the panel sends what the lecturer asked for; the lab carries it out
 // at once, so the frame being drawn shows it.

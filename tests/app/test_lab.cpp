@@ -11,6 +11,7 @@
 #include "core/angles.h"
 #include "core/axis_angle.h"
 #include "core/basic_rotations.h"
+#include "core/conventions.h"
 #include "io/messages.h"
 #include "scene/frame.h"
 #include "scene/optimiser_frame.h"
@@ -114,6 +115,65 @@ TEST_F(LabCore, TheSyncButtonSpaceEnterAndSyncAgree) {
     const glm::dmat3 quat = quatToMatrix(labs_[0].scene().quatState);
     for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r) EXPECT_NEAR(quat[c][r], euler[c][r], 1e-12);
+}
+
+// The Tools tab's typing row: three.js numbers typed and entered turn both
+// sides to the orientation fromTool gives (what gimbal-convert --from-tool
+// threejs:XYZ prints from), the sliders to its angles read back.
+TEST_F(LabCore, NumbersTypedInAToolsFormSetBothSidesAsFromToolReadsThem) {
+    Lab& lab = labs_[0];
+    lab.execute(scriptLine("set alpha 20"));
+    const std::vector<double> typed = {0.3, -1.1, 2.0};  // x, y, z in radians, order 'YXZ'
+    lab.execute(cmd::SetOrientationFromTool{Tool::ThreeJs, "YXZ", typed});
+    const auto expected = fromTool(Tool::ThreeJs, "YXZ", typed);
+    ASSERT_TRUE(expected.ok()) << expected.error();
+    const Quat want = canonical(expected.value());
+    const Quat& got = lab.scene().quatState;
+    EXPECT_NEAR(got.w, want.w, 1e-12);
+    EXPECT_NEAR(got.x, want.x, 1e-12);
+    EXPECT_NEAR(got.y, want.y, 1e-12);
+    EXPECT_NEAR(got.z, want.z, 1e-12);
+    // The Euler side shows the same orientation in the scene's sequence.
+    const glm::dmat3 euler = eulerToMatrix(lab.scene().sequence, degToRad(lab.scene().eulerDeg));
+    const glm::dmat3 quat = quatToMatrix(want);
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) EXPECT_NEAR(euler[c][r], quat[c][r], 1e-12);
+    // And the tool writes back what was typed (off its lock, one solution).
+    const std::vector<ToolForm> forms = toToolForms(Tool::ThreeJs, got, "YXZ");
+    ASSERT_FALSE(forms.empty());
+    for (std::size_t n = 0; n < 3; ++n) EXPECT_NEAR(forms[0].values[n].value, typed[n], 1e-9) << n;
+    // A quaternion typed in glTF's (x, y, z, w) is normalised.
+    lab.execute(cmd::SetOrientationFromTool{Tool::Gltf, "", {0.0, 0.0, 0.0, 2.0}});
+    EXPECT_NEAR(lab.scene().quatState.w, 1.0, 1e-12);
+    EXPECT_TRUE(lab.panel().message.empty()) << lab.panel().message;
+}
+
+TEST_F(LabCore, ABadNumberTypedInAToolsFormChangesNothingAndSaysWhy) {
+    Lab& lab = labs_[0];
+    lab.execute(scriptLine("set alpha 20"));
+    lab.execute(scriptLine("set beta 40"));
+    lab.takeEffects();
+    const std::string before = state(lab);
+    lab.execute(cmd::SetOrientationFromTool{Tool::ThreeJs, "XYZ", {0.1, std::nan(""), 0.2}});
+    EXPECT_EQ(state(lab), before);
+    EXPECT_EQ(lab.panel().messageKind, MessageKind::Error);
+    EXPECT_EQ(lab.panel().message, "threejs: y: nan is not a finite number");
+    const auto printed = effectsOf<effect::PrintLine>(lab);
+    ASSERT_EQ(printed.size(), 1u);
+    EXPECT_EQ(printed[0].line, "error: threejs: y: nan is not a finite number");
+    // A zero quaternion is no rotation; an unknown order is named.
+    lab.execute(cmd::SetOrientationFromTool{Tool::Gltf, "", {0.0, 0.0, 0.0, 0.0}});
+    EXPECT_EQ(state(lab), before);
+    EXPECT_NE(lab.panel().message.find("norm 0"), std::string::npos) << lab.panel().message;
+    lab.execute(cmd::SetOrientationFromTool{Tool::ThreeJs, "XYX", {0.1, 0.2, 0.3}});
+    EXPECT_EQ(state(lab), before);
+    EXPECT_EQ(lab.panel().messageKind, MessageKind::Error);
+    // Where the angles do not act, typed numbers are a note and change nothing.
+    lab.execute(cmd::TourStep{stepAbout("rotation_2d")});
+    const std::string step = state(lab);
+    lab.execute(cmd::SetOrientationFromTool{Tool::ThreeJs, "XYZ", {0.1, 0.2, 0.3}});
+    EXPECT_EQ(state(lab), step);
+    EXPECT_EQ(lab.panel().messageKind, MessageKind::Note);
 }
 
 TEST_F(LabCore, APresetFromThePanelADigitAndAScriptByNameOrNumber) {
