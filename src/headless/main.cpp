@@ -59,6 +59,7 @@ struct Options {
     int height = 720;
     std::optional<double> t;
     bool ui = false;
+    SideTab uiTab = SideTab::Scene;
     int frames = 0;
     int bench = 0;
     std::string videoPath;
@@ -72,14 +73,16 @@ struct Options {
 };
 
 const char* kUsage =
-    "usage: gimbal-render [SCENE.json] -o OUT.png [--size WxH] [--t T] [--ui] [--model FILE]\n"
-    "                     [--frames N] [--video OUT.mp4|OUT.gif] [--bench N] [--aa auto|none|edges|fxaa|msaa]\n"
-    "                     [--theme dark|light] [--palette standard|safe] [--backend auto|egl|osmesa]\n"
-    "                     [--device N]\n"
+    "usage: gimbal-render [SCENE.json] -o OUT.png [--size WxH] [--t T] [--ui] [--ui-tab TAB]\n"
+    "                     [--model FILE] [--frames N] [--video OUT.mp4|OUT.gif] [--bench N]\n"
+    "                     [--aa auto|none|edges|fxaa|msaa] [--theme dark|light] [--palette standard|safe]\n"
+    "                     [--backend auto|egl|osmesa] [--device N]\n"
     "  -o OUT.png     output file; with --frames, a pattern with one %d (e.g. out_%03d.png)\n"
     "  --size WxH     image size, 16x16 to 8192x8192 (default 1280x720)\n"
     "  --t T          position on the scene's path, in [0, 1]\n"
     "  --ui           include the control panel under the two views, as gimbal-lab shows it\n"
+    "  --ui-tab TAB   the panel with its right-hand tab open: scene (default), numbers,\n"
+    "                 plot (History, Path or the lesson's plot) or tools (implies --ui)\n"
     "  --model FILE   a .glb or .gltf to show instead of the sword, or a built-in model:\n"
     "                 builtin:sword, builtin:aircraft\n"
     "  --frames N     render N frames over t = 0..1 of the scene's path\n"
@@ -187,6 +190,9 @@ Options parseArguments(int argc, char** argv) {
                            text + "\"");
             options.device = device;
         } else if (arg == "--ui") {
+            options.ui = true;
+        } else if (arg == "--ui-tab") {
+            options.uiTab = parseName(arg, value(i, arg), kSideTabNames);
             options.ui = true;
         } else if (arg == "--model") {
             options.modelPath = value(i, arg);
@@ -513,7 +519,7 @@ int render(const Options& options) {
     picture.height = options.height;
     picture.showPanel = options.ui;
     // --ui: the lecturer's control panel, as the window first shows it.
-    const PanelDrawer panel = options.ui ? stillControlPanel(ui) : PanelDrawer{};
+    const PanelDrawer panel = options.ui ? stillControlPanel(ui, options.uiTab) : PanelDrawer{};
 
     if (options.bench > 0) {
         runBench(options, *context, *renderer, ui, scene, picture, panel);

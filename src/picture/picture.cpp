@@ -99,10 +99,17 @@ Result<FrameDescription> drawPicture(Renderer& renderer, UiContext& ui, Scene& s
     return Result<FrameDescription>::success(std::move(built.frame));
 }
 
-PanelDrawer stillControlPanel(const UiContext& ui) {
+PanelDrawer stillControlPanel(const UiContext& ui, SideTab tab) {
     // An image takes no input: the panel shows the Scene and changes nothing.
-    return [&ui](Scene& scene, const FrameLayout& layout, const FrameSource& describe) {
+    return [&ui, tab](Scene& scene, const FrameLayout& layout, const FrameSource& describe) {
         PanelState state;
+        state.sideTab = tab;
+        // Another tab asked for stays open: a followed path or a lesson's
+        // plot opens its own only in the window's first frame.
+        if (tab != SideTab::Scene) {
+            state.followingShown = scene.path.enabled;
+            state.lessonPlotShown = scene.lesson.kind;
+        }
         // As the window's first frame: the start orientation is the plot's first sample.
         AngleHistory history;
         recordQuatSide(history, scene);

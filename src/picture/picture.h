@@ -57,8 +57,9 @@ Result<FrameDescription> drawPicture(Renderer& renderer, UiContext& ui, Scene& s
                                      const PanelDrawer& panel = {}, GLuint targetFramebuffer = 0);
 
 // The control panel as it first appears in the window, with no input: what
-// gimbal-render --ui draws, so its images show the lecturer's panel.
-PanelDrawer stillControlPanel(const UiContext& ui);
+// gimbal-render --ui draws, so its images show the lecturer's panel; with
+// another tab open (gimbal-render --ui-tab, the layout tests).
+PanelDrawer stillControlPanel(const UiContext& ui, SideTab tab = SideTab::Scene);
 
 // Uploads the UI context's font atlas to the renderer.
 void uploadFonts(Renderer& renderer, const UiContext& ui);

@@ -15,6 +15,7 @@ add_library(gimbal_ui STATIC
   optimiser_view.cpp
   overlay.cpp
   path_panel.cpp
+  tools_panel.cpp
   ui_context.cpp)
 target_include_directories(gimbal_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gimbal_ui PUBLIC gimbal_lab gimbal_scene PkgConfig::IMGUI)

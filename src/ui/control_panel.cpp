@@ -510,7 +510,8 @@ bool sideTabs(const char* plotName, bool jumped, PanelState& state) {
     const struct {
         SideTab tab;
         const char* name;
-    } tabs[] = {{SideTab::Scene, "Scene"}, {SideTab::Numbers, "Numbers"}, {SideTab::Plot, plotName}};
+    } tabs[] = {
+        {SideTab::Scene, "Scene"}, {SideTab::Numbers, "Numbers"}, {SideTab::Plot, plotName}, {SideTab::Tools, "Tools"}};
     for (const auto& entry : tabs) {
         if (entry.tab != SideTab::Scene) ImGui::SameLine();
         const bool chosen = state.sideTab == entry.tab;
@@ -598,6 +599,10 @@ void panel(const Scene& scene, PanelState& state, const PanelInputs& in, PanelDr
                     finishControls();
                     if (in.history != nullptr) historyPlot(scene, *in.history, fonts, s);
                 }
+                break;
+            case SideTab::Tools:
+                finishControls();
+                drawn.tools = drawToolsTab(scene, state.tools, s, in.act);
                 break;
         }
         ImGui::EndTable();

@@ -12,6 +12,8 @@
 // - live readouts for both views: matrix, quaternion (w, x, y, z), axis-angle,
 //   rotation vector, and the Euler angles re-extracted in the chosen sequence
 //   with the lock flag;
+// - the quaternion side's orientation as ten other tools write it, and a
+//   row to type one tool's numbers (ui/tools_panel.h);
 // - the quaternion side's extracted angles over its last movements as a
 //   plot, with jumps (see AngleHistory in scene/scene_edit.h) marked there and
 //   highlighted in the readout;
@@ -24,9 +26,11 @@
 // Call between ImGui::NewFrame() and ImGui::Render(); no GL here.
 #pragma once
 
+#include "core/name_table.h"
 #include "scene/frame.h"
 #include "lab/commands.h"
 #include "scene/scene_edit.h"
+#include "ui/tools_panel.h"
 #include "ui/ui_context.h"
 
 #include <array>
@@ -60,9 +64,17 @@ enum class MessageKind { Note, Error };
 // makes the panel this tall (picture.cpp).
 inline constexpr int kPanelRows = 5;
 
-// The panel's right cell: the Scene's rows, both sides' numbers, or the
-// history plot (the path's controls while a path is followed).
-enum class SideTab { Scene, Numbers, Plot };
+// The panel's right cell: the Scene's rows, both sides' numbers, the
+// history plot (the path's controls while a path is followed), or the
+// quaternion side as other tools write it (ui/tools_panel.h).
+enum class SideTab { Scene, Numbers, Plot, Tools };
+// As gimbal-render --ui-tab names them ("plot": History, Path or the lesson's plot).
+inline constexpr NameTable<SideTab, 4> kSideTabNames{{{
+    {SideTab::Scene, "scene"},
+    {SideTab::Numbers, "numbers"},
+    {SideTab::Plot, "plot"},
+    {SideTab::Tools, "tools"},
+}}};
 
 // What the panel keeps between frames; owned by the app.
 struct PanelState {
@@ -77,6 +89,7 @@ struct PanelState {
     bool followingShown = false;  // the panel last showed a followed path (its Path tab opens when one starts)
     LessonKind lessonPlotShown =
         LessonKind::None;  // the lesson whose plot tab was last open (one that starts opens it)
+    ToolsTabState tools;  // the Tools tab's typing row and page
     double jumpHighlightSeconds = 0.0;  // > 0 while the jump highlight shows
     std::string message;  // shown in the banner while not empty
     MessageKind messageKind = MessageKind::Note;
@@ -94,6 +107,7 @@ struct PanelDrawn {
     bool angleSlidersTakeEdits = false;  // ...and could be moved
     bool lessonPlot = false;  // the lesson's plot was drawn in its tab
     glm::dvec3 angleSlidersDeg{0.0};  // the values they showed
+    ToolsTabDrawn tools;  // the Tools tab, when open
     // Where the α, β, γ sliders and the File field were drawn, as (x0, y0,
     // x1, y1) in framebuffer pixels (zero when not drawn): the window tests
     // click them wherever the layout puts them.

@@ -352,16 +352,71 @@ TEST(Layout, ThePanelNeverScrolls) {
         for (double userScale : {0.75, 1.0, 1.5, 2.5}) {
             UiContext ui(uiScaleFor(size.width, size.height, 1.0, userScale));
             for (const Shown& shown : scenes) {
+                // The tab it opens on, and the Tools tab (the widest rows).
+                for (SideTab tab : {SideTab::Scene, SideTab::Tools}) {
+                    Scene scene = shown.scene;
+                    const PictureOptions options = withPanel(size, shown.badge);
+                    // ImGui measures a window's content in one frame and its
+                    // scroll range in the next.
+                    buildPicture(ui, scene, options, stillControlPanel(ui, tab));
+                    buildPicture(ui, scene, options, stillControlPanel(ui, tab));
+                    const ImGuiWindow* panel = ImGui::FindWindowByName("##control panel");
+                    ASSERT_NE(panel, nullptr);
+                    EXPECT_LE(panel->ScrollMax.y, 0.5f) << shown.name << " at " << describe(size, userScale) << ", "
+                                                        << kSideTabNames.nameOf(tab) << " tab";
+                    EXPECT_LE(panel->ScrollMax.x, 0.5f) << shown.name << " at " << describe(size, userScale) << ", "
+                                                        << kSideTabNames.nameOf(tab) << " tab";
+                }
+            }
+        }
+    }
+}
+
+// The Tools tab at 16:9, on each of its pages (as ◀ ▶ turn them), over
+// every preset and tour step: the typing row and at least three tools a
+// page, each with its axes and order, inside the cell and without
+// scrolling; the pages reach every tool.
+TEST(Layout, TheToolsTabShowsEveryToolWithItsAxesAndOrderPageByPage) {
+    const std::vector<Shown> scenes = everyScene();
+    for (const Size& size : {Size{1280, 720}, Size{1920, 1080}}) {
+        UiContext ui(uiScaleFor(size.width, size.height));
+        for (const Shown& shown : scenes) {
+            const std::string where = shown.name + " at " + describe(size, 1.0);
+            const int count = static_cast<int>(allTools().size());
+            int reached = 0;
+            for (int first = 0, pages = 0; pages < count; ++pages) {
+                ToolsTabDrawn drawn;
+                const PanelDrawer panel = [&](Scene& s, const FrameLayout& layout, const FrameSource& describe) {
+                    PanelState state;
+                    state.sideTab = SideTab::Tools;
+                    state.followingShown = s.path.enabled;  // as after the path's first frame
+                    state.lessonPlotShown = s.lesson.kind;
+                    state.tools.firstRow = first;
+                    PanelInputs inputs;
+                    inputs.layout = &layout;
+                    inputs.describe = describe;
+                    inputs.fonts = &ui.fonts();
+                    inputs.uiScale = ui.uiScale();
+                    drawn = drawControlPanel(s, state, inputs).tools;
+                };
                 Scene scene = shown.scene;
                 const PictureOptions options = withPanel(size, shown.badge);
-                // ImGui measures a window's content in one frame and its
-                // scroll range in the next.
-                buildPicture(ui, scene, options, stillControlPanel(ui));
-                buildPicture(ui, scene, options, stillControlPanel(ui));
-                const ImGuiWindow* panel = ImGui::FindWindowByName("##control panel");
-                ASSERT_NE(panel, nullptr);
-                EXPECT_LE(panel->ScrollMax.y, 0.5f) << shown.name << " at " << describe(size, userScale);
+                buildPicture(ui, scene, options, panel);
+                buildPicture(ui, scene, options, panel);
+                const ImGuiWindow* window = ImGui::FindWindowByName("##control panel");
+                ASSERT_NE(window, nullptr);
+                EXPECT_LE(window->ScrollMax.y, 0.5f) << where << ", page from " << first;
+                EXPECT_LE(window->ScrollMax.x, 0.5f) << where << ", page from " << first;
+                EXPECT_TRUE(drawn.typingRow) << where;
+                EXPECT_GE(drawn.rows, 3) << where;
+                EXPECT_TRUE(drawn.axes) << where << ", page from " << first;
+                EXPECT_TRUE(drawn.order) << where << ", page from " << first;
+                if (drawn.rows <= 0) break;
+                reached = first + drawn.rows;
+                if (reached >= count) break;
+                first = std::min(first + drawn.rows, count - drawn.rows);  // ▶
             }
+            EXPECT_EQ(reached, count) << where;
         }
     }
 }
