@@ -186,10 +186,16 @@ void Lab::execute(const Command& command) {
                 }
                 // Both sides show the typed orientation: q exactly, the
                 // sliders its angles read back (at the lock, the extraction's
-                // own choice of α and γ).
+                // own choice of α and γ), round-off below 1e-9° as 0 (a
+                // slider would show "-0.0°"). A whole new orientation leaves
+                // the set-up, as Reset both does.
+                leaveSetUp();
                 scene_.quatState = canonical(typed.value());
                 const glm::dvec3 anglesRad = quatToEuler(scene_.sequence, scene_.quatState).anglesRad;
-                scene_.eulerDeg = {radToDeg(anglesRad.x), radToDeg(anglesRad.y), radToDeg(anglesRad.z)};
+                for (int k = 0; k < 3; ++k) {
+                    const double deg = radToDeg(anglesRad[k]);
+                    scene_.eulerDeg[k] = std::abs(deg) < 1e-9 ? 0.0 : deg;
+                }
                 history_.clear();
                 scene_.lesson.sphereTrail.clear();
             },

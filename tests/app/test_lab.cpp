@@ -21,6 +21,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -145,6 +147,7 @@ TEST_F(LabCore, NumbersTypedInAToolsFormSetBothSidesAsFromToolReadsThem) {
     // A quaternion typed in glTF's (x, y, z, w) is normalised.
     lab.execute(cmd::SetOrientationFromTool{Tool::Gltf, "", {0.0, 0.0, 0.0, 2.0}});
     EXPECT_NEAR(lab.scene().quatState.w, 1.0, 1e-12);
+    EXPECT_EQ(lab.scene().eulerDeg, glm::dvec3(0.0));  // no "-0.0°" on a slider
     EXPECT_TRUE(lab.panel().message.empty()) << lab.panel().message;
 }
 
@@ -154,13 +157,18 @@ TEST_F(LabCore, ABadNumberTypedInAToolsFormChangesNothingAndSaysWhy) {
     lab.execute(scriptLine("set beta 40"));
     lab.takeEffects();
     const std::string before = state(lab);
-    lab.execute(cmd::SetOrientationFromTool{Tool::ThreeJs, "XYZ", {0.1, std::nan(""), 0.2}});
+    // The panel's number fields take digits, signs, points and exponents:
+    // 1e999 is what overflows to inf.
+    lab.execute(cmd::SetOrientationFromTool{Tool::ThreeJs, "XYZ", {0.1, std::strtod("1e999", nullptr), 0.2}});
     EXPECT_EQ(state(lab), before);
     EXPECT_EQ(lab.panel().messageKind, MessageKind::Error);
-    EXPECT_EQ(lab.panel().message, "threejs: y: nan is not a finite number");
+    EXPECT_EQ(lab.panel().message, "threejs: y: inf is not a finite number");
     const auto printed = effectsOf<effect::PrintLine>(lab);
     ASSERT_EQ(printed.size(), 1u);
-    EXPECT_EQ(printed[0].line, "error: threejs: y: nan is not a finite number");
+    EXPECT_EQ(printed[0].line, "error: threejs: y: inf is not a finite number");
+    lab.execute(cmd::SetOrientationFromTool{Tool::Unity, "", {std::nan(""), 0.0, 0.0}});
+    EXPECT_EQ(state(lab), before);
+    EXPECT_EQ(lab.panel().message, "unity: x: nan is not a finite number");
     // A zero quaternion is no rotation; an unknown order is named.
     lab.execute(cmd::SetOrientationFromTool{Tool::Gltf, "", {0.0, 0.0, 0.0, 0.0}});
     EXPECT_EQ(state(lab), before);
