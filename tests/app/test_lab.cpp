@@ -157,8 +157,8 @@ TEST_F(LabCore, ABadNumberTypedInAToolsFormChangesNothingAndSaysWhy) {
     lab.execute(scriptLine("set beta 40"));
     lab.takeEffects();
     const std::string before = state(lab);
-    // The panel's number fields take digits, signs, points and exponents:
-    // 1e999 is what overflows to inf.
+    // Not finite: the panel's fields cannot hold it (they take digits, a
+    // sign and a point), the command refuses it from any caller.
     lab.execute(cmd::SetOrientationFromTool{Tool::ThreeJs, "XYZ", {0.1, std::strtod("1e999", nullptr), 0.2}});
     EXPECT_EQ(state(lab), before);
     EXPECT_EQ(lab.panel().messageKind, MessageKind::Error);
@@ -172,7 +172,7 @@ TEST_F(LabCore, ABadNumberTypedInAToolsFormChangesNothingAndSaysWhy) {
     // A zero quaternion is no rotation; an unknown order is named.
     lab.execute(cmd::SetOrientationFromTool{Tool::Gltf, "", {0.0, 0.0, 0.0, 0.0}});
     EXPECT_EQ(state(lab), before);
-    EXPECT_NE(lab.panel().message.find("norm 0"), std::string::npos) << lab.panel().message;
+    EXPECT_EQ(lab.panel().message, "gltf: quaternion (x, y, z, w) = (0, 0, 0, 0) has norm 0 and is not a rotation");
     lab.execute(cmd::SetOrientationFromTool{Tool::ThreeJs, "XYX", {0.1, 0.2, 0.3}});
     EXPECT_EQ(state(lab), before);
     EXPECT_EQ(lab.panel().messageKind, MessageKind::Error);
