@@ -177,6 +177,28 @@ void Lab::execute(const Command& command) {
                 history_.clear();
                 scene_.lesson.sphereTrail.clear();
             },
+            [&](const cmd::SetOrientationFromTool& c) {
+                if (anglesIdle("typed numbers change nothing here")) return;
+                const auto typed = fromTool(c.tool, c.variant, c.numbers);
+                if (!typed) {
+                    error(typed.error());
+                    return;
+                }
+                // Both sides show the typed orientation: q exactly, the
+                // sliders its angles read back (at the lock, the extraction's
+                // own choice of α and γ), round-off below 1e-9° as 0 (a
+                // slider would show "-0.0°"). A whole new orientation leaves
+                // the set-up, as Reset both does.
+                leaveSetUp();
+                scene_.quatState = canonical(typed.value());
+                const glm::dvec3 anglesRad = quatToEuler(scene_.sequence, scene_.quatState).anglesRad;
+                for (int k = 0; k < 3; ++k) {
+                    const double deg = radToDeg(anglesRad[k]);
+                    scene_.eulerDeg[k] = std::abs(deg) < 1e-9 ? 0.0 : deg;
+                }
+                history_.clear();
+                scene_.lesson.sphereTrail.clear();
+            },
             [&](const cmd::ResetOrientation&) {
                 if (anglesIdle("Reset both changes nothing here")) return;
                 leaveSetUp();
