@@ -46,6 +46,7 @@ using nlohmann::json;
 
 // Large enough for every window the tests open, and the same on every run.
 constexpr const char* kXvfbScreen = "-screen 0 1600x1000x24";
+constexpr const char* kXvfbCleanUpRace = "xvfb-run: error: problem while cleaning up temporary directory\n";
 constexpr const char* kWindowSize = "1280x720";
 constexpr int kWindowWidth = 1280;
 
@@ -101,7 +102,20 @@ protected:
 
     RunResult run(std::vector<std::string> args, const RunOptions& options = {}) {
         std::vector<std::string> argv;
-        if (options.underXvfb) argv = {GIMBAL_XVFB_RUN, "-a", "-s", kXvfbScreen};
+        // Under xvfb-run a shell records the command's own exit status:
+        // xvfb-run's clean-up after it sometimes loses a race with the X
+        // server it stops, prints kXvfbCleanUpRace and exits 5 whatever the
+        // lab did (seen in fresh-clone runs of the files tests).
+        const fs::path statusFile = fs::path(folder_.string() + ".status");
+        fs::remove(statusFile);
+        if (options.underXvfb)
+            argv = {GIMBAL_XVFB_RUN,
+                    "-a",
+                    "-s",
+                    kXvfbScreen,
+                    "/bin/sh",
+                    "-c",
+                    "\"$0\" \"$@\"; s=$?; echo $s > '" + statusFile.string() + "'; exit $s"};
         // Under Xvfb the limit is the program's alone: the X server writes
         // its compiled keymap, larger than the smallest limits used here.
         const bool limitThroughPrlimit = options.underXvfb && options.fileSizeLimit > 0;
@@ -142,6 +156,13 @@ protected:
         result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
         result.out = readWhole(outFile);
         result.err = readWhole(errFile);
+        const std::string race = kXvfbCleanUpRace;
+        if (options.underXvfb && result.status == 5 && fs::exists(statusFile) && result.err.size() >= race.size() &&
+            result.err.compare(result.err.size() - race.size(), race.size(), race) == 0) {
+            result.status = std::stoi(readWhole(statusFile));
+            result.err.erase(result.err.size() - race.size());
+        }
+        fs::remove(statusFile);
         return result;
     }
 
