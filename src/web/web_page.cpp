@@ -107,7 +107,6 @@ void WebPage::restart() {
     input_.clear();
     pointer_ = ShownPointer{};
     captureName_.clear();
-    lab_ = Lab();
     if (!startLab(args_)) return;
     rebuildUi(ui_->uiScale());
 }
@@ -139,16 +138,17 @@ bool WebPage::startLab(const std::vector<std::string>& args) {
     } else {
         problem = "the page's address: " + parsed.error();
     }
-    lab_.panel().browserFiles = true;
-    lab_.setUserScale(options.uiScale);
-    auto started = lab_.start(options.scenePath, "");
-    if (!started) {
-        // A broken link: the default start, with the link's error shown.
-        problem = started.error();
+    const auto startFresh = [&](const std::string& scenePath) {
         lab_ = Lab();
         lab_.panel().browserFiles = true;
         lab_.setUserScale(options.uiScale);
-        started = lab_.start("", "");
+        return lab_.start(scenePath, "");
+    };
+    auto started = startFresh(options.scenePath);
+    if (!started) {
+        // A broken link: the default start, with the link's error shown.
+        problem = started.error();
+        started = startFresh("");
         options.tourStep = 0;
         options.scenePath.clear();
     }
@@ -410,7 +410,7 @@ void WebPage::frame() {
 }
 
 bool WebPage::drawFrame(double seconds) {
-    const glm::ivec2 size = canvasSize();
+    const glm::ivec2 size = lastCanvas_;  // frame() read it just now
     if (size.x <= 0 || size.y <= 0) return true;  // a hidden canvas: nothing to draw
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
